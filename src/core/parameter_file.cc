@@ -2,7 +2,13 @@
 #include <granular/core/parameter_file.h>
 #include <granular/io/json.h>
 
+#include <deal.II/base/patterns.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -50,60 +56,208 @@ namespace granular
     return out;
   }
 
+  namespace
+  {
+    namespace fs = std::filesystem;
+
+    std::string trim(const std::string &s)
+    {
+      const char *space = " \t\r\n\f\v"; // std::isspace, as deal.II trims
+      const auto  a = s.find_first_not_of(space), b = s.find_last_not_of(space);
+      return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+    }
+
+    // The whole text of a parameter file (`what`: "parameter file" or
+    // "included file"). Refuses what is not an ordinary file of sensible
+    // size before reading it: a directory, a device such as /dev/zero (which
+    // would never end), a pipe, a file of megabytes. Reads at most the limit,
+    // so a file that grows while read cannot hang the program either.
+    std::string read_parameter_text(const fs::path &file, const std::string &what)
+    {
+      const std::string name = what + " '" + file.string() + "'";
+      const auto        too_large = [&] {
+        return InputError(name + " is larger than " + std::to_string(max_parameter_file_bytes >> 20) +
+                          " MiB: not a parameter file");
+      };
+      std::error_code ec;
+      const auto      status = fs::status(file, ec);
+      if (!fs::exists(status))
+        throw InputError(name + " does not exist");
+      if (fs::is_directory(status))
+        throw InputError(name + " is a directory, not a parameter file");
+      if (!fs::is_regular_file(status))
+        throw InputError(name + " is not a regular file (a device, pipe or socket cannot be a "
+                         "parameter file)");
+      if (const auto size = fs::file_size(file, ec); !ec && size > max_parameter_file_bytes)
+        throw too_large();
+      std::ifstream in(file, std::ios::binary);
+      if (!in)
+        throw InputError("cannot read " + name + " (no read permission?)");
+      std::string text(max_parameter_file_bytes + 1, '\0');
+      in.read(text.data(), std::streamsize(text.size()));
+      text.resize(std::size_t(in.gcount()));
+      if (text.size() > max_parameter_file_bytes)
+        throw too_large();
+      return text;
+    }
+
+    // The logical lines of a parameter file as deal.II sees them: trimmed, a
+    // line ending in '\\' joined with the next, comments and tabs removed;
+    // each with the number of its last physical line.
+    std::vector<std::pair<int, std::string>> logical_lines(const std::string &text)
+    {
+      std::vector<std::pair<int, std::string>> lines;
+      std::istringstream                       in(text);
+      std::string                              joined;
+      int                                      n = 0;
+      for (std::string line; std::getline(in, line);)
+        {
+          ++n;
+          line = trim(line);
+          if (!line.empty() && line.back() == '\\')
+            {
+              joined += line.substr(0, line.size() - 1);
+              continue;
+            }
+          line = joined + line;
+          joined.clear();
+          if (const auto hash = line.find('#'); hash != std::string::npos)
+            line.erase(hash);
+          for (auto &c : line)
+            if (c == '\t')
+              c = ' ';
+          lines.emplace_back(n, trim(line));
+        }
+      return lines;
+    }
+
+    // Checks every file `file` includes, recursively, before deal.II opens
+    // them (deal.II would recurse without end on a cycle and read a
+    // directory as an empty file): each must be a readable regular file, and
+    // no file may include itself, directly or through others. deal.II
+    // resolves every `include` from the working directory, which
+    // parse_parameter_file sets to `base` (the top-level file's directory).
+    void check_includes(const fs::path &file, const std::string &text, const fs::path &base,
+                        std::vector<fs::path> &chain, int &n_includes)
+    {
+      for (const auto &[line_no, line] : logical_lines(text))
+        {
+          if (line.rfind("include ", 0) != 0 && line.rfind("INCLUDE ", 0) != 0)
+            continue;
+          const std::string target = trim(line.substr(7));
+          const std::string where  = file.string() + " line " + std::to_string(line_no) + ": include '" +
+                                    target + "': ";
+          if (target.empty())
+            throw InputError(where + "no file named");
+          if (++n_includes > max_includes)
+            throw InputError(where + "more than " + std::to_string(max_includes) +
+                             " includes in all; is a file included in a loop?");
+          const fs::path path = fs::path(target).is_absolute() ? fs::path(target) : base / target;
+          std::string    included;
+          try
+            {
+              included = read_parameter_text(path, "included file");
+            }
+          catch (const InputError &e)
+            {
+              throw InputError(where + e.what());
+            }
+          const fs::path canonical = fs::weakly_canonical(path);
+          for (const auto &c : chain)
+            if (c == canonical)
+              {
+                std::string cycle;
+                for (const auto &f : chain)
+                  cycle += f.filename().string() + " -> ";
+                throw InputError(where + "the file includes itself (" + cycle +
+                                 canonical.filename().string() + ")");
+              }
+          chain.push_back(canonical);
+          check_includes(path, included, base, chain, n_includes);
+          chain.pop_back();
+        }
+    }
+  } // namespace
+
+  Assignment parse_assignment(const std::string &assignment)
+  {
+    const std::string usage = "--set '" + assignment + "': expected \"Section/Entry=value\"";
+    const auto        eq    = assignment.find('=');
+    if (eq == std::string::npos)
+      throw InputError(usage);
+    Assignment        a;
+    const std::string path = trim(assignment.substr(0, eq));
+    a.value                = trim(assignment.substr(eq + 1));
+    std::stringstream ss(path);
+    for (std::string part; std::getline(ss, part, '/');)
+      a.sections.push_back(trim(part));
+    if (path.empty() || path.back() == '/')
+      throw InputError(usage + ", but no entry name is given before '='");
+    for (const auto &part : a.sections)
+      if (part.empty())
+        throw InputError(usage + ", but a section name between '/' is empty");
+    a.entry = a.sections.back();
+    a.sections.pop_back();
+    return a;
+  }
+
   std::string find_scene_name(const std::filesystem::path   &file,
                               const std::vector<std::string> &overrides)
   {
+    std::optional<std::string> from_overrides;
     for (const auto &o : overrides)
-      if (o.rfind("Scene=", 0) == 0 || o.rfind("Scene =", 0) == 0)
-        return o.substr(o.find('=') + 1);
-    std::ifstream in(file);
-    if (!in)
-      throw InputError("cannot read parameter file '" + file.string() + "'");
-    const std::regex set_scene(R"(^\s*set\s+Scene\s*=\s*([^#\s]+)\s*(#.*)?$)");
-    const std::regex subsection(R"(^\s*subsection\s)"), end(R"(^\s*end\s*(#.*)?$)");
-    int         depth = 0;
-    std::string line;
-    std::smatch m;
-    while (std::getline(in, line))
+      if (const Assignment a = parse_assignment(o); a.sections.empty() && a.entry == "Scene")
+        {
+          if (a.value.empty())
+            throw InputError("--set '" + o + "': no scene named (see `granular --list-scenes`)");
+          from_overrides = a.value; // the last one wins, as when they are applied
+        }
+    const std::string text = read_parameter_text(file, "parameter file");
+    if (from_overrides)
+      return *from_overrides;
+    const std::regex set_scene(R"(^set\s+Scene\s*=\s*(\S+)$)");
+    const std::regex subsection(R"(^subsection\s)");
+    int              depth = 0, scene_line = 0;
+    std::string      scene;
+    std::smatch      m;
+    for (const auto &[line_no, line] : logical_lines(text))
       {
         if (std::regex_search(line, subsection))
           ++depth;
-        else if (std::regex_match(line, end))
+        else if (line == "end")
           --depth;
         else if (depth == 0 && std::regex_match(line, m, set_scene))
-          return m[1];
+          {
+            if (scene_line == 0)
+              {
+                scene      = m[1];
+                scene_line = line_no;
+              }
+            else if (m[1] != scene)
+              throw InputError(file.string() + " line " + std::to_string(line_no) + ": a second 'set Scene = " +
+                               m[1].str() + "' after 'set Scene = " + scene + "' in line " +
+                               std::to_string(scene_line) + "; a file runs one scene, keep one of the lines");
+          }
       }
-    throw InputError(file.string() + ": no top-level 'set Scene = NAME' line "
-                     "(see `granular --list-scenes`)");
+    if (scene_line == 0)
+      throw InputError(file.string() + ": no top-level 'set Scene = NAME' line "
+                       "(see `granular --list-scenes`)");
+    return scene;
   }
 
   void apply_override(ParameterHandler &prm, const std::string &assignment)
   {
-    const auto eq = assignment.find('=');
-    if (eq == std::string::npos)
-      throw InputError("--set '" + assignment + "': expected \"Section/Entry=value\"");
-    auto trim = [](std::string s) {
-      const auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
-      return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
-    };
-    const std::string path  = trim(assignment.substr(0, eq));
-    const std::string value = trim(assignment.substr(eq + 1));
-    std::vector<std::string> parts;
-    std::stringstream        ss(path);
-    for (std::string part; std::getline(ss, part, '/');)
-      parts.push_back(trim(part));
-    const std::string entry = parts.back();
-    parts.pop_back();
-    int entered = 0;
+    const Assignment a       = parse_assignment(assignment);
+    int              entered = 0;
     try
       {
-        for (const auto &section : parts)
+        for (const auto &section : a.sections)
           {
             prm.enter_subsection(section);
             ++entered;
           }
-        prm.get(entry); // throws if undeclared
-        prm.set(entry, value);
+        prm.get(a.entry); // throws if undeclared
+        prm.set(a.entry, a.value);
       }
     catch (const std::exception &e)
       {
@@ -113,6 +267,7 @@ namespace granular
       }
     for (; entered > 0; --entered)
       prm.leave_subsection();
+    check_parameter_values(prm, "--set '" + assignment + "'");
   }
 
   namespace
@@ -143,24 +298,28 @@ namespace granular
                             const std::filesystem::path    &file,
                             const std::vector<std::string> &overrides)
   {
-    parameter_file_directory() = std::filesystem::absolute(file).parent_path();
-    std::ifstream in(file);
-    if (!in)
-      throw InputError("cannot read parameter file '" + file.string() + "'");
+    const fs::path directory = fs::absolute(file).parent_path();
+    parameter_file_directory() = directory;
+    const std::string     text = read_parameter_text(file, "parameter file");
+    std::vector<fs::path> chain{fs::weakly_canonical(file)};
+    int                   n_includes = 0;
+    check_includes(file, text, directory, chain, n_includes);
     // deal.II resolves `include` relative to the working directory; parse
     // from the file's own directory so fragments next to it are found.
-    const auto cwd = std::filesystem::current_path();
-    std::filesystem::current_path(std::filesystem::absolute(file).parent_path());
+    const auto cwd = fs::current_path();
+    fs::current_path(directory);
     try
       {
+        std::istringstream in(text);
         prm.parse_input(in, file.string());
       }
     catch (const std::exception &e)
       {
-        std::filesystem::current_path(cwd);
+        fs::current_path(cwd);
         throw InputError(clean_exception_message(e));
       }
-    std::filesystem::current_path(cwd);
+    fs::current_path(cwd);
+    check_parameter_values(prm, file.string());
     for (const auto &o : overrides)
       apply_override(prm, o);
   }
@@ -176,13 +335,13 @@ namespace granular
   {
     struct EntryInfo
     {
-      std::string name, default_value, pattern, documentation;
+      std::string name, value, default_value, pattern, documentation;
     };
 
     EntryInfo entry_info(const std::string &name, const io::Json &e)
     {
       auto text = [&](const char *key) { return e.contains(key) ? e.at(key).as_string() : std::string(); };
-      return {name, text("default_value"), text("pattern_description"), text("documentation")};
+      return {name, text("value"), text("default_value"), text("pattern_description"), text("documentation")};
     }
 
     // Visits the declarations (deal.II's JSON listing) depth first: entries of a
@@ -220,6 +379,53 @@ namespace granular
       return out;
     }
   } // namespace
+
+  namespace
+  {
+    // A number written in a value: "1e-310", "-.5", "3".
+    const std::regex &number_token()
+    {
+      static const std::regex r(R"([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)");
+      return r;
+    }
+
+    // True for a value made of numbers and separators only ("0, 0, -9.81").
+    bool looks_numeric(const std::string &value)
+    {
+      static const std::regex list(R"(^[\s,;:]*([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?[\s,;:]*)+$)");
+      return std::regex_match(value, list);
+    }
+  } // namespace
+
+  void check_parameter_values(const ParameterHandler &prm, const std::string &source)
+  {
+    walk(declarations(prm), {}, [](const std::vector<std::string> &) {},
+         [&](const std::vector<std::string> &path, const EntryInfo &e) {
+           auto entry = path;
+           entry.push_back(e.name);
+           std::string name;
+           for (const auto &p : entry)
+             name += (name.empty() ? "" : "/") + p;
+           const std::string where = source + ": " + name + " = '" + e.value + "': ";
+           // deal.II does not check a value with '{' against the pattern
+           // (its syntax for parameter loops, which granular does not use).
+           if (e.value.find('{') != std::string::npos)
+             throw InputError(where + "'{' is not allowed in a value; allowed values: " + e.pattern);
+           if (e.pattern.find("Double") == std::string::npos && !looks_numeric(e.value))
+             return;
+           for (std::sregex_iterator t(e.value.begin(), e.value.end(), number_token()), end; t != end; ++t)
+             {
+               const std::string token = t->str();
+               errno                   = 0;
+               const double x          = std::strtod(token.c_str(), nullptr);
+               if (errno == ERANGE)
+                 throw InputError(where + token + (std::abs(x) < 1 ? " is below" : " is beyond") +
+                                  " the range of a double (nonzero magnitudes 2.2e-308 to "
+                                  "1.8e308); allowed values: " + e.pattern);
+             }
+         },
+         [](const std::vector<std::string> &) {});
+  }
 
   std::string parameters_as_markdown(const ParameterHandler &prm, const std::string &scene,
                                      const std::string &description)

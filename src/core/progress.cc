@@ -1,3 +1,4 @@
+#include <granular/core/interrupt.h>
 #include <granular/core/progress.h>
 
 #include <cmath>
@@ -12,12 +13,15 @@ namespace granular
     char buf[32];
     if (!(s >= 0) || !std::isfinite(s))
       return "?";
+    if (s >= 1e6 * 3600) // a step count that absurd would overflow the integers below
+      return ">999999h";
+    const long long whole = static_cast<long long>(s);
     if (s < 60)
       std::snprintf(buf, sizeof buf, "%.1fs", s);
     else if (s < 3600)
-      std::snprintf(buf, sizeof buf, "%dm%02ds", int(s / 60), int(s) % 60);
+      std::snprintf(buf, sizeof buf, "%lldm%02llds", whole / 60, whole % 60);
     else
-      std::snprintf(buf, sizeof buf, "%dh%02dm", int(s / 3600), (int(s) % 3600) / 60);
+      std::snprintf(buf, sizeof buf, "%lldh%02lldm", whole / 3600, (whole % 3600) / 60);
     return buf;
   }
 
@@ -43,6 +47,8 @@ namespace granular
 
   void Progress::update(double done, const std::string &detail)
   {
+    // Every rank polls, printing or not: a stop request ends the loop here.
+    throw_if_interrupted();
     if (!enabled)
       return;
     const auto now = std::chrono::steady_clock::now();

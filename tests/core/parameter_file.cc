@@ -2,23 +2,18 @@
 #include <granular/core/errors.h>
 #include <granular/core/parameter_file.h>
 
+#include "test_parameters.h"
+
 #include <catch2/catch.hpp>
 
 #include <fstream>
 
 using namespace granular;
 namespace fs = std::filesystem;
+using granular::testing::declare_test_parameters;
 
 namespace
 {
-  void declare(dealii::ParameterHandler &prm)
-  {
-    declare_global_parameters(prm);
-    prm.enter_subsection("Media");
-    prm.declare_entry("Solid fraction", "0.6", dealii::Patterns::Double(0, 1), "[-] phi");
-    prm.leave_subsection();
-  }
-
   fs::path write(const std::string &name, const std::string &text)
   {
     const fs::path p = fs::temp_directory_path() / name;
@@ -39,7 +34,7 @@ TEST_CASE("The scene is found at top level only, overrides win")
 TEST_CASE("Overrides are checked against declarations and patterns")
 {
   dealii::ParameterHandler prm;
-  declare(prm);
+  declare_test_parameters(prm);
   apply_override(prm, "Media/Solid fraction = 0.55");
   prm.enter_subsection("Media");
   CHECK(prm.get_double("Solid fraction") == 0.55);
@@ -55,7 +50,7 @@ TEST_CASE("Overrides are checked against declarations and patterns")
 TEST_CASE("Parse errors name the file and line, without deal.II boilerplate")
 {
   dealii::ParameterHandler prm;
-  declare(prm);
+  declare_test_parameters(prm);
   const auto f = write("granular-bad.prm", "set Scene = s\nsubsection Media\n  set Solid fraction = 2\nend\n");
   try
     {
@@ -65,8 +60,9 @@ TEST_CASE("Parse errors name the file and line, without deal.II boilerplate")
   catch (const InputError &e)
     {
       const std::string msg = e.what();
-      CHECK_THAT(msg, Catch::Contains("granular-bad.prm"));
-      CHECK_THAT(msg, Catch::Contains("3"));
+      // deal.II's form: "Line <3> of file <.../granular-bad.prm>: The entry value 2 ..."
+      CHECK_THAT(msg, Catch::Contains("Line <3> of file <") && Catch::Contains("granular-bad.prm>"));
+      CHECK_THAT(msg, Catch::Contains("The entry value 2 for the entry named Solid fraction"));
       CHECK_THAT(msg, !Catch::Contains("Stacktrace"));
       CHECK_THAT(msg, !Catch::Contains("An error occurred in line"));
     }
@@ -79,7 +75,7 @@ TEST_CASE("Included fragments are found next to the including file")
   std::ofstream(dir / "fragment.prm") << "subsection Media\n  set Solid fraction = 0.58\nend\n";
   std::ofstream(dir / "main.prm") << "set Scene = s\ninclude fragment.prm\n";
   dealii::ParameterHandler prm;
-  declare(prm);
+  declare_test_parameters(prm);
   parse_parameter_file(prm, dir / "main.prm", {});
   prm.enter_subsection("Media");
   CHECK(prm.get_double("Solid fraction") == 0.58);

@@ -3,11 +3,12 @@
 
 /**
  * @file
- * The three ways a run can end badly, each with its own exit code
- * (DESIGN.md §5): bad input (2, nothing written), numerical failure
- * (3, diagnostics printed, last good output kept), anything else (1).
- * Code anywhere in the library throws these; only main() turns them into
- * exit codes.
+ * The three ways a run can end badly, each with its own exit code (the
+ * exit-code paragraph of README.md): bad input (2, nothing written),
+ * numerical failure (3, diagnostics printed, last good output kept),
+ * anything else (1). A run stopped by a signal ends with 128 + its number
+ * (interrupt.h). Code anywhere in the library throws these; only the
+ * driver (src/app) turns them into exit codes.
  */
 
 #include <stdexcept>
@@ -21,7 +22,10 @@ namespace granular
     exit_success           = 0,
     exit_other_error       = 1,
     exit_bad_input         = 2,
-    exit_numerical_failure = 3
+    exit_numerical_failure = 3,
+    /// Stopped by a signal (interrupt.h): this plus the signal number,
+    /// 130 for SIGINT, 143 for SIGTERM (the shell's convention).
+    exit_interrupted_base = 128
   };
 
   /**

@@ -13,21 +13,46 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 namespace granular
 {
+  /// Largest parameter file (or included file) read, in bytes.
+  constexpr std::uintmax_t max_parameter_file_bytes = std::uintmax_t(4) << 20;
+  /// Most `include` statements followed in one parse (all files together).
+  constexpr int max_includes = 1000;
+
+  /// One command-line override "Section/Sub/Entry=value", split and trimmed.
+  struct Assignment
+  {
+    std::vector<std::string> sections;
+    std::string              entry, value;
+  };
+
+  /// Splits an override. Throws InputError naming it if it has no '=', no
+  /// entry name before the '=', or an empty section name.
+  Assignment parse_assignment(const std::string &assignment);
+
   /// Entries every scene has: "Scene", "Output directory".
   void declare_global_parameters(dealii::ParameterHandler &prm);
 
-  /// The value of the top-level `set Scene = ...` line of `file`, or of an
-  /// override "Scene=..." if one is given. Throws InputError if absent.
+  /// The value of the top-level `set Scene = ...` line of `file`, or of the
+  /// last override "Scene=..." if one is given. Throws InputError if absent,
+  /// if two top-level lines name different scenes, or if `file` is no
+  /// readable regular file of at most max_parameter_file_bytes.
   std::string find_scene_name(const std::filesystem::path   &file,
                               const std::vector<std::string> &overrides);
 
   /// Parses `file` into `prm` (declared already), then applies `overrides`.
+  /// Before deal.II reads anything, `file` and every file it includes must
+  /// be readable regular files (no directory, device or pipe) of at most
+  /// max_parameter_file_bytes, and no file may include itself, directly or
+  /// through others. The values read are then checked with
+  /// check_parameter_values(). Every failure is an InputError naming the
+  /// file (and line) or the override.
   void parse_parameter_file(dealii::ParameterHandler       &prm,
                             const std::filesystem::path    &file,
                             const std::vector<std::string> &overrides);
@@ -41,6 +66,15 @@ namespace granular
   /// Applies one "Section/Sub/Entry=value" override; throws InputError for
   /// unknown entries and values outside the entry's pattern.
   void apply_override(dealii::ParameterHandler &prm, const std::string &assignment);
+
+  /// Checks what deal.II's patterns let through but its conversions refuse:
+  /// a number whose magnitude is below the smallest normal double (e.g.
+  /// 1e-310, which Patterns::Double accepts and get_double() cannot
+  /// convert) or beyond the largest, in an entry of Double pattern or a
+  /// value made of numbers only; and a value with '{' (deal.II skips the
+  /// pattern check for those). Throws InputError naming `source` (the file
+  /// or the override), the entry and its allowed values.
+  void check_parameter_values(const dealii::ParameterHandler &prm, const std::string &source);
 
   /// The human part of a deal.II exception message ("Additional information").
   std::string clean_exception_message(const std::exception &e);

@@ -22,7 +22,9 @@ namespace granular
     ~Progress();
 
     /// Report that `done` of `total_work` is finished; `detail` is appended
-    /// (e.g. "t = 0.12 s, dt = 1e-4 s").
+    /// (e.g. "t = 0.12 s, dt = 1e-4 s"). Throws Interrupted (interrupt.h) if
+    /// SIGINT or SIGTERM arrived, on every rank, enabled or not: the time
+    /// loops of all scenes call this, so all of them stop cleanly.
     void update(double done, const std::string &detail = "");
     /// Final line with the total wall time.
     void finish(const std::string &detail = "");
@@ -40,7 +42,8 @@ namespace granular
     std::chrono::steady_clock::time_point start, last_print;
   };
 
-  /// "1h02m", "3m05s", "12.3s".
+  /// "1h02m", "3m05s", "12.3s"; "?" if negative or not finite,
+  /// ">999999h" beyond a million hours.
   std::string format_duration(double seconds);
 } // namespace granular
 
