@@ -19,6 +19,8 @@
 #include <deal.II/lac/trilinos_block_sparse_matrix.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 
+#include <functional>
+
 namespace granular::continuum
 {
   /// Which operator the assembly builds.
@@ -126,6 +128,11 @@ namespace granular::continuum
     bool   pressure_fixed_by_boundary = false; ///< a traction-free face exists
     double regularisation_shear_rate  = 0.0;   ///< current continuation δ
     TransientTerms<BlockVector> transient;     ///< off for a steady solve
+    /// The phase (composition) at a cell's points, for a two-phase flow
+    /// (two_phase_flow.cc attaches it); empty for a single-phase flow.
+    std::function<void(const typename dealii::Triangulation<dim>::cell_iterator &,
+                       const dealii::FEValues<dim> &, std::vector<double> &)>
+      composition_at;
   };
 } // namespace granular::continuum
 

@@ -42,22 +42,7 @@ namespace granular::continuum
     {
       if (C <= 0)
         return std::numeric_limits<double>::infinity();
-      const FEValuesExtractors::Vector velocities(0);
-      const QGauss<dim>                quadrature(P.fe.degree + 1);
-      FEValues<dim>                    fe_values(P.fe, quadrature, update_values);
-      std::vector<Tensor<1, dim>>      values(quadrature.size());
-      double                           rate = 0.0; // max |u|/h [1/s]
-      for (const auto &cell : P.dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            fe_values.reinit(cell);
-            fe_values[velocities].get_function_values(u, values);
-            double umax = 0.0;
-            for (const auto &v : values)
-              umax = std::max(umax, v.norm());
-            rate = std::max(rate, umax / cell->minimum_vertex_distance());
-          }
-      rate = Utilities::MPI::max(rate, P.comm);
+      const double rate = advective_rate<dim>(P, u);
       return rate > 0 ? C / rate : std::numeric_limits<double>::infinity();
     }
 

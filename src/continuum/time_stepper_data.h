@@ -8,8 +8,38 @@
 
 #include <granular/continuum/time_stepper.h>
 
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <algorithm>
+#include <vector>
+
 namespace granular::continuum
 {
+  /// max over cells of max_q |u| / h_K [1/s] (h_K the shortest cell edge):
+  /// the advective rate that CFL bounds divide. Collective.
+  template <int dim, class ProblemData, class Vector>
+  double advective_rate(const ProblemData &P, const Vector &u)
+  {
+    const dealii::FEValuesExtractors::Vector velocities(0);
+    const dealii::QGauss<dim>                quadrature(P.fe.degree + 1);
+    dealii::FEValues<dim>                    fe_values(P.fe, quadrature, dealii::update_values);
+    std::vector<dealii::Tensor<1, dim>>      values(quadrature.size());
+    double                                   rate = 0.0;
+    for (const auto &cell : P.dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          fe_values[velocities].get_function_values(u, values);
+          double umax = 0.0;
+          for (const auto &v : values)
+            umax = std::max(umax, v.norm());
+          rate = std::max(rate, umax / cell->minimum_vertex_distance());
+        }
+    return dealii::Utilities::MPI::max(rate, P.comm);
+  }
+
   template <int dim>
   struct TimeStepper<dim>::Data
   {

@@ -26,24 +26,18 @@ namespace granular::continuum
   void ViscosityLawMaterial<dim>::evaluate(const MaterialInputs<dim> &in, MaterialOutputs<dim> &out) const
   {
     out.resize(in.size());
-    const double delta2 = in.regularisation_shear_rate * in.regularisation_shear_rate;
     for (unsigned int q = 0; q < in.size(); ++q)
       {
-        const double rate     = shear_rate(in.strain_rate[q]);
-        const double rate_reg = std::sqrt(rate * rate + delta2);
-        const bool   floored  = !(in.pressure[q] > prm.minimum_pressure);
-        const double P        = floored ? prm.minimum_pressure : in.pressure[q];
-
-        const rheology::ViscosityOutput v = law->evaluate({rate_reg, P});
+        const LawPoint point(in.strain_rate[q], in.pressure[q], in.regularisation_shear_rate, prm.minimum_pressure);
+        const rheology::ViscosityOutput v = law->evaluate({point.rate_law, point.pressure_law});
         out.density[q]                  = prm.bulk_density;
         out.viscosity[q]                = v.eta;
-        // Chain rule through γ̇_δ = sqrt(|γ̇|² + δ²); 0/0 at rate = δ = 0
-        // is avoided because rate_reg = 0 only when rate = 0.
-        out.d_viscosity_d_shear_rate[q] = rate_reg > 0 ? v.d_eta_d_shear_rate * rate / rate_reg : 0.0;
-        out.d_viscosity_d_pressure[q]   = floored ? 0.0 : v.d_eta_d_pressure;
+        out.d_viscosity_d_shear_rate[q] = point.d_eta_d_rate(v.d_eta_d_shear_rate);
+        out.d_viscosity_d_pressure[q]   = point.d_eta_d_pressure(v.d_eta_d_pressure);
         out.body_force[q]               = prm.bulk_density * prm.gravity;
-        out.inertial_number[q] =
-          prm.grain_diameter > 0 ? rate * prm.grain_diameter / std::sqrt(P / prm.particle_density) : 0.0;
+        out.inertial_number[q]          = prm.grain_diameter > 0 ? point.rate * prm.grain_diameter /
+                                                                    std::sqrt(point.pressure_law / prm.particle_density) :
+                                                                  0.0;
       }
   }
 

@@ -1,4 +1,5 @@
-// Koch–Hill gas drag (see the header for the correlation and its sources).
+// Koch–Hill gas drag on DEM particles: the vector form of the shared scalar
+// correlation (fluidization/koch_hill.h).
 #include <granular/core/errors.h>
 #include <granular/dem/koch_hill_drag.h>
 #include <granular/dem/particles.h>
@@ -8,73 +9,19 @@
 
 namespace granular::dem
 {
-  namespace
-  {
-    void check_solid_fraction(double phi)
-    {
-      if (!(phi >= 0 && phi < 1))
-        throw InputError("Koch-Hill drag: solid fraction must lie in [0, 1), got " + std::to_string(phi));
-    }
-
-    /// 18 μ ε² / d² (F0 + ½ F3 Re) per unit slip speed and particle volume,
-    /// with the Re-independent part `a` and the coefficient `b` of the slip
-    /// speed: drag / V = (a + b |w|) w, w = u_f − u_p.
-    struct DragCoefficients
-    {
-      double a, b;
-    };
-
-    DragCoefficients coefficients(double d, double phi, const GasProperties &gas)
-    {
-      check_solid_fraction(phi);
-      if (!(d > 0) || !(gas.viscosity > 0) || !(gas.density >= 0))
-        throw InputError("Koch-Hill drag: diameter and gas viscosity must be > 0, gas density >= 0");
-      const double eps    = 1 - phi;
-      const double stokes = 18 * gas.viscosity * eps * eps / (d * d);
-      // Re = ε ρ_f |w| d / μ_f  →  ½ F3 Re = ½ F3 ε ρ_f d / μ_f · |w|.
-      return {stokes * koch_hill_f0(phi), stokes * 0.5 * koch_hill_f3(phi) * eps * gas.density * d / gas.viscosity};
-    }
-  } // namespace
-
-  double koch_hill_f0(double phi)
-  {
-    check_solid_fraction(phi);
-    if (phi >= 0.4)
-      return 10 * phi / std::pow(1 - phi, 3);
-    // φ ln φ → 0 as φ → 0; written so that φ = 0 gives exactly 1.
-    const double phi_log_phi = phi > 0 ? phi * std::log(phi) : 0.0;
-    return (1 + 3 * std::sqrt(phi / 2) + 135.0 / 64.0 * phi_log_phi + 16.14 * phi) /
-           (1 + 0.681 * phi - 8.48 * phi * phi + 8.16 * phi * phi * phi);
-  }
-
-  double koch_hill_f3(double phi)
-  {
-    check_solid_fraction(phi);
-    return 0.0673 + 0.212 * phi + 0.0232 / std::pow(1 - phi, 5);
-  }
-
   Vector3 koch_hill_drag(double d, const Vector3 &u_p, const Vector3 &u_f, double phi, const GasProperties &gas)
   {
-    const DragCoefficients c      = coefficients(d, phi, gas);
-    const Vector3          w      = u_f - u_p;
-    const double           volume = M_PI * d * d * d / 6;
+    const fluidization::DragCoefficients c = fluidization::koch_hill_coefficients(d, phi, gas);
+    const Vector3                        w = u_f - u_p;
+    const double                         volume = M_PI * d * d * d / 6;
     return volume * (c.a + c.b * w.norm()) * w;
-  }
-
-  double minimum_fluidization_velocity(double d, double rho_p, double phi, double g, const GasProperties &gas)
-  {
-    const DragCoefficients c = coefficients(d, phi, gas);
-    if (!(rho_p > gas.density) || !(g > 0))
-      throw InputError("minimum fluidization velocity: particle density must exceed the gas density, g > 0");
-    // (a + b w) w = (ρ_p − ρ_f) g with the interstitial slip w = U/ε.
-    const double weight = (rho_p - gas.density) * g;
-    const double w      = c.b > 0 ? 2 * weight / (c.a + std::sqrt(c.a * c.a + 4 * c.b * weight)) : weight / c.a;
-    return w * (1 - phi);
   }
 
   std::function<Vector3(const ParticleSet &, std::size_t, double)> make_koch_hill_drag(const UniformGasFlow &flow)
   {
-    check_solid_fraction(flow.solid_fraction);
+    if (!(flow.solid_fraction >= 0 && flow.solid_fraction < 1))
+      throw InputError("Koch-Hill drag: solid fraction must lie in [0, 1), got " +
+                       std::to_string(flow.solid_fraction));
     const Vector3 u_f = flow.superficial_velocity / (1 - flow.solid_fraction);
     return [flow, u_f](const ParticleSet &p, std::size_t i, double) {
       return koch_hill_drag(2 * p.radius[i], p.v[i], u_f, flow.solid_fraction, flow.gas);

@@ -5,6 +5,7 @@
 
 namespace granular
 {
+  std::unique_ptr<Scene> make_rayleigh_taylor_scene();
   std::unique_ptr<Scene> make_dispersion_scene();
   std::unique_ptr<Scene> make_chute_flow_scene();
   std::unique_ptr<Scene> make_chute_startup_scene();
@@ -17,6 +18,11 @@ namespace granular
   const std::vector<SceneInfo> &scene_table()
   {
     static const std::vector<SceneInfo> table = {
+      {"rayleigh_taylor",
+       "Two-phase continuum Rayleigh-Taylor fingering of a heavy granular layer over a light one in a "
+       "fluidised bed (thesis ch. 6): adaptive FE flow + advected phase, interface spectrum, n(k), "
+       "k_c, onset, Y; beside the linear theory for the same box.",
+       &make_rayleigh_taylor_scene},
       {"dispersion",
        "Linear stability of the granular Rayleigh-Taylor interface: n(k), lambda_c, "
        "viscosity inversion and calibration, yield criterion (thesis ch. 6, app. 6A).",

@@ -128,6 +128,8 @@ namespace granular::continuum
     // terms and the per-step nonlinear solve through the private Data.
     template <int>
     friend class TimeStepper;
+    template <int>
+    friend class TwoPhaseFlow; // attaches the phase field, adapts the mesh
 
     struct Data;
     std::unique_ptr<Data> d;

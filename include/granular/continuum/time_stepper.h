@@ -105,6 +105,10 @@ namespace granular::continuum
     static bool has_checkpoint(const std::filesystem::path &dir);
 
   private:
+    // The two-phase flow transfers u^n, u^{n−1} when it adapts the mesh.
+    template <int>
+    friend class TwoPhaseFlow;
+
     struct Data;
     std::unique_ptr<Data> d;
   };

@@ -27,6 +27,7 @@
  */
 
 #include <granular/dem/contact_geometry.h>
+#include <granular/fluidization/koch_hill.h>
 
 #include <functional>
 
@@ -34,29 +35,17 @@ namespace granular::dem
 {
   struct ParticleSet;
 
-  struct GasProperties
-  {
-    double viscosity = 1.8e-5; ///< μ_f [Pa s] (air, 20 °C)
-    double density   = 1.2;    ///< ρ_f [kg/m^3]
-  };
-
-  /// F0(φ), F3(φ) of the correlation; φ in [0, 1) (InputError otherwise).
-  double koch_hill_f0(double solid_fraction);
-  double koch_hill_f3(double solid_fraction);
+  // The correlation itself lives in the fluidization module, shared with
+  // the continuum's gas support; these names keep the DEM spelling.
+  using fluidization::GasProperties;
+  using fluidization::koch_hill_f0;
+  using fluidization::koch_hill_f3;
+  using fluidization::minimum_fluidization_velocity;
 
   /// Drag force [N] on a sphere of diameter d [m] moving at u_p in gas of
   /// interstitial velocity u_f, in a bed of solid fraction φ.
   Vector3 koch_hill_drag(double diameter, const Vector3 &particle_velocity, const Vector3 &gas_velocity,
                          double solid_fraction, const GasProperties &gas);
-
-  /**
-   * Superficial gas velocity U [m/s] at which the drag on a particle at rest
-   * carries its buoyant weight (ρ_p − ρ_f) g V: the minimum fluidization
-   * velocity of a bed of solid fraction φ in this correlation. The balance
-   * is quadratic in U (Re ∝ U); the positive root.
-   */
-  double minimum_fluidization_velocity(double diameter, double particle_density, double solid_fraction,
-                                       double gravity, const GasProperties &gas);
 
   /// Uniform upward gas flow through a bed of prescribed solid fraction.
   struct UniformGasFlow

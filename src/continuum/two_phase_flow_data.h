@@ -1,0 +1,51 @@
+#ifndef granular_continuum_two_phase_flow_data_h
+#define granular_continuum_two_phase_flow_data_h
+
+// Private to src/continuum: the state behind TwoPhaseFlow<dim>, shared by
+// the stepping (two_phase_flow.cc) and the sampling and output
+// (two_phase_output.cc).
+
+#include "phase_field.h"
+#include "time_stepper_data.h"
+
+#include <granular/continuum/two_phase_flow.h>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace granular::continuum
+{
+  template <int dim>
+  struct TwoPhaseFlow<dim>::Data
+  {
+    Data(MPI_Comm comm, const BoxGeometry &geometry, const BoundaryConditions &bcs,
+         std::shared_ptr<const MaterialModel<dim>> material, const StokesSettings &stokes,
+         const TimeSteppingSettings &stepping, const TwoPhaseSettings &settings)
+      : comm(comm)
+      , geometry(geometry)
+      , stepping(stepping)
+      , settings(settings)
+      , problem(comm, geometry, bcs, std::move(material), stokes)
+    {}
+
+    MPI_Comm                           comm;
+    BoxGeometry                        geometry;
+    TimeSteppingSettings               stepping;
+    TwoPhaseSettings                   settings;
+    StokesProblem<dim>                 problem;
+    std::unique_ptr<TimeStepper<dim>>  stepper; ///< with inertia only
+    std::unique_ptr<PhaseField<dim>>   phase;
+
+    double       time          = 0.0;
+    double       previous_step = 0.0; ///< Δt_{n−1} [s]; 0 before the first step
+    double       next_step     = 0.0; ///< quasi-static: the step to try next [s]
+    unsigned int step_number   = 0;
+    bool         solved_once   = false; ///< quasi-static: the first solve continues from zero
+    mutable std::vector<std::pair<double, std::string>> pvd_records;
+  };
+
+} // namespace granular::continuum
+
+#endif

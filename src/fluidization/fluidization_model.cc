@@ -1,0 +1,104 @@
+// The fluidization component: declares its entries, reads them back and
+// turns the chosen model into the two media's gas support fractions.
+#include <granular/core/errors.h>
+#include <granular/fluidization/fluidization_model.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <sstream>
+
+namespace granular::fluidization
+{
+  using dealii::ParameterHandler;
+  namespace Patterns = dealii::Patterns;
+
+  std::string to_string(const Model model)
+  {
+    switch (model)
+      {
+        case Model::none:
+          return "none";
+        case Model::prescribed:
+          return "prescribed";
+        case Model::drag:
+          return "drag";
+      }
+    return "?";
+  }
+
+  void FluidizationModel::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Fluidization");
+    prm.declare_entry("Model", "none", Patterns::Selection("none|prescribed|drag"),
+                      "[-] How much of each medium's weight the gas carries: none (dry bed), prescribed "
+                      "(Effective gravity, or a support fraction per medium), drag (Koch-Hill drag of the "
+                      "superficial gas flow on grains at rest).");
+    prm.declare_entry("Gravity", "9.81", Patterns::Double(1e-300, 1e300), "[m/s^2] Full gravity g (along -z).");
+    prm.declare_entry("Effective gravity", "0", Patterns::Double(0, 1e300),
+                      "[m/s^2] prescribed: > 0 sets both support fractions to 1 - g_eff/g (the stability "
+                      "module's (eta, g_eff) calibration); 0: use the two support fractions.");
+    prm.declare_entry("Heavy support fraction", "0", Patterns::Double(0, 1),
+                      "[-] prescribed: share of the heavy medium's weight the gas carries.");
+    prm.declare_entry("Light support fraction", "0", Patterns::Double(0, 1),
+                      "[-] prescribed: share of the light medium's weight the gas carries.");
+    prm.declare_entry("Superficial gas velocity", "1.13", Patterns::Double(0, 1e3),
+                      "[m/s] drag: upward gas volume flux per bed area (thesis: 1.13 m/s).");
+    prm.declare_entry("Gas viscosity", "1.8e-5", Patterns::Double(1e-300, 1e3), "[Pa s] drag: gas viscosity.");
+    prm.declare_entry("Gas density", "1.2", Patterns::Double(0, 1e5), "[kg/m^3] drag: gas density.");
+    prm.leave_subsection();
+  }
+
+  void FluidizationModel::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Fluidization");
+    const std::string m = prm.get("Model");
+    model = m == "none" ? Model::none : m == "prescribed" ? Model::prescribed : Model::drag;
+    gravity              = prm.get_double("Gravity");
+    effective_gravity    = prm.get_double("Effective gravity");
+    heavy_support        = prm.get_double("Heavy support fraction");
+    light_support        = prm.get_double("Light support fraction");
+    superficial_velocity = prm.get_double("Superficial gas velocity");
+    gas.viscosity        = prm.get_double("Gas viscosity");
+    gas.density          = prm.get_double("Gas density");
+    prm.leave_subsection();
+    if (model == Model::prescribed && effective_gravity > gravity)
+      throw InputError("Fluidization/Effective gravity: must be <= Gravity (" + std::to_string(gravity) +
+                       " m/s^2), got " + std::to_string(effective_gravity));
+  }
+
+  SupportFractions FluidizationModel::support_fractions(const Grains &heavy, const Grains &light) const
+  {
+    switch (model)
+      {
+        case Model::none:
+          return {0.0, 0.0};
+        case Model::prescribed:
+          if (effective_gravity > 0)
+            return {1 - effective_gravity / gravity, 1 - effective_gravity / gravity};
+          return {heavy_support, light_support};
+        case Model::drag:
+          return {gas_support_fraction(heavy.diameter, heavy.particle_density, heavy.solid_fraction, gravity,
+                                       superficial_velocity, gas),
+                  gas_support_fraction(light.diameter, light.particle_density, light.solid_fraction, gravity,
+                                       superficial_velocity, gas)};
+      }
+    return {};
+  }
+
+  std::string FluidizationModel::describe() const
+  {
+    std::ostringstream s;
+    s << to_string(model);
+    if (model == Model::prescribed)
+      {
+        if (effective_gravity > 0)
+          s << ": effective gravity " << effective_gravity << " m/s^2 of g = " << gravity << " m/s^2";
+        else
+          s << ": support fractions heavy " << heavy_support << ", light " << light_support;
+      }
+    else if (model == Model::drag)
+      s << ": Koch-Hill, U = " << superficial_velocity << " m/s, gas viscosity " << gas.viscosity
+        << " Pa s, density " << gas.density << " kg/m^3";
+    return s.str();
+  }
+} // namespace granular::fluidization

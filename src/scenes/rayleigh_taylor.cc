@@ -1,0 +1,416 @@
+// Scene `rayleigh_taylor`: a heavy granular layer over a light one in a
+// closed box (thesis ch. 6), two-phase continuum flow on an interface-
+// adaptive mesh (continuum/two_phase_flow.h), fluidised by a gas that
+// carries part of each medium's weight (fluidization/fluidization_model.h).
+// At every output time the phase is sampled on a uniform grid and handed to
+// the interface analysis (analysis/): z(x), its spectrum A(k, t); at the end
+// every mode's growth rate n(k), the fastest k_c, the onset time and the
+// yield parameter Y, beside the linear theory for the same box.
+#include "rayleigh_taylor_setup.h"
+
+#include <granular/analysis/grid_field.h>
+#include <granular/analysis/growth_fit.h>
+#include <granular/analysis/interface.h>
+#include <granular/analysis/interface_history.h>
+#include <granular/analysis/spectrum.h>
+#include <granular/continuum/two_phase_flow.h>
+#include <granular/core/errors.h>
+#include <granular/core/progress.h>
+#include <granular/core/run_context.h>
+#include <granular/core/scene.h>
+#include <granular/io/csv.h>
+#include <granular/io/plot.h>
+#include <granular/stability/yield_criterion.h>
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace granular
+{
+  namespace
+  {
+    using dealii::ParameterHandler;
+
+    /// What the run collects at the output times.
+    struct Record
+    {
+      io::Table                        statistics{{"step", "time_s", "time_step_s", "cfl_time_step_s", "v_rms_m_per_s",
+                                                   "u_max_m_per_s", "volume_heavy_m", "volume_light_m",
+                                                   "volume_error_heavy", "volume_error_light", "phase_min",
+                                                   "phase_max", "interface_amplitude_m", "amplitude_k_c_m", "dofs",
+                                                   "nonlinear_iterations", "linear_iterations",
+                                                   "phase_iterations", "rejected_attempts", "wall_time_s"}};
+      io::Table                        interface{{"time_s", "x_m", "z_m"}};
+      io::Table                        spectrum{{"time_s", "k_per_m", "amplitude_m"}};
+      analysis::InterfaceHistory       history;
+      std::vector<analysis::InterfaceProfile> profiles;
+      std::vector<double>              pressure;  ///< mean contact pressure on the interface [Pa]
+      std::vector<double>              amplitude; ///< max − min of z(x) [m]
+      double                           volume0_heavy = 0, volume0_light = 0;
+      double                           max_volume_error_heavy = 0, max_volume_error_light = 0;
+      double                           max_overshoot = 0, max_undershoot = 0;
+      double                           v_rms_max = 0, t_at_v_rms_max = 0;
+      unsigned long                    dofs_max = 0, steps = 0, linear = 0, nonlinear = 0, rejected = 0;
+      std::size_t                      tracked_mode = 0; ///< the column amplitude_k_c_m follows
+    };
+
+    class RayleighTaylorScene : public Scene
+    {
+    public:
+      void declare_parameters(ParameterHandler &prm) const override { RayleighTaylorSetup::declare_parameters(prm); }
+      void parse_parameters(ParameterHandler &prm) override { setup.parse_parameters(prm); }
+      void run(RunContext &ctx) override;
+
+    private:
+      RayleighTaylorSetup setup;
+      RtPrediction        prediction;
+
+      template <int dim>
+      void run_in(RunContext &ctx);
+      template <int dim>
+      void sample(const continuum::TwoPhaseFlow<dim> &flow, double t, Record &r) const;
+      void analyse(RunContext &ctx, Record &r, double wall_time) const;
+      void write_plots(RunContext &ctx, const Record &r, const std::vector<analysis::GrowthFit> &fits,
+                       std::size_t mode_c) const;
+      analysis::Basis basis() const;
+    };
+
+    analysis::Basis RayleighTaylorScene::basis() const
+    {
+      if (setup.spectrum_basis == "cosine")
+        return analysis::Basis::cosine;
+      if (setup.spectrum_basis == "fourier")
+        return analysis::Basis::fourier;
+      return setup.periodic_sides() ? analysis::Basis::fourier : analysis::Basis::cosine;
+    }
+
+    template <int dim>
+    void RayleighTaylorScene::sample(const continuum::TwoPhaseFlow<dim> &flow, const double t, Record &r) const
+    {
+      const unsigned int nx = setup.interface_samples;
+      const unsigned int nz = std::max(8u, unsigned(std::lround(nx * setup.height() / setup.width)));
+      analysis::GridField field;
+      field.nx = nx, field.nz = nz;
+      field.dx = setup.width / nx, field.dz = setup.height() / nz;
+      field.x0 = 0.5 * field.dx, field.z0 = 0.5 * field.dz;
+      field.x_sampling = analysis::Sampling::cell_centres;
+      field.values     = flow.sample_phase(nx, nz);
+      const analysis::InterfaceProfile profile = analysis::extract_interface(field, 0.5, setup.wall_margin);
+      const analysis::Spectrum         spectrum = analysis::amplitude_spectrum(profile, basis());
+      r.history.add(t, spectrum);
+      r.profiles.push_back(profile);
+      r.amplitude.push_back(analysis::interface_amplitude(profile));
+      std::vector<std::pair<double, double>> points;
+      for (std::size_t i = 0; i < profile.x.size(); ++i)
+        {
+          r.interface.add_row({t, profile.x[i], profile.z[i]});
+          points.emplace_back(profile.x[i], profile.z[i]);
+        }
+      for (std::size_t m = 0; m < spectrum.k.size(); ++m)
+        r.spectrum.add_row({t, spectrum.k[m], spectrum.amplitude[m]});
+      const std::vector<double> p = flow.pressure_at(points);
+      double                    sum = 0;
+      for (const double v : p)
+        sum += v;
+      r.pressure.push_back(sum / p.size());
+    }
+
+    template <int dim>
+    void RayleighTaylorScene::run_in(RunContext &ctx)
+    {
+      const auto start    = std::chrono::steady_clock::now();
+      const auto material = setup.make_material<dim>();
+      continuum::TwoPhaseFlow<dim> flow(ctx.comm(), setup.geometry(), setup.boundary_conditions, material,
+                                        setup.stokes, setup.stepping, setup.two_phase);
+      const auto   shape = setup.interface_shape();
+      const double w     = setup.interface_width;
+      flow.start([&](const dealii::Point<dim> &p) {
+        const double f = shape(p[0], dim == 3 ? p[1] : 0.0), s = p[dim - 1] - f;
+        if (w > 0)
+          return 0.5 * (1 + std::tanh(s / w));
+        return s > 0 ? 1.0 : s < 0 ? 0.0 : 0.5;
+      });
+
+      Record r;
+      {
+        const continuum::TwoPhaseStepReport m = flow.measure();
+        r.volume0_heavy = m.volume_heavy, r.volume0_light = m.volume_light, r.dofs_max = m.n_dofs;
+      }
+      ctx.log() << "rayleigh_taylor: " << dim << "D, " << flow.n_dofs() << " DoFs, finest cell "
+                << flow.min_cell_size() * 1e3 << " mm, heavy volume " << r.volume0_heavy << ", light "
+                << r.volume0_light << "\n";
+      if (prediction.available)
+        r.tracked_mode = 0;
+
+      unsigned int field_cycle = 0;
+      double       next_field  = setup.field_interval;
+      const auto   write_fields = [&] { flow.output_results(ctx.output_dir(), "rayleigh-taylor", field_cycle++); };
+      write_fields();
+      sample(flow, 0.0, r);
+      if (prediction.available)
+        {
+          // Follow the box mode the theory calls fastest in the per-step series.
+          const auto &k = r.history.wavenumbers();
+          for (std::size_t m = 0; m < k.size(); ++m)
+            if (std::abs(k[m] - prediction.k_c_per_m) < std::abs(k[r.tracked_mode] - prediction.k_c_per_m))
+              r.tracked_mode = m;
+        }
+
+      const double end   = setup.stepping.end_time;
+      const auto   n_out = static_cast<unsigned long>(std::llround(end / setup.output_interval));
+      Progress     progress("rayleigh_taylor", end, ctx.is_root());
+      unsigned long next_output = 1;
+      const auto    write_all = [&](double wall) {
+        if (ctx.is_root())
+          {
+            r.statistics.write_csv(ctx.path("statistics.csv"));
+            r.interface.write_csv(ctx.path("interface.csv"));
+            r.spectrum.write_csv(ctx.path("spectrum.csv"));
+          }
+        analyse(ctx, r, wall);
+      };
+      try
+        {
+          while (!flow.finished())
+            {
+              const double t_stop = next_output >= n_out ? end : next_output * setup.output_interval;
+              const continuum::TwoPhaseStepReport st = flow.step(t_stop);
+              ++r.steps;
+              r.linear += st.flow.linear_iterations;
+              r.nonlinear += st.flow.nonlinear_iterations;
+              r.rejected += st.flow.rejected_attempts;
+              r.dofs_max = std::max(r.dofs_max, st.n_dofs);
+              const double eh = (st.volume_heavy - r.volume0_heavy) / r.volume0_heavy;
+              const double el = (st.volume_light - r.volume0_light) / r.volume0_light;
+              r.max_volume_error_heavy = std::max(r.max_volume_error_heavy, std::abs(eh));
+              r.max_volume_error_light = std::max(r.max_volume_error_light, std::abs(el));
+              r.max_overshoot          = std::max(r.max_overshoot, st.phase_max - 1);
+              r.max_undershoot         = std::max(r.max_undershoot, -st.phase_min);
+              if (st.v_rms > r.v_rms_max)
+                r.v_rms_max = st.v_rms, r.t_at_v_rms_max = st.flow.time;
+              const bool at_output = st.flow.time == t_stop;
+              if (at_output)
+                {
+                  sample(flow, st.flow.time, r);
+                  ++next_output;
+                }
+              const std::vector<double> &amps = r.spectrum.column("amplitude_m");
+              const std::size_t          n_k  = r.history.wavenumbers().size();
+              const double a_c = amps.empty() ? 0.0 : amps[(r.history.size() - 1) * n_k + r.tracked_mode];
+              r.statistics.add_row({double(st.flow.step), st.flow.time, st.flow.time_step,
+                                    std::isfinite(st.flow.cfl_time_step) ? st.flow.cfl_time_step : 0.0, st.v_rms,
+                                    st.u_max, st.volume_heavy, st.volume_light, eh, el, st.phase_min, st.phase_max,
+                                    r.amplitude.back(), a_c, double(st.n_dofs), double(st.flow.nonlinear_iterations),
+                                    double(st.flow.linear_iterations), double(st.phase_iterations),
+                                    double(st.flow.rejected_attempts), st.flow.wall_time});
+              std::ostringstream detail;
+              detail << "t = " << st.flow.time << " s, dt = " << st.flow.time_step << " s, " << st.n_dofs
+                     << " DoFs, " << st.flow.linear_iterations << " FGMRES, v_rms " << st.v_rms << " m/s";
+              progress.update(st.flow.time, detail.str());
+              if (setup.field_interval > 0 && st.flow.time >= next_field * (1 - 1e-12))
+                {
+                  write_fields();
+                  while (next_field <= st.flow.time * (1 + 1e-12))
+                    next_field += setup.field_interval;
+                }
+            }
+        }
+      catch (const NumericalFailure &)
+        {
+          // The last good state stays: everything recorded so far is written.
+          write_all(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+          throw;
+        }
+      progress.finish();
+      write_fields();
+      write_all(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+
+    void RayleighTaylorScene::run(RunContext &ctx)
+    {
+      io::Json &s = ctx.summary();
+      prediction  = setup.predict();
+      s["dimension"]            = int(setup.dimension);
+      s["fluidization"]         = setup.fluidization.describe();
+      s["support_fraction_heavy"] = setup.support.heavy;
+      s["support_fraction_light"] = setup.support.light;
+      s["net_weight_heavy_N_per_m3"] = setup.net_weight(setup.heavy, setup.support.heavy);
+      s["net_weight_light_N_per_m3"] = setup.net_weight(setup.light, setup.support.light);
+      s["inertia"]              = setup.stepping.inertia;
+      s["heavy_law"]            = setup.heavy.law_name;
+      s["light_law"]            = setup.light.law_name;
+      if (prediction.available)
+        {
+          s["theory_k_c_per_mm"]    = prediction.k_c_per_m * 1e-3;
+          s["theory_lambda_c_mm"]   = 1e3 / prediction.k_c_per_m;
+          s["theory_n_c_per_s"]     = prediction.n_c_per_s;
+          s["theory_driving_gravity_m_per_s2"] = prediction.driving_gravity;
+        }
+      else
+        s["theory"] = prediction.why_not;
+      if (setup.dimension == 2)
+        run_in<2>(ctx);
+      else
+        run_in<3>(ctx);
+    }
+
+    void RayleighTaylorScene::analyse(RunContext &ctx, Record &r, const double wall_time) const
+    {
+      io::Json &s = ctx.summary();
+      s["steps"]                     = r.steps;
+      s["wall_time_s"]               = wall_time;
+      s["dofs_max"]                  = r.dofs_max;
+      s["linear_iterations"]         = r.linear;
+      s["nonlinear_iterations"]      = r.nonlinear;
+      s["rejected_attempts"]         = r.rejected;
+      s["linear_iterations_per_step"] = r.steps ? double(r.linear) / r.steps : 0.0;
+      s["volume_error_heavy"]        = r.max_volume_error_heavy;
+      s["volume_error_light"]        = r.max_volume_error_light;
+      s["phase_overshoot_max"]       = r.max_overshoot;
+      s["phase_undershoot_max"]      = r.max_undershoot;
+      s["v_rms_max"]                 = r.v_rms_max;
+      s["t_at_v_rms_max"]            = r.t_at_v_rms_max;
+      s["interface_amplitude_initial_m"] = r.amplitude.front();
+      s["interface_amplitude_final_m"]   = r.amplitude.back();
+      const std::vector<analysis::GrowthFit> fits = r.history.growth_rates(setup.amplitude_limit_factor);
+      const auto &k = r.history.wavenumbers();
+      // n(k) of every mode beside the theory's for the same box.
+      io::Table dispersion({"k_per_m", "n_simulated_per_s", "n_error_per_s", "valid", "onset_time_s",
+                            "n_theory_per_s"});
+      for (std::size_t m = 0; m < k.size(); ++m)
+        {
+          double n_theory = 0;
+          if (prediction.available)
+            for (std::size_t j = 0; j < prediction.k_per_m.size(); ++j)
+              if (std::abs(prediction.k_per_m[j] - k[m]) < 1e-9 * k[m])
+                n_theory = prediction.n_per_s[j];
+          dispersion.add_row({k[m], fits[m].growth_rate, fits[m].growth_rate_error, fits[m].valid ? 1.0 : 0.0,
+                              fits[m].onset_time, n_theory});
+        }
+      std::size_t mode_c  = 0;
+      bool        growing = false;
+      for (std::size_t m = 0; m < fits.size(); ++m)
+        if (fits[m].valid && (!growing || fits[m].growth_rate > fits[mode_c].growth_rate))
+          mode_c = m, growing = true;
+      s["fingering"] = growing;
+      if (growing)
+        {
+          const analysis::GrowthFit &f = fits[mode_c];
+          s["k_c_per_mm"]        = k[mode_c] * 1e-3;
+          s["lambda_c_mm"]       = 1e3 / k[mode_c];
+          s["n_c_per_s"]         = f.growth_rate;
+          s["n_c_error_per_s"]   = f.growth_rate_error;
+          s["onset_time_s"]      = f.onset_time;
+          s["fit_window_s"]      = std::vector<double>{f.t_begin, f.t_end};
+          if (prediction.available)
+            s["n_c_relative_error_to_theory"] =
+              (f.growth_rate - dispersion.at(mode_c, 5)) / dispersion.at(mode_c, 5);
+          // Y at onset: the mean contact pressure on the interface then,
+          // with the measured λ_c.
+          const auto &times = r.history.times();
+          std::size_t i     = 0;
+          while (i + 1 < times.size() && times[i + 1] <= f.onset_time)
+            ++i;
+          stability::YieldInput yi;
+          yi.rho_H = setup.heavy.bulk_density(), yi.rho_L = setup.light.bulk_density(), yi.phi = 1.0;
+          const double dr = yi.rho_H - yi.rho_L;
+          yi.g        = dr > 0 ? (setup.net_weight(setup.heavy, setup.support.heavy) -
+                            setup.net_weight(setup.light, setup.support.light)) / dr :
+                                 0.0;
+          yi.lambda_c = 1.0 / k[mode_c];
+          yi.mu_s     = setup.yield_mu_s;
+          yi.Y_c      = setup.yield_critical;
+          s["interface_pressure_at_onset_Pa"] = r.pressure[i];
+          s["Y_at_onset"]                     = stability::yield_parameter(yi, r.pressure[i]);
+        }
+      else
+        s["k_c_per_mm"] = 0.0;
+      s["interface_pressure_initial_Pa"] = r.pressure.front();
+      ctx.log() << "rayleigh_taylor: " << r.steps << " steps, " << r.linear << " FGMRES iterations, "
+                << wall_time << " s; volume errors heavy " << r.max_volume_error_heavy << ", light "
+                << r.max_volume_error_light << "; "
+                << (growing ? "fastest growing lambda = " + std::to_string(1e3 / k[mode_c]) + " mm, n = " +
+                                std::to_string(fits[mode_c].growth_rate) + " 1/s" :
+                              std::string("no growing mode"))
+                << (prediction.available ? ", theory lambda_c = " + std::to_string(1e3 / prediction.k_c_per_m) +
+                                             " mm, n_c = " + std::to_string(prediction.n_c_per_s) + " 1/s" :
+                                           std::string())
+                << "\n";
+      if (!ctx.is_root())
+        return;
+      dispersion.write_csv(ctx.path("growth-rates.csv"));
+      write_plots(ctx, r, fits, mode_c);
+    }
+
+    void RayleighTaylorScene::write_plots(RunContext &ctx, const Record &r, const std::vector<analysis::GrowthFit> &fits,
+                                          const std::size_t mode_c) const
+    {
+      // Interface snapshots, evenly spaced in time (thesis Fig. 6.3/6.4).
+      io::Plot snap("Interface z(x)", "x [mm]", "z [mm]");
+      const std::size_t n = r.profiles.size();
+      for (unsigned int j = 0; j < setup.snapshots && n > 0; ++j)
+        {
+          const std::size_t i = setup.snapshots == 1 ? n - 1 : j * (n - 1) / (setup.snapshots - 1);
+          std::vector<double> x, z;
+          for (std::size_t p = 0; p < r.profiles[i].x.size(); ++p)
+            x.push_back(1e3 * r.profiles[i].x[p]), z.push_back(1e3 * r.profiles[i].z[p]);
+          std::ostringstream label;
+          label << "t = " << r.history.times()[i] << " s";
+          snap.add({label.str(), x, z, "-"});
+          if (setup.snapshots == 1)
+            break;
+        }
+      snap.write_png(ctx.path("rayleigh-taylor-interface.png"));
+
+      // A(k_c, t) and its fit (thesis Fig. 6.5).
+      const std::vector<double> t = r.history.times(), a = r.history.amplitude_series(mode_c);
+      const analysis::GrowthFit &f = fits[mode_c];
+      std::ostringstream         title;
+      title << "Amplitude of lambda = " << 1e3 / r.history.wavenumbers()[mode_c] << " mm";
+      io::Plot amp(title.str(), "t [s]", "A(k, t) [m]");
+      amp.add({"simulation", t, a, "o"});
+      if (f.points > 0)
+        {
+          std::vector<double> tf, af;
+          for (double tt = f.onset_time; tt <= f.t_end * (1 + 1e-12); tt += (f.t_end - f.onset_time) / 50 + 1e-300)
+            tf.push_back(tt), af.push_back(std::exp(f.log_amplitude0 + f.growth_rate * tt));
+          std::ostringstream l;
+          l << "fit: n = " << f.growth_rate << " 1/s, onset " << f.onset_time << " s";
+          amp.add({l.str(), tf, af, "-"});
+          amp.add({"plateau", {t.front(), f.onset_time}, {f.plateau, f.plateau}, "--"});
+        }
+      amp.log_y();
+      amp.write_png(ctx.path("rayleigh-taylor-amplitude.png"));
+
+      // n(k) against the theory for the same box (thesis Fig. 6.6).
+      io::Plot disp("Growth rate n(k)", "k [1/mm]", "n [1/s]");
+      std::vector<double> ks, ns, es;
+      for (std::size_t m = 0; m < fits.size(); ++m)
+        if (fits[m].valid)
+          ks.push_back(1e-3 * r.history.wavenumbers()[m]), ns.push_back(fits[m].growth_rate),
+            es.push_back(fits[m].growth_rate_error);
+      disp.add({"simulation (valid fits)", ks, ns, "o", es});
+      if (prediction.available)
+        {
+          std::vector<double> kt;
+          for (const double k : prediction.k_per_m)
+            kt.push_back(1e-3 * k);
+          disp.add({"linear theory, same box", kt, prediction.n_per_s, "s-"});
+        }
+      disp.write_png(ctx.path("rayleigh-taylor-dispersion.png"));
+
+      io::Plot vrms("Root-mean-square velocity", "t [s]", "v_rms [m/s]");
+      vrms.add({"v_rms", r.statistics.column("time_s"), r.statistics.column("v_rms_m_per_s"), "-"}).log_y();
+      vrms.write_png(ctx.path("rayleigh-taylor-vrms.png"));
+    }
+  } // namespace
+
+  std::unique_ptr<Scene> make_rayleigh_taylor_scene()
+  {
+    return std::make_unique<RayleighTaylorScene>();
+  }
+} // namespace granular

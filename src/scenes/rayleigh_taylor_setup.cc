@@ -1,0 +1,467 @@
+// The rayleigh_taylor scene's parameters: declaration, parsing and checks,
+// and what follows from them before a mesh exists (rayleigh_taylor_setup.h).
+#include "rayleigh_taylor_setup.h"
+
+#include <granular/core/errors.h>
+#include <granular/core/parameter_file.h>
+#include <granular/rheology/rheology_factory.h>
+#include <granular/stability/layered_system.h>
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+#include <regex>
+
+namespace granular
+{
+  using dealii::ParameterHandler;
+  namespace Patterns = dealii::Patterns;
+
+  namespace
+  {
+    const char *section = "Rayleigh-Taylor";
+
+    void declare_medium(ParameterHandler &prm, const std::string &name, const char *rho, const char *d,
+                        const char *what)
+    {
+      prm.enter_subsection(name);
+      prm.declare_entry("Particle density", rho, Patterns::Double(1e-6, 1e6),
+                        std::string("[kg/m^3] Particle density rho_p of the ") + what + " medium.");
+      prm.declare_entry("Solid fraction", "0.6", Patterns::Double(1e-6, 1.0),
+                        "[-] Bulk solid fraction phi; the bulk density is phi rho_p.");
+      prm.declare_entry("Grain diameter", d, Patterns::Double(0, 1),
+                        "[m] Grain diameter d (inertial number, Koch-Hill drag). With Law = mu(I) it must "
+                        "equal the law's own Grain diameter.");
+      rheology::declare_rheology_parameters(prm);
+      prm.leave_subsection();
+    }
+
+    RtMedium parse_medium(ParameterHandler &prm, const std::string &name)
+    {
+      RtMedium m;
+      m.name = name;
+      prm.enter_subsection(name);
+      m.particle_density = prm.get_double("Particle density");
+      m.solid_fraction   = prm.get_double("Solid fraction");
+      m.grain_diameter   = prm.get_double("Grain diameter");
+      try
+        {
+          m.law = rheology::create_viscosity_law(prm);
+        }
+      catch (const InputError &e)
+        {
+          prm.leave_subsection();
+          throw InputError(name + "/Rheology: " + e.what());
+        }
+      prm.enter_subsection("Rheology");
+      m.law_name = prm.get("Law");
+      if (m.law_name == "newtonian")
+        {
+          prm.enter_subsection("Newtonian");
+          m.newtonian_viscosity = prm.get_double("Viscosity");
+          prm.leave_subsection();
+        }
+      prm.leave_subsection();
+      if (m.law_name == "mu(I)")
+        {
+          const rheology::MuOfIParameters mu = rheology::parse_mu_of_i_parameters(prm);
+          m.static_friction                  = mu.mu_s;
+          const auto differs = [](double a, double b) { return std::abs(a - b) > 1e-9 * std::abs(b); };
+          if (differs(mu.grain_diameter, m.grain_diameter) || differs(mu.grain_density, m.particle_density))
+            {
+              prm.leave_subsection();
+              throw InputError(name + ": Rheology/mu(I)/Grain diameter and Grain density (" +
+                               std::to_string(mu.grain_diameter) + " m, " + std::to_string(mu.grain_density) +
+                               " kg/m^3) must equal the medium's Grain diameter and Particle density (" +
+                               std::to_string(m.grain_diameter) + " m, " + std::to_string(m.particle_density) +
+                               " kg/m^3): the law's I must be that of these grains");
+            }
+        }
+      prm.leave_subsection();
+      return m;
+    }
+
+    /// "left: free slip, ..." -> "0: free slip, ..." for a box in dim dimensions.
+    std::string side_names_to_ids(const std::string &text, unsigned int dim)
+    {
+      const std::map<std::string, std::string> ids2{{"left", "0"}, {"right", "1"}, {"bottom", "2"}, {"top", "3"}};
+      const std::map<std::string, std::string> ids3{{"left", "0"},  {"right", "1"}, {"front", "2"},
+                                                    {"back", "3"},  {"bottom", "4"}, {"top", "5"}};
+      const auto &ids = dim == 2 ? ids2 : ids3;
+      std::string out;
+      for (const std::string &item : dealii::Utilities::split_string_list(text, ','))
+        {
+          const auto colon = item.find(':');
+          if (colon == std::string::npos)
+            throw InputError(std::string(section) + "/Boundary conditions: '" + item +
+                             "' is not 'side: condition' (sides: left, right, bottom, top" +
+                             (dim == 3 ? ", front, back" : "") + ")");
+          const std::string side = dealii::Utilities::trim(item.substr(0, colon));
+          if (dim == 2 && (side == "front" || side == "back"))
+            continue; // the 3D slab's walls; a 2D box has none
+          const auto it = ids.find(side);
+          if (it == ids.end())
+            throw InputError(std::string(section) + "/Boundary conditions: unknown side '" + side +
+                             "' (allowed: left, right, bottom, top" + (dim == 3 ? ", front, back" : "") + ")");
+          out += (out.empty() ? "" : ", ") + it->second + ":" + item.substr(colon + 1);
+        }
+      return out;
+    }
+  } // namespace
+
+  void RayleighTaylorSetup::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection(section);
+    prm.declare_entry("Dimension", "2", Patterns::Integer(2, 3),
+                      "[-] 2: the vertical x-z plane; 3: a slab of Depth along y between front and back walls.");
+    prm.declare_entry("Width", "0.2", Patterns::Double(1e-9, 1e9), "[m] Box width l_x (thesis: 0.2).");
+    prm.declare_entry("Depth", "0.01", Patterns::Double(1e-9, 1e9), "[m] 3D only: slab thickness l_y (thesis: 0.01).");
+    prm.declare_entry("Heavy layer thickness", "0.1", Patterns::Double(1e-9, 1e9),
+                      "[m] The heavy medium's layer, on top (thesis: 0.1).");
+    prm.declare_entry("Light layer thickness", "0.1", Patterns::Double(1e-9, 1e9),
+                      "[m] The light medium's layer, at the bottom (thesis: 0.1); the interface starts at this height.");
+    prm.declare_entry("Coarse cells", "10, 10", Patterns::List(Patterns::Integer(1, 100000), 2, 3),
+                      "[-] Coarse mesh cells per axis: 'nx, nz' in 2D, 'nx, ny, nz' in 3D (level 0 of the refinement).");
+    prm.declare_entry("Mesh file", "", Patterns::Anything(),
+                      "[-] Gmsh 2.2 coarse mesh of the box instead (relative to the parameter file); boundary ids "
+                      "0..2dim-1 as for the box: 0 left, 1 right, then bottom/top (2D) or front/back, bottom/top (3D).");
+    prm.declare_entry("Boundary conditions", "left: free slip, right: free slip, bottom: no slip, top: free slip, "
+                                             "front: no slip, back: no slip",
+                      Patterns::Anything(),
+                      "[-] One condition per side: no slip, free slip, periodic (left and right together), or "
+                      "traction free (lets material leave: not for closed beds). front/back are read in 3D only.");
+    prm.declare_entry("Minimum pressure", "1e-3", Patterns::Double(1e-300, 1e12),
+                      "[Pa] Pressure floor P_min of the laws: P = max(p, P_min) (keeps mu(I) finite where the "
+                      "contact pressure vanishes).");
+    prm.declare_entry("Output interval", "0.1", Patterns::Double(1e-12, 1e12),
+                      "[s] The interface, its spectrum and the yield parameter are sampled at multiples of this time "
+                      "(the time steps land on them).");
+    prm.declare_entry("Field output interval", "1", Patterns::Double(0, 1e12),
+                      "[s] ParaView fields (rayleigh-taylor.pvd) every this long, and at the start and the end; 0: "
+                      "start and end only.");
+    prm.declare_entry("Interface samples", "400", Patterns::Integer(8, 100000),
+                      "[-] Sampling points of the phase across the width (the interface's x grid); the vertical "
+                      "spacing is the same.");
+    prm.declare_entry("Wall margin", "0", Patterns::Double(0, 1e9),
+                      "[m] Columns closer than this to a side wall are left out of the interface analysis.");
+    prm.declare_entry("Spectrum basis", "auto", Patterns::Selection("auto|cosine|fourier"),
+                      "[-] auto: fourier with periodic sides, cosine between walls (the walls' eigenmodes).");
+    prm.declare_entry("Fit amplitude limit", "0.4", Patterns::Double(1e-6, 10),
+                      "[-] The exponential fit of A(k, t) uses the times where A < this times lambda (thesis: 0.4).");
+    prm.declare_entry("Snapshots", "6", Patterns::Integer(1, 100),
+                      "[-] Interface snapshots in rayleigh-taylor-interface.png, evenly spaced in time.");
+    prm.declare_entry("Theory modes", "24", Patterns::Integer(1, 10000),
+                      "[-] Box modes (m = 1..this) for which the linear theory's growth rate is evaluated.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Initial interface");
+    prm.declare_entry("Function", "", Patterns::Anything(),
+                      "[m] Height z = f(x) of the interface (f(x, y) in 3D), a muparser expression with pi, e.g. "
+                      "'0.1 + 0.002*cos(2*pi*x/0.2)'; empty: flat at Light layer thickness.");
+    prm.declare_entry("Width", "0", Patterns::Double(0, 1e9),
+                      "[m] Initial interface width w: c = (1 + tanh((z - f)/w))/2; 0: sharp (one cell).");
+    prm.declare_entry("Random amplitude", "0", Patterns::Double(0, 1e9),
+                      "[m] RMS height of random multimode noise added to f (0: none).");
+    prm.declare_entry("Random modes", "16", Patterns::Integer(1, 100000),
+                      "[-] The noise uses the box's modes 1..this (cosines between walls, random phases if periodic), "
+                      "Gaussian amplitudes (a flat spectrum).");
+    prm.declare_entry("Random seed", "1", Patterns::Integer(0, 1 << 30), "[-] Seed of the noise.");
+    prm.leave_subsection();
+
+    declare_medium(prm, "Heavy medium", "6000", "0.00116", "heavy (upper)");
+    declare_medium(prm, "Light medium", "2500", "0.0017", "light (lower)");
+
+    prm.enter_subsection("Mixing");
+    prm.declare_entry("Viscosity", "arithmetic", Patterns::Selection("arithmetic|harmonic|geometric"),
+                      "[-] Mixing rule of the two viscosities across the interface.");
+    prm.declare_entry("Density", "arithmetic", Patterns::Selection("arithmetic|harmonic|geometric"),
+                      "[-] Mixing rule of the two bulk densities (and net weights).");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Yield criterion");
+    prm.declare_entry("Static friction", "law", Patterns::Anything(),
+                      "[-] mu_s of tau_y = mu_s P in Y = phi (rho_H - rho_L) g lambda / tau_y: a number, or 'law' "
+                      "(the heavy medium's mu(I) mu_s; 0.38, the thesis' value, for other laws).");
+    prm.declare_entry("Critical value", "15.7", Patterns::Double(0, 1e12), "[-] Y_c (thesis: 15.7 +- 1.98).");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Phase field");
+    prm.declare_entry("Entropy viscosity beta", "0.052", Patterns::Double(0, 10),
+                      "[-] beta of the first-order artificial viscosity beta h |u| (ASPECT's default).");
+    prm.declare_entry("Entropy viscosity c_R", "0.11", Patterns::Double(0, 100),
+                      "[-] c_R of the entropy viscosity c_R h^2 |R_E| / |E - mean E| (ASPECT's default).");
+    prm.declare_entry("Solver tolerance", "1e-12", Patterns::Double(1e-16, 1e-2),
+                      "[-] GMRES tolerance of the advection solve, relative to the right-hand side.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Adaptive refinement");
+    prm.declare_entry("Enabled", "true", Patterns::Bool(), "[-] Refine at the interface, coarsen away from it.");
+    prm.declare_entry("Interval", "5", Patterns::Integer(1, 1000000), "[steps] Adapt the mesh every this many steps.");
+    prm.declare_entry("Minimum level", "0", Patterns::Integer(0, 20),
+                      "[-] Coarsest level (refinements of the coarse mesh); the whole box has at least this.");
+    prm.declare_entry("Maximum level", "3", Patterns::Integer(0, 20),
+                      "[-] Finest level, used in the interface band (without adaptivity: the uniform level).");
+    prm.declare_entry("Refinement threshold", "0.05", Patterns::Double(1e-9, 0.999),
+                      "[-] A cell is in the interface band if the phase varies by more than this across it (or "
+                      "across a cell that shares a vertex with it).");
+    prm.leave_subsection();
+
+    fluidization::FluidizationModel::declare_parameters(prm);
+    continuum::StokesSettings::declare_parameters(prm);
+    continuum::TimeSteppingSettings::declare_parameters(prm);
+  }
+
+  void RayleighTaylorSetup::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection(section);
+    dimension       = prm.get_integer("Dimension");
+    width           = prm.get_double("Width");
+    depth           = prm.get_double("Depth");
+    heavy_thickness = prm.get_double("Heavy layer thickness");
+    light_thickness = prm.get_double("Light layer thickness");
+    coarse_cells.clear();
+    for (const int n : dealii::Utilities::string_to_int(dealii::Utilities::split_string_list(prm.get("Coarse cells"))))
+      coarse_cells.push_back(n);
+    mesh_file = prm.get("Mesh file");
+    if (!mesh_file.empty())
+      mesh_file = input_file_path(mesh_file, std::string(section) + "/Mesh file").string();
+    boundary_text          = prm.get("Boundary conditions");
+    minimum_pressure       = prm.get_double("Minimum pressure");
+    output_interval        = prm.get_double("Output interval");
+    field_interval         = prm.get_double("Field output interval");
+    interface_samples      = prm.get_integer("Interface samples");
+    wall_margin            = prm.get_double("Wall margin");
+    spectrum_basis         = prm.get("Spectrum basis");
+    amplitude_limit_factor = prm.get_double("Fit amplitude limit");
+    snapshots              = prm.get_integer("Snapshots");
+    theory_modes           = prm.get_integer("Theory modes");
+    prm.leave_subsection();
+    if (coarse_cells.size() != dimension)
+      throw InputError(std::string(section) + "/Coarse cells: needs " + std::to_string(dimension) +
+                       " numbers for Dimension = " + std::to_string(dimension) + ", got " +
+                       std::to_string(coarse_cells.size()));
+    boundary_conditions = continuum::parse_boundary_conditions(side_names_to_ids(boundary_text, dimension), dimension,
+                                                               std::string(section) + "/Boundary conditions");
+    if (2 * wall_margin >= width)
+      throw InputError(std::string(section) + "/Wall margin: must be < Width/2 (" + std::to_string(width / 2) +
+                       " m), got " + std::to_string(wall_margin));
+
+    prm.enter_subsection("Initial interface");
+    interface_function = prm.get("Function");
+    interface_width    = prm.get_double("Width");
+    random_amplitude   = prm.get_double("Random amplitude");
+    random_modes       = prm.get_integer("Random modes");
+    random_seed        = prm.get_integer("Random seed");
+    prm.leave_subsection();
+    try
+      {
+        (void)interface_shape()(0.5 * width, 0.5 * depth);
+      }
+    catch (const std::exception &e)
+      {
+        throw InputError("Initial interface/Function: '" + interface_function +
+                         "' is not a valid expression in x" + (dimension == 3 ? ", y" : "") + ": " +
+                         clean_exception_message(e));
+      }
+
+    heavy = parse_medium(prm, "Heavy medium");
+    light = parse_medium(prm, "Light medium");
+    prm.enter_subsection("Mixing");
+    viscosity_mixing = continuum::mixing_rule_from_string(prm.get("Viscosity"), "Mixing/Viscosity");
+    density_mixing   = continuum::mixing_rule_from_string(prm.get("Density"), "Mixing/Density");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Yield criterion");
+    const std::string mu = prm.get("Static friction");
+    yield_critical       = prm.get_double("Critical value");
+    prm.leave_subsection();
+    yield_mu_s_from_law = mu == "law";
+    if (yield_mu_s_from_law)
+      yield_mu_s = heavy.static_friction.value_or(0.38);
+    else
+      {
+        try
+          {
+            std::size_t used = 0;
+            yield_mu_s       = std::stod(mu, &used);
+            if (used != mu.size() || !(yield_mu_s > 0) || !std::isfinite(yield_mu_s))
+              throw std::invalid_argument(mu);
+          }
+        catch (const std::exception &)
+          {
+            throw InputError("Yield criterion/Static friction: must be 'law' or a number > 0, got '" + mu + "'");
+          }
+      }
+
+    fluidization.parse_parameters(prm);
+    support = fluidization.support_fractions({heavy.grain_diameter, heavy.particle_density, heavy.solid_fraction},
+                                             {light.grain_diameter, light.particle_density, light.solid_fraction});
+
+    prm.enter_subsection("Phase field");
+    two_phase.entropy_beta           = prm.get_double("Entropy viscosity beta");
+    two_phase.entropy_c_R            = prm.get_double("Entropy viscosity c_R");
+    two_phase.phase_solver_tolerance = prm.get_double("Solver tolerance");
+    prm.leave_subsection();
+    prm.enter_subsection("Adaptive refinement");
+    two_phase.adaptive             = prm.get_bool("Enabled");
+    two_phase.adapt_interval       = prm.get_integer("Interval");
+    two_phase.minimum_level        = prm.get_integer("Minimum level");
+    two_phase.maximum_level        = prm.get_integer("Maximum level");
+    two_phase.refinement_threshold = prm.get_double("Refinement threshold");
+    prm.leave_subsection();
+    if (two_phase.maximum_level < two_phase.minimum_level)
+      throw InputError("Adaptive refinement/Maximum level: must be >= Minimum level (" +
+                       std::to_string(two_phase.minimum_level) + "), got " + std::to_string(two_phase.maximum_level));
+    if (!two_phase.adaptive)
+      two_phase.minimum_level = two_phase.maximum_level; // uniform at the finest level
+
+    stokes.parse_parameters(prm);
+    stepping.parse_parameters(prm);
+    if (!(stepping.cfl_number > 0))
+      throw InputError("Time stepping/CFL number: must be > 0 for a two-phase flow (the phase is advected), got " +
+                       std::to_string(stepping.cfl_number));
+    two_phase.cfl_number        = stepping.cfl_number;
+    two_phase.maximum_time_step = stepping.maximum_time_step;
+    two_phase.initial_time_step = stepping.initial_time_step;
+    if (output_interval > stepping.end_time)
+      throw InputError(std::string(section) + "/Output interval: must be <= Time stepping/End time (" +
+                       std::to_string(stepping.end_time) + " s), got " + std::to_string(output_interval));
+    const double n_out = stepping.end_time / output_interval;
+    if (n_out > 1e6)
+      throw InputError(std::string(section) + "/Output interval: End time / Output interval = " +
+                       std::to_string(n_out) + " samples; at most 1e6");
+    if (stepping.resume)
+      throw InputError("Time stepping/Resume from checkpoint: not available in the rayleigh_taylor scene yet");
+    // Builds the material once, so that its checks run before anything is written.
+    (void)make_material<2>();
+  }
+
+  bool RayleighTaylorSetup::periodic_sides() const
+  {
+    return boundary_conditions.at(0).kind == continuum::BoundaryKind::periodic;
+  }
+
+  continuum::BoxGeometry RayleighTaylorSetup::geometry() const
+  {
+    continuum::BoxGeometry g;
+    g.lower.assign(dimension, 0.0);
+    g.upper = dimension == 2 ? std::vector<double>{width, height()} : std::vector<double>{width, depth, height()};
+    g.repetitions = coarse_cells;
+    g.mesh_file   = mesh_file;
+    return g;
+  }
+
+  double RayleighTaylorSetup::net_weight(const RtMedium &m, double s) const
+  {
+    return (1 - s) * m.bulk_density() * fluidization.gravity;
+  }
+
+  template <int dim>
+  std::shared_ptr<continuum::TwoPhaseMaterial<dim>> RayleighTaylorSetup::make_material() const
+  {
+    typename continuum::TwoPhaseMaterial<dim>::Parameters p;
+    const auto medium = [](const RtMedium &m, double s) {
+      continuum::Medium c;
+      c.law              = m.law;
+      c.bulk_density     = m.bulk_density();
+      c.support_fraction = s;
+      c.grain_diameter   = m.grain_diameter;
+      c.particle_density = m.particle_density;
+      return c;
+    };
+    p.heavy                = medium(heavy, support.heavy);
+    p.light                = medium(light, support.light);
+    p.gravity[dim - 1]     = -fluidization.gravity;
+    p.viscosity_mixing     = viscosity_mixing;
+    p.density_mixing       = density_mixing;
+    p.minimum_pressure     = minimum_pressure;
+    return std::make_shared<continuum::TwoPhaseMaterial<dim>>(p);
+  }
+
+  std::function<double(double, double)> RayleighTaylorSetup::interface_shape() const
+  {
+    std::shared_ptr<dealii::FunctionParser<2>> parser;
+    if (!interface_function.empty())
+      {
+        parser = std::make_shared<dealii::FunctionParser<2>>(1);
+        parser->initialize("x,y", interface_function, {{"pi", M_PI}});
+      }
+    // Noise: the box's own modes with Gaussian coefficients, scaled to the
+    // requested RMS (cosines keep the walls' symmetry; periodic sides get
+    // random phases).
+    std::vector<double> a, phase;
+    if (random_amplitude > 0)
+      {
+        std::mt19937_64                  rng(random_seed);
+        std::normal_distribution<double> normal;
+        std::uniform_real_distribution<double> uniform(0, 2 * M_PI);
+        double                           sum2 = 0;
+        for (unsigned int m = 1; m <= random_modes; ++m)
+          {
+            a.push_back(normal(rng));
+            phase.push_back(periodic_sides() ? uniform(rng) : 0.0);
+            sum2 += a.back() * a.back();
+          }
+        // The RMS over x of Σ a_m cos(...) is sqrt(Σ a_m²/2).
+        const double scale = random_amplitude / std::sqrt(sum2 / 2);
+        for (double &v : a)
+          v *= scale;
+      }
+    const double h0 = interface_height(), L = width;
+    const bool   periodic = periodic_sides();
+    return [parser, a, phase, h0, L, periodic](double x, double y) {
+      double z = parser ? parser->value(dealii::Point<2>(x, y)) : h0;
+      for (std::size_t m = 0; m < a.size(); ++m)
+        z += a[m] * std::cos((periodic ? 2.0 : 1.0) * M_PI * (m + 1) * x / L + phase[m]);
+      return z;
+    };
+  }
+
+  RtPrediction RayleighTaylorSetup::predict() const
+  {
+    RtPrediction r;
+    if (!heavy.newtonian_viscosity || !light.newtonian_viscosity)
+      {
+        r.why_not = "the linear theory needs two Newtonian media (Law = " + heavy.law_name + " / " + light.law_name + ")";
+        return r;
+      }
+    const double dw = net_weight(heavy, support.heavy) - net_weight(light, support.light);
+    const double dr = heavy.bulk_density() - light.bulk_density();
+    if (!(dr > 0) || !(dw > 0))
+      {
+        r.why_not = "the configuration is not Rayleigh-Taylor unstable (heavy net weight not above light)";
+        return r;
+      }
+    stability::LayeredProblem lp;
+    lp.media.rho_H = heavy.bulk_density(), lp.media.rho_L = light.bulk_density(), lp.media.phi = 1.0;
+    lp.media.eta_H = *heavy.newtonian_viscosity, lp.media.eta_L = *light.newtonian_viscosity;
+    lp.media.g     = dw / dr; // the net-weight difference is what drives (and only it)
+    r.driving_gravity = lp.media.g;
+    const auto wall = [&](unsigned int id) {
+      return boundary_conditions.at(id).kind == continuum::BoundaryKind::no_slip ? stability::Wall::no_slip :
+                                                                                  stability::Wall::free_slip;
+    };
+    const unsigned int top = 2 * dimension - 1, bottom = 2 * dimension - 2;
+    lp.heavy   = {heavy_thickness, wall(top)};
+    lp.light   = {light_thickness, wall(bottom)};
+    lp.inertia = stepping.inertia ? stability::Inertia::included : stability::Inertia::creeping_flow;
+    for (unsigned int m = 1; m <= theory_modes; ++m)
+      {
+        const double k = periodic_sides() ? m / width : m / (2 * width);
+        const double n = stability::growth_rate_layered(lp, 2 * M_PI * k);
+        r.k_per_m.push_back(k);
+        r.n_per_s.push_back(n);
+        if (n > r.n_c_per_s)
+          r.n_c_per_s = n, r.k_c_per_m = k;
+      }
+    r.available = true;
+    return r;
+  }
+
+  template std::shared_ptr<continuum::TwoPhaseMaterial<2>> RayleighTaylorSetup::make_material<2>() const;
+  template std::shared_ptr<continuum::TwoPhaseMaterial<3>> RayleighTaylorSetup::make_material<3>() const;
+} // namespace granular

@@ -1,0 +1,112 @@
+#ifndef granular_scenes_rayleigh_taylor_setup_h
+#define granular_scenes_rayleigh_taylor_setup_h
+
+// Private to src/scenes: everything the rayleigh_taylor scene reads from its
+// parameter file (declared and parsed here, checked before anything is
+// written), and what follows from it without a mesh: the two media, the
+// initial interface z = f(x[, y]), the gas support, and the linear-theory
+// prediction for the same box.
+
+#include <granular/continuum/boundary_conditions.h>
+#include <granular/continuum/box_geometry.h>
+#include <granular/continuum/stokes_settings.h>
+#include <granular/continuum/time_stepping.h>
+#include <granular/continuum/two_phase_flow.h>
+#include <granular/continuum/two_phase_material.h>
+#include <granular/fluidization/fluidization_model.h>
+#include <granular/rheology/viscosity_law.h>
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace granular
+{
+  /// One medium as the file describes it.
+  struct RtMedium
+  {
+    std::string                             name; ///< "Heavy medium" / "Light medium"
+    double                                  particle_density = 0, solid_fraction = 0, grain_diameter = 0;
+    std::shared_ptr<rheology::ViscosityLaw> law;
+    std::string                             law_name;
+    std::optional<double>                   newtonian_viscosity; ///< set when Law = newtonian
+    std::optional<double>                   static_friction;     ///< μ_s when Law = mu(I)
+    double bulk_density() const { return solid_fraction * particle_density; }
+  };
+
+  /// The linear-stability prediction for the simulated box (finite layers
+  /// and walls; stability/layered_system.h), mode by mode.
+  struct RtPrediction
+  {
+    bool                available = false; ///< both media Newtonian
+    std::string         why_not;
+    std::vector<double> k_per_m;           ///< ordinary wavenumbers of the box's modes
+    std::vector<double> n_per_s;
+    double              k_c_per_m = 0, n_c_per_s = 0; ///< the fastest of them
+    double              driving_gravity = 0;          ///< g_equiv of the net-weight difference [m/s^2]
+  };
+
+  struct RayleighTaylorSetup
+  {
+    unsigned int dimension = 2;
+    double       width = 0.2, depth = 0.01, heavy_thickness = 0.1, light_thickness = 0.1;
+    std::vector<unsigned int> coarse_cells;
+    std::string  mesh_file;
+    std::string  boundary_text;
+    continuum::BoundaryConditions boundary_conditions;
+    double       minimum_pressure = 1e-3;
+
+    std::string  interface_function; ///< muparser in x (and y in 3D); empty = flat
+    double       interface_width = 0;
+    double       random_amplitude = 0;
+    unsigned int random_modes = 16, random_seed = 1;
+
+    RtMedium heavy, light;
+    continuum::MixingRule viscosity_mixing = continuum::MixingRule::arithmetic;
+    continuum::MixingRule density_mixing   = continuum::MixingRule::arithmetic;
+    fluidization::FluidizationModel fluidization;
+    fluidization::SupportFractions  support;
+
+    continuum::StokesSettings       stokes;
+    continuum::TimeSteppingSettings stepping;
+    continuum::TwoPhaseSettings     two_phase;
+
+    double       output_interval = 0.1;       ///< [s] statistics, interface, spectrum
+    double       field_interval  = 1.0;       ///< [s] ParaView fields; 0: first and last only
+    unsigned int interface_samples = 400;     ///< grid points across the width
+    double       wall_margin = 0;             ///< [m]
+    std::string  spectrum_basis = "auto";
+    double       amplitude_limit_factor = 0.4; ///< fit A < this · λ
+    unsigned int snapshots = 6;
+    double       yield_mu_s = 0.38, yield_critical = 15.7;
+    bool         yield_mu_s_from_law = true;
+    /// The dispersion scene's modes of the box up to this index.
+    unsigned int theory_modes = 24;
+
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    /// Reads and checks everything (InputError naming the entry).
+    void parse_parameters(dealii::ParameterHandler &prm);
+
+    double height() const { return heavy_thickness + light_thickness; }
+    double interface_height() const { return light_thickness; }
+    bool   periodic_sides() const;
+    continuum::BoxGeometry geometry() const;
+    /// The net weight per volume of each medium [N/m^3] ((1 − s) φ ρ g).
+    double net_weight(const RtMedium &m, double s) const;
+
+    template <int dim>
+    std::shared_ptr<continuum::TwoPhaseMaterial<dim>> make_material() const;
+    /// z = f(x[, y]) of the initial interface, noise included.
+    std::function<double(double x, double y)> interface_shape() const;
+    RtPrediction predict() const;
+  };
+} // namespace granular
+
+#endif
