@@ -215,7 +215,7 @@ namespace granular
     const std::string text = read_parameter_text(file, "parameter file");
     if (from_overrides)
       return *from_overrides;
-    const std::regex set_scene(R"(^set\s+Scene\s*=\s*(\S+)$)");
+    const std::regex set_scene(R"(^set\s+Scene\s*=\s*(.*)$)");
     const std::regex subsection(R"(^subsection\s)");
     int              depth = 0, scene_line = 0;
     std::string      scene;
@@ -239,7 +239,7 @@ namespace granular
                                std::to_string(scene_line) + "; a file runs one scene, keep one of the lines");
           }
       }
-    if (scene_line == 0)
+    if (scene.empty())
       throw InputError(file.string() + ": no top-level 'set Scene = NAME' line "
                        "(see `granular --list-scenes`)");
     return scene;

@@ -121,6 +121,8 @@ TEST_CASE("Two top-level Scene lines that disagree are refused")
                     Catch::Contains("two.prm line 3") && Catch::Contains("'set Scene = second'") &&
                       Catch::Contains("in line 1"));
   CHECK(find_scene_name(write(dir / "same.prm", "set Scene = s\nset Scene = s\n"), {}) == "s");
+  CHECK_THROWS_WITH(find_scene_name(write(dir / "empty.prm", "set Scene = s\nset\tScene =\n"), {}),
+                    Catch::Contains("empty.prm line 2"));
   CHECK(find_scene_name(two, {"Scene = a", "Scene=b"}) == "b"); // the last override wins, as when applied
 }
 
