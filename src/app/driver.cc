@@ -1,5 +1,6 @@
 #include "driver.h"
 #include <granular/core/errors.h>
+#include <granular/core/interrupt.h>
 #include <granular/core/parameter_file.h>
 #include <granular/core/run_context.h>
 #include <granular/core/scene.h>
@@ -25,7 +26,8 @@ namespace granular
       "Runs the scene named by `set Scene = NAME` in FILE.prm and writes\n"
       "summary.json, CSV series, PNG plots and fields into the output directory.\n"
       "Exit codes: 0 done, 2 bad input (nothing written), 3 numerical failure\n"
-      "(diagnostics printed, last good output kept), 1 other errors.\n";
+      "(diagnostics printed, last good output kept), 1 other errors; 130/143:\n"
+      "stopped by SIGINT/SIGTERM (summary.json says \"interrupted\").\n";
 
     struct CommandLine
     {
@@ -132,6 +134,20 @@ namespace granular
         throw InputError("output directory '" + dir.string() + "' is not writable (" + why + ")");
     }
 
+    // The outermost directory create_output_directory(dir) will create, or
+    // an empty path if `dir` exists already.
+    std::filesystem::path first_created(const std::filesystem::path &dir)
+    {
+      namespace fs = std::filesystem;
+      fs::path p = fs::absolute(dir), created;
+      while (!fs::exists(p) && p != p.parent_path())
+        {
+          created = p;
+          p       = p.parent_path();
+        }
+      return created;
+    }
+
     void write_summary(const RunContext &ctx, const std::string &scene, const std::string &status,
                        const std::string &message, const dealii::ParameterHandler &prm,
                        double wall_time, io::Json figures)
@@ -154,8 +170,6 @@ namespace granular
     {
       const auto       start = std::chrono::steady_clock::now();
       const std::filesystem::path file(cl.parameter_file);
-      if (!std::filesystem::exists(file))
-        throw InputError("parameter file '" + file.string() + "' does not exist");
       const std::string scene_name = find_scene_name(file, cl.overrides);
       const SceneInfo  *info       = nullptr;
       try
@@ -172,6 +186,10 @@ namespace granular
       declare_global_parameters(prm);
       scene->declare_parameters(prm);
       parse_parameter_file(prm, file, cl.overrides);
+      if (prm.get("Scene") != scene_name) // set again in an included file
+        throw InputError(file.string() + ": 'set Scene = " + prm.get("Scene") +
+                         "' (from an included file) after 'set Scene = " + scene_name +
+                         "'; a file runs one scene, keep one of the lines");
       scene->parse_parameters(prm);
 
       std::filesystem::path out = cl.output ? *cl.output : prm.get("Output directory");
@@ -179,6 +197,7 @@ namespace granular
         out = std::filesystem::path("output") / scene_name;
       check_output_directory(out);
 
+      const std::filesystem::path created = first_created(out);
       create_output_directory(out, comm);
       RunContext ctx(comm, out);
       ctx.log() << "granular " << version_string() << " (" << git_revision() << "): scene "
@@ -187,9 +206,22 @@ namespace granular
       auto elapsed = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       };
+      install_interrupt_handlers();
       try
         {
           scene->run(ctx);
+        }
+      catch (const InputError &)
+        {
+          // A check the scene could make only while running is bad input
+          // all the same: nothing may remain of the run. A directory that
+          // existed before (a resumed run's) is left alone.
+          if (ctx.is_root() && !created.empty())
+            {
+              std::error_code ec;
+              std::filesystem::remove_all(created, ec);
+            }
+          throw;
         }
       catch (const NumericalFailure &e)
         {
@@ -197,6 +229,18 @@ namespace granular
             write_summary(ctx, scene_name, "numerical_failure", e.what(), prm, elapsed(),
                           ctx.summary());
           throw;
+        }
+      catch (const Interrupted &e)
+        {
+          const std::string why = std::string("stopped by ") + e.signal_name() + " after " +
+                                  std::to_string(elapsed()) + " s";
+          if (ctx.is_root())
+            {
+              write_summary(ctx, scene_name, "interrupted", why, prm, elapsed(), ctx.summary());
+              std::cerr << "granular: " << why << "; " << ctx.path("summary.json").string()
+                        << " says \"interrupted\", output written so far is kept" << std::endl;
+            }
+          return exit_interrupted_base + e.signal_number();
         }
       if (ctx.is_root())
         write_summary(ctx, scene_name, "ok", "", prm, elapsed(), ctx.summary());

@@ -1,5 +1,5 @@
-#ifndef granular_core_driver_h
-#define granular_core_driver_h
+#ifndef granular_app_driver_h
+#define granular_app_driver_h
 
 /**
  * @file

@@ -1,5 +1,5 @@
 // The `granular` executable: MPI set-up, then the shared driver
-// (src/core/driver.cc). Serial scenes run on rank 0 and print once.
+// (src/app/driver.cc). Serial scenes run on rank 0 and print once.
 #include "driver.h"
 
 #include <deal.II/base/mpi.h>
