@@ -338,3 +338,6 @@ granular_e2e(bingham_poiseuille_hdf5
   --file ${work}/bingham_poiseuille_hdf5 bingham.pvd
   -- ${granular} ${params}/bingham-poiseuille.prm --set "Bingham Poiseuille/Output format=both"
      --output ${work}/bingham_poiseuille_hdf5)
+
+# Probe cases of issue 11 (hostile input, signals, the fuzzer).
+include(probe_cases.cmake)

@@ -1,0 +1,87 @@
+# Probe cases of issue 11: hostile input and signals. Included at the end of
+# tests/e2e/CMakeLists.txt (uses granular_e2e, check, granular, params, e2e,
+# work from there). Every bad-input case must exit 2 with a message naming
+# the argument, file or entry, and leave nothing written (--absent).
+set(probe ${CMAKE_CURRENT_SOURCE_DIR}/probe)
+
+# --set without an entry name: was a segfault (exit 139).
+set(id 0)
+foreach(bad "=5" "=" "= 5" " =5")
+  math(EXPR id "${id} + 1")
+  granular_e2e(probe_set_no_entry${id}
+    --exit 2 --stderr "--set '${bad}'" --stderr "no entry name" --absent ${work}/probe_set_no_entry${id}
+    -- ${granular} ${params}/dispersion-thesis.prm --set "${bad}" --output ${work}/probe_set_no_entry${id})
+endforeach()
+if(MPIEXEC_PROGRAM)
+  granular_e2e(probe_set_no_entry_mpi
+    --exit 2 --stderr "--set '=5'" --absent ${work}/probe_set_no_entry_mpi
+    -- ${MPIEXEC_PROGRAM} --allow-run-as-root --oversubscribe -np 2
+       ${granular} ${params}/dispersion-thesis.prm --set "=5" --output ${work}/probe_set_no_entry_mpi)
+endif()
+
+# include cycles (were a stack overflow, exit 139) and an include of a
+# directory (was read as an empty file, exit 0).
+granular_e2e(probe_include_self
+  --exit 2 --stderr "include_self.prm line 3" --stderr "includes itself" --absent ${work}/probe_include_self
+  -- ${granular} ${probe}/include_self.prm --output ${work}/probe_include_self)
+granular_e2e(probe_include_mutual
+  --exit 2 --stderr "include_a.prm -> include_b.prm -> include_a.prm" --absent ${work}/probe_include_mutual
+  -- ${granular} ${probe}/include_a.prm --output ${work}/probe_include_mutual)
+granular_e2e(probe_include_directory
+  --exit 2 --stderr "include_directory.prm line 3" --stderr "is a directory" --absent ${work}/probe_include_directory
+  -- ${granular} ${probe}/include_directory.prm --output ${work}/probe_include_directory)
+
+# Not a parameter file: /dev/zero (never returned), a directory (the message
+# said "no top-level 'set Scene' line").
+granular_e2e(probe_dev_zero
+  --exit 2 --stderr "/dev/zero' is not a regular file" --absent ${work}/probe_dev_zero
+  -- ${granular} /dev/zero --output ${work}/probe_dev_zero)
+set_tests_properties(e2e:probe_dev_zero PROPERTIES TIMEOUT 30)
+granular_e2e(probe_directory_as_file
+  --exit 2 --stderr "is a directory" --absent ${work}/probe_directory_as_file
+  -- ${granular} ${probe} --output ${work}/probe_directory_as_file)
+
+# A value below the smallest normal double passes Patterns::Double and then
+# failed to convert (exit 1, "Can't convert"): in an override and in a file.
+granular_e2e(probe_tiny_value_override
+  --exit 2 --stderr "Media/Gravity = '1e-310'" --stderr "below the range of a double"
+  --absent ${work}/probe_tiny_value_override
+  -- ${granular} ${params}/dispersion-thesis.prm --set "Media/Gravity=1e-310"
+     --output ${work}/probe_tiny_value_override)
+granular_e2e(probe_tiny_value_file
+  --exit 2 --stderr "tiny_value.prm: Media/Gravity = '1e-310'" --absent ${work}/probe_tiny_value_file
+  -- ${granular} ${probe}/tiny_value.prm --output ${work}/probe_tiny_value_file)
+granular_e2e(probe_tiny_value_plane_shear
+  --exit 2 --stderr "Plane shear/Wall velocity = '3e-320'" --absent ${work}/probe_tiny_value_plane_shear
+  -- ${granular} ${params}/plane-shear.prm --set "Plane shear/Wall velocity=3e-320"
+     --output ${work}/probe_tiny_value_plane_shear)
+
+# Two Scene lines that disagree (the first ran, summary.json named the
+# second), in one file or through an include.
+granular_e2e(probe_two_scenes
+  --exit 2 --stderr "two_scenes.prm line 3" --stderr "'set Scene = plane_shear'" --absent ${work}/probe_two_scenes
+  -- ${granular} ${probe}/two_scenes.prm --output ${work}/probe_two_scenes)
+granular_e2e(probe_scene_in_include
+  --exit 2 --stderr "'set Scene = plane_shear' (from an included file)" --absent ${work}/probe_scene_in_include
+  -- ${granular} ${probe}/scene_in_include.prm --output ${work}/probe_scene_in_include)
+
+# SIGTERM / SIGINT mid-run: summary.json with "status": "interrupted", exit
+# 128 + signal, in a DEM scene and in a finite-element scene.
+granular_e2e(probe_sigterm_dem_chute
+  --exit 143 --status ${work}/probe_sigterm_dem_chute interrupted --stderr "stopped by SIGTERM"
+  -- ${GRANULAR_PYTHON} ${probe}/interrupt.py --signal TERM --after 2 --dir ${work}/probe_sigterm_dem_chute
+     -- ${granular} ${params}/dem-chute-tiny.prm --output ${work}/probe_sigterm_dem_chute)
+granular_e2e(probe_sigint_chute_startup
+  --exit 130 --status ${work}/probe_sigint_chute_startup interrupted --stderr "stopped by SIGINT"
+  -- ${GRANULAR_PYTHON} ${probe}/interrupt.py --signal INT --after 2 --dir ${work}/probe_sigint_chute_startup
+     -- ${granular} ${params}/chute-startup.prm --set "Time stepping/End time=30"
+        --set "Chute startup/Field output interval=0" --output ${work}/probe_sigint_chute_startup)
+
+# The fuzzer: seeded mutations of the shipped params/*.prm, each run with a
+# timeout; exit in {0, 2, 3}, no signal, no hang, nothing written on exit 2.
+# Each run costs ~1 s of CPU (most of it MPI and library start-up; a valid
+# mutant runs its scene, ~2 s): 150 mutants take ~80 s on 2 idle cores.
+add_test(NAME e2e:probe_fuzz_params
+  COMMAND ${GRANULAR_PYTHON} ${probe}/fuzz_params.py --granular ${granular} --params ${params}
+          --work ${work}/probe_fuzz_params --seed 11 --mutations 150)
+set_tests_properties(e2e:probe_fuzz_params PROPERTIES LABELS "e2e" TIMEOUT 600)
