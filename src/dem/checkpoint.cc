@@ -187,6 +187,11 @@ namespace granular::dem
       }
     for (const auto &h : wall_history)
       w.put_vector(h);
+    // The motion of the whole container (version 2).
+    w.put(std::int32_t(container.kind));
+    w.put(container.direction);
+    w.put(container.amplitude);
+    w.put(container.frequency);
     // Glued groups.
     w.put(std::uint64_t(groups.size()));
     for (const auto &g : groups)
@@ -248,8 +253,8 @@ namespace granular::dem
       if (head.get<char>("the header") != c)
         head.fail("not a DEM checkpoint (bad magic)");
     const auto version = head.get<std::uint32_t>("the header");
-    if (version != checkpoint_version)
-      head.fail("version " + std::to_string(version) + ", this program reads version " +
+    if (version < 1 || version > checkpoint_version)
+      head.fail("version " + std::to_string(version) + ", this program reads versions 1 to " +
                 std::to_string(checkpoint_version));
     if (head.get<std::uint32_t>("the header") != byte_order)
       head.fail("written on a machine of another byte order");
@@ -339,6 +344,17 @@ namespace granular::dem
     for (auto &h : wall_history_new)
       if ((h = r.get_vector3s("wall histories")).size() != n)
         r.fail("wall history of the wrong length");
+    WallMotion container_new; // version 1 files: static walls
+    if (version >= 2)
+      {
+        const int kind = r.get<std::int32_t>("wall motion");
+        if (kind < 0 || kind > 1)
+          r.fail("bad wall motion");
+        container_new.kind      = WallMotion::Kind(kind);
+        container_new.direction = r.get_vector3("wall motion");
+        container_new.amplitude = r.get<double>("wall motion");
+        container_new.frequency = r.get<double>("wall motion");
+      }
 
     std::vector<GluedGroup> groups_new(r.count("glued groups", 1));
     for (auto &g : groups_new)
@@ -399,6 +415,7 @@ namespace granular::dem
     p                 = std::move(q);
     wall_list         = std::move(walls_new);
     wall_history      = std::move(wall_history_new);
+    container         = container_new;
     groups            = std::move(groups_new);
     lost              = lost_new;
     neighbors.restore(std::move(pairs), std::move(x_build), offset_build, builds, n);

@@ -131,6 +131,25 @@ namespace granular::dem
     return wall_list.size() - 1;
   }
 
+  void DemSystem::set_wall_motion(const WallMotion &motion)
+  {
+    WallMotion m = motion;
+    if (m.moving())
+      {
+        if (!(m.amplitude >= 0.0 && std::isfinite(m.amplitude)) ||
+            !(m.frequency >= 0.0 && std::isfinite(m.frequency)))
+          throw InputError("DEM wall motion: amplitude and frequency must be finite and >= 0");
+        if (!(m.direction.norm() > 0.0) || !m.direction.allFinite())
+          throw InputError("DEM wall motion: the direction must be a finite non-zero vector");
+        if (config.dimension == 2 && m.direction.z() != 0.0)
+          throw InputError("DEM wall motion: with Dimension = 2 the direction must lie in the "
+                           "x-y plane");
+        m.direction.normalize();
+      }
+    container    = m;
+    forces_valid = false;
+  }
+
   std::size_t DemSystem::add_glued_group(const std::vector<std::size_t> &members)
   {
     std::vector<char> taken(p.size(), 0);

@@ -11,7 +11,13 @@ namespace granular::dem
 {
   void DemSystem::compute_forces(double dt_springs)
   {
-    spring_dt = dt_springs;
+    spring_dt     = dt_springs;
+    // Once per evaluation, not per particle and wall. The walls' offset is that
+    // of the positions (t); their velocity that of the half-step velocities
+    // the dashpot sees (t - dt/2, t when re-evaluating an unchanged state), as
+    // in a pair, so a particle riding the container sees no spurious
+    // relative velocity A ω² dt/2.
+    container_now = {container.offset(t), container.velocity(t - 0.5 * dt_springs)};
     if (neighbors.needs_rebuild(p, box, pool.get()))
       neighbors.build(p, box);
     const std::size_t n_pairs = neighbors.pairs.size();
@@ -78,7 +84,7 @@ namespace granular::dem
   {
     const PlaneWall &wall    = wall_list[w];
     Vector3         &history = wall_history[w][i];
-    const double     overlap = p.radius[i] - wall.distance(p.x[i], t);
+    const double     overlap = p.radius[i] - wall_distance(wall, container_now, p.x[i]);
     if (overlap <= 0.0)
       {
         history.setZero();
@@ -94,7 +100,7 @@ namespace granular::dem
       }
     const ContactGeometry g =
       make_geometry(wall.normal, overlap, {p.radius[i], p.mass[i], p.v[i], p.omega[i]},
-                    {infinite, infinite, wall.wall_velocity(t), Vector3::Zero()});
+                    {infinite, infinite, wall_velocity(wall, container_now), Vector3::Zero()});
     const ContactForce cf = model.compute(g, pair(p.species[i], wall.species), history, spring_dt);
     f += cf.force;
     tq -= p.radius[i] * wall.normal.cross(cf.force);

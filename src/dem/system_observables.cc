@@ -23,9 +23,10 @@ namespace granular::dem
           g.r_eff   = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
           e.elastic += model.elastic_energy(g, pair(p.species[i], p.species[j]));
         }
+    const ContainerState c = container_state();
     for (const auto &wall : wall_list)
       for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.moving(i) && (g.overlap = p.radius[i] - wall.distance(p.x[i], t)) > 0.0)
+        if (p.moving(i) && (g.overlap = p.radius[i] - wall_distance(wall, c, p.x[i])) > 0.0)
           {
             g.r_eff = p.radius[i];
             e.elastic += model.elastic_energy(g, pair(p.species[i], wall.species));
@@ -47,10 +48,11 @@ namespace granular::dem
           box.wrap(c);
           out.push_back({p.id[i], p.id[j], pair_results[k].force, c, d});
         }
+    const ContainerState container_then = container_state();
     for (std::size_t w = 0; w < wall_list.size(); ++w)
       for (std::size_t i = 0; i < p.size(); ++i)
         {
-          const double overlap = p.radius[i] - wall_list[w].distance(p.x[i], t);
+          const double overlap = p.radius[i] - wall_distance(wall_list[w], container_then, p.x[i]);
           if (!p.moving(i) || overlap <= 0.0)
             continue;
           // The wall force is not stored per wall: recompute it from the history
@@ -58,7 +60,7 @@ namespace granular::dem
           Vector3               h = wall_history[w][i];
           const ContactGeometry g = make_geometry(
             wall_list[w].normal, overlap, {p.radius[i], p.mass[i], p.v[i], p.omega[i]},
-            {infinite, infinite, wall_list[w].wall_velocity(t), Vector3::Zero()});
+            {infinite, infinite, wall_velocity(wall_list[w], container_then), Vector3::Zero()});
           const ContactForce cf = model.compute(g, pair(p.species[i], wall_list[w].species), h, 0.0);
           const Vector3 b = (p.radius[i] - 0.5 * overlap) * wall_list[w].normal;
           out.push_back({p.id[i], -std::int64_t(w + 1), cf.force, p.x[i] - b, b});

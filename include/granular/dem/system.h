@@ -22,6 +22,7 @@
 #include <granular/dem/particles.h>
 #include <granular/dem/thread_pool.h>
 #include <granular/dem/wall.h>
+#include <granular/dem/wall_motion.h>
 
 #include <Eigen/Core>
 #include <filesystem>
@@ -95,6 +96,17 @@ namespace granular::dem
     /// A glued particle (rough base, thesis Fig. 2.2): never moves, acts as infinite mass.
     std::size_t add_fixed_particle(int species, double radius, const Vector3 &x, std::int64_t id = -1);
     std::size_t add_wall(const PlaneWall &wall);
+    /// Moves the whole container: from now on every wall (those added later
+    /// too) is displaced by motion.offset(t) and moves with motion.velocity(t)
+    /// on top of its own motion; the contacts see that velocity (at the time
+    /// of the half-step velocities, t − dt/2, like the partner of a pair). The motion is
+    /// a function of the time t of the system, not of when it was set, so a
+    /// vibration that starts during a run should start at a zero of its
+    /// offset (or the walls jump). InputError for a negative or non-finite
+    /// amplitude or frequency, a zero direction, or a direction out of the
+    /// plane with Dimension = 2. The direction is normalised.
+    void        set_wall_motion(const WallMotion &motion);
+    const WallMotion &wall_motion() const { return container; }
 
     /// A rigid group of glued particles (e.g. the moving rough wall of a shear
     /// cell). All members move together with the group velocity, which their
@@ -114,6 +126,7 @@ namespace granular::dem
       return groups.at(group).members;
     }
     void        set_external_force(ExternalForce f) { external = std::move(f); forces_valid = false; }
+    const ExternalForce &external_force() const { return external; }
     void        set_threads(unsigned n);
     /// Changes the Lees–Edwards shear rate [1/s] from the next step on (the
     /// offset Δ keeps its value; InputError without Lees–Edwards).
@@ -170,6 +183,23 @@ namespace granular::dem
     void sum_particle(std::size_t i, std::vector<std::string> &failures);
     void wall_contact(std::size_t w, std::size_t i, Vector3 &f, Vector3 &tq,
                       std::vector<std::string> &failures);
+    /// Where the container is at the current time (WallMotion offset and velocity).
+    struct ContainerState
+    {
+      Vector3 offset   = Vector3::Zero();
+      Vector3 velocity = Vector3::Zero();
+    };
+    ContainerState container_state() const { return {container.offset(t), container.velocity(t)}; }
+    /// Signed distance of x from a wall at the current time, container motion included.
+    double  wall_distance(const PlaneWall &wall, const ContainerState &c, const Vector3 &x) const
+    {
+      return container.moving() ? wall.distance(x - c.offset, t) : wall.distance(x, t);
+    }
+    /// Velocity of a wall at the current time, container motion included.
+    Vector3 wall_velocity(const PlaneWall &wall, const ContainerState &c) const
+    {
+      return container.moving() ? Vector3(wall.wall_velocity(t) + c.velocity) : wall.wall_velocity(t);
+    }
     void kick(double half_dt);
     void drift(double dt);
     void detect_lost();
@@ -186,6 +216,8 @@ namespace granular::dem
     std::vector<PairCoefficients> coefficients;
     ParticleSet                   p;
     std::vector<PlaneWall>        wall_list;
+    WallMotion                    container;       ///< motion of all walls together
+    ContainerState                container_now;   ///< of the force evaluation in progress
     std::vector<std::vector<Vector3>> wall_history; ///< [wall][particle]
     NeighborList                  neighbors;
     std::unique_ptr<ThreadPool>   pool;

@@ -8,12 +8,12 @@
  * normal points to; the contact uses the particle law with the wall as a
  * partner of infinite radius and mass (contact_geometry.h). A rough base of
  * glued particles is a later addition: fixed particles (infinite mass) would
- * enter as ordinary pair partners.
+ * enter as ordinary pair partners. A motion of the whole container (all walls
+ * together) is a WallMotion of the system (wall_motion.h), added to this.
  */
 
 #include <granular/dem/contact_geometry.h>
-
-#include <cmath>
+#include <granular/dem/wall_motion.h>
 
 namespace granular::dem
 {
@@ -37,7 +37,7 @@ namespace granular::dem
           case Motion::constant_velocity:
             return velocity * t;
           case Motion::vibrated:
-            return amplitude * std::sin(2.0 * M_PI * frequency * t) * direction;
+            return sinusoidal_displacement(amplitude, frequency, direction, t);
           default:
             return Vector3::Zero();
         }
@@ -50,8 +50,7 @@ namespace granular::dem
           case Motion::constant_velocity:
             return velocity;
           case Motion::vibrated:
-            return amplitude * 2.0 * M_PI * frequency *
-                   std::cos(2.0 * M_PI * frequency * t) * direction;
+            return sinusoidal_velocity(amplitude, frequency, direction, t);
           default:
             return Vector3::Zero();
         }
