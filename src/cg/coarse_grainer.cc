@@ -65,6 +65,11 @@ namespace granular::cg
                            "fully averaged box");
         g.gradient_normalisation(); // throws for the heaviside kernel
       }
+    for (std::size_t a = 0; a < opts.species_types.size(); ++a)
+      for (std::size_t b = 0; b < a; ++b)
+        if (opts.species_types[a] == opts.species_types[b])
+          throw InputError("coarse-graining species types: type " +
+                           std::to_string(opts.species_types[a]) + " is listed twice");
     gauss_legendre_unit(opts.quadrature_points, gl_nodes, gl_weights);
   }
 
@@ -268,7 +273,8 @@ namespace granular::cg
 
   void CoarseGrainer::add_particles(const Geometry &geo, const Snapshot &s,
                                     const Eigen::Vector3d          &point,
-                                    const std::vector<std::size_t> &candidates, Fields &f) const
+                                    const std::vector<std::size_t> &candidates,
+                                    const std::vector<int> &slot, Fields &f) const
   {
     const int dim = opts.dimension;
     // Kept per particle so the fluctuation pass needs no second kernel sweep;
@@ -297,6 +303,8 @@ namespace granular::cg
         f.number_density += n.w;
         f.density += n.w * p.mass;
         f.solid_fraction += n.w * volume;
+        if (slot[n.i] >= 0)
+          f.species_solid_fraction[std::size_t(slot[n.i])] += n.w * volume;
         f.momentum += n.w * p.mass * n.v;
       }
     f.velocity = f.density > 0.0 ? Eigen::Vector3d(f.momentum / f.density)
@@ -348,14 +356,26 @@ namespace granular::cg
     const detail::Bins particle_bins(snapshot.box, axes, g.cutoff(), centres);
     const detail::Bins contact_bins(snapshot.box, axes, g.cutoff() + half_branch, midpoints);
 
-    std::vector<Fields>      out(set.size());
+    // Which entry of species_types each particle's solid fraction also goes to.
+    std::vector<int> slot(snapshot.particles.size(), -1);
+    if (!opts.species_types.empty())
+      for (std::size_t i = 0; i < slot.size(); ++i)
+        {
+          const auto &types = opts.species_types;
+          const auto  it    = std::find(types.begin(), types.end(), snapshot.particles[i].type);
+          if (it != types.end())
+            slot[i] = int(it - types.begin());
+        }
+    Fields empty;
+    empty.species_solid_fraction.assign(opts.species_types.size(), 0.0);
+    std::vector<Fields>      out(set.size(), empty);
     std::vector<std::size_t> near_particles, near_contacts;
     for (std::size_t k = 0; k < set.size(); ++k)
       {
         const Eigen::Vector3d &point = set.points[k];
         Fields                &f     = out[k];
         particle_bins.candidates(point, near_particles);
-        add_particles(geo, snapshot, point, near_particles, f);
+        add_particles(geo, snapshot, point, near_particles, slot, f);
         contact_bins.candidates(point, near_contacts);
         for (const std::size_t i : near_contacts)
           {

@@ -1,5 +1,7 @@
 #include <granular/cg/fields.h>
 
+#include <stdexcept>
+
 namespace granular::cg
 {
   namespace
@@ -19,7 +21,7 @@ namespace granular::cg
 
   double Fields::contact_pressure(int dim) const { return trace(contact_stress, dim) / dim; }
 
-  std::vector<std::string> field_names(int dim, bool gradient)
+  std::vector<std::string> field_names(int dim, bool gradient, const std::vector<int> &species_types)
   {
     // Per-volume units in 3D, per-area units for disks.
     const std::string per_v  = dim == 2 ? "_per_m2" : "_per_m3";
@@ -42,10 +44,14 @@ namespace granular::cg
       for (int a = 0; a < dim; ++a)
         for (int b = 0; b < dim; ++b)
           n.push_back(std::string("du") + axis_name[a] + "_d" + axis_name[b] + "_per_s");
+    for (const char *prefix : {"phi_type", "fraction_type"})
+      for (const int t : species_types)
+        n.push_back(prefix + std::to_string(t));
     return n;
   }
 
-  std::vector<double> flatten(const Fields &f, int dim, bool gradient)
+  std::vector<double> flatten(const Fields &f, int dim, bool gradient,
+                              const std::vector<int> &species_types)
   {
     std::vector<double> v{f.number_density, f.density, f.solid_fraction};
     for (int a = 0; a < dim; ++a)
@@ -65,6 +71,14 @@ namespace granular::cg
       for (int a = 0; a < dim; ++a)
         for (int b = 0; b < dim; ++b)
           v.push_back(f.velocity_gradient(a, b));
+    if (f.species_solid_fraction.size() != species_types.size())
+      throw std::logic_error("cg::flatten: fields with " +
+                             std::to_string(f.species_solid_fraction.size()) +
+                             " species for columns of " + std::to_string(species_types.size()));
+    for (std::size_t k = 0; k < species_types.size(); ++k)
+      v.push_back(f.species_solid_fraction[k]);
+    for (std::size_t k = 0; k < species_types.size(); ++k)
+      v.push_back(f.species_fraction(k));
     return v;
   }
 } // namespace granular::cg

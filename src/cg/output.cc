@@ -44,13 +44,14 @@ namespace granular::cg
   io::Table fields_table(const CoarseGrainer &cg, const std::vector<Fields> &fields)
   {
     std::vector<std::string> names = coordinate_names(cg);
-    for (const std::string &n : field_names(cg.options().dimension, cg.options().velocity_gradient))
+    const CoarseGrainingOptions &o = cg.options();
+    for (const std::string &n : field_names(o.dimension, o.velocity_gradient, o.species_types))
       names.push_back(n);
     io::Table t(names);
     for (std::size_t k = 0; k < fields.size(); ++k)
       {
         std::vector<double> row = coordinates(cg, k);
-        for (double v : flatten(fields[k], cg.options().dimension, cg.options().velocity_gradient))
+        for (double v : flatten(fields[k], o.dimension, o.velocity_gradient, o.species_types))
           row.push_back(v);
         t.add_row(row);
       }

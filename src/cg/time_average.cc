@@ -5,11 +5,13 @@
 
 namespace granular::cg
 {
-  TimeAverage::TimeAverage(std::size_t n_points, int dimension, bool gradient)
+  TimeAverage::TimeAverage(std::size_t n_points, int dimension, bool gradient,
+                           std::vector<int> species_types)
     : points(n_points)
     , dim(dimension)
     , with_gradient(gradient)
-    , column_names(field_names(dimension, gradient))
+    , species(std::move(species_types))
+    , column_names(field_names(dimension, gradient, species))
     , m(n_points, std::vector<double>(column_names.size(), 0.0))
     , m2(m)
   {}
@@ -25,7 +27,7 @@ namespace granular::cg
     ++n;
     for (std::size_t k = 0; k < points; ++k)
       {
-        const std::vector<double> v = flatten(fields[k], dim, with_gradient);
+        const std::vector<double> v = flatten(fields[k], dim, with_gradient, species);
         for (std::size_t j = 0; j < v.size(); ++j)
           {
             const double delta = v[j] - m[k][j];
@@ -60,7 +62,7 @@ namespace granular::cg
                            double t_begin, double t_end)
   {
     TimeAverage avg(cg.evaluation_set().size(), cg.options().dimension,
-                    cg.options().velocity_gradient);
+                    cg.options().velocity_gradient, cg.options().species_types);
     for (const Snapshot &s : snapshots)
       if (s.time >= t_begin && s.time <= t_end)
         avg.add(cg.evaluate(s), s.time);

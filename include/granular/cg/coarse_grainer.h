@@ -41,6 +41,14 @@ namespace granular::cg
     /// Also compute Fields::velocity_gradient (gaussian or lucy kernels,
     /// resolved points or profiles; InputError otherwise).
     bool velocity_gradient = false;
+    /// Particle types (Particle::type; our DEM writes species + 1) whose solid
+    /// fractions are also resolved one by one, in this order, into
+    /// Fields::species_solid_fraction (and the columns phi_type<t>,
+    /// fraction_type<t>). Each particle adds the same term V_i G to its type's
+    /// entry as to the total, so the entries sum to the total when every type
+    /// present is listed; particles of other types count in the total only.
+    /// Distinct types; empty: no per-species fields.
+    std::vector<int> species_types{};
   };
 
   class CoarseGrainer
@@ -77,8 +85,10 @@ namespace granular::cg
     double   branch_weight_box(const Geometry &geo, const Contact &c) const;
     void     check_contacts(const Geometry &geo, const Snapshot &snapshot) const;
     void     check_finite(const Snapshot &snapshot) const;
+    /// `slot[i]`: index into species_types of particle i's type, or -1.
     void     add_particles(const Geometry &geo, const Snapshot &s, const Eigen::Vector3d &point,
-                           const std::vector<std::size_t> &candidates, Fields &f) const;
+                           const std::vector<std::size_t> &candidates, const std::vector<int> &slot,
+                           Fields &f) const;
 
     CoarseGrainingOptions opts;
     EvaluationSet         set;

@@ -53,6 +53,16 @@ namespace granular::cg
     /// exactly. A profile resolves only the column of its axis; 0 where
     /// rho = 0.
     Eigen::Matrix3d velocity_gradient = Eigen::Matrix3d::Zero();
+    /// φ_s of each type in CoarseGrainingOptions::species_types, same order
+    /// (empty without species): φ_s = Σ_{i of type s} V_i G(r − r_i).
+    std::vector<double> species_solid_fraction{};
+
+    /// φ_s / φ of the k-th listed type (e.g. the heavy fraction φ_heavy/φ);
+    /// 0 where φ = 0.
+    double species_fraction(std::size_t k) const
+    {
+      return solid_fraction > 0.0 ? species_solid_fraction.at(k) / solid_fraction : 0.0;
+    }
 
     Eigen::Matrix3d stress() const { return contact_stress + kinetic_stress; }
     /// P = tr(sigma) / dim (thesis 6B: P = (sxx + syy + szz) / 3).
@@ -62,12 +72,16 @@ namespace granular::cg
 
   /// Column names with units of flatten(): "n_per_m3", "rho_kg_per_m3", "phi",
   /// "ux_m_per_s"..., "sxz_Pa" (total), "csxz_Pa" (contact), "ksxz_Pa"
-  /// (kinetic), "P_Pa", "Pc_Pa", "T_J", "T_m2_per_s2", and with `gradient`
-  /// the velocity gradient "dux_dz_per_s"...
-  std::vector<std::string> field_names(int dim = 3, bool gradient = false);
+  /// (kinetic), "P_Pa", "Pc_Pa", "T_J", "T_m2_per_s2", with `gradient`
+  /// the velocity gradient "dux_dz_per_s"..., and for each of `species_types`
+  /// "phi_type<t>" and then for each "fraction_type<t>" (φ_s/φ).
+  std::vector<std::string> field_names(int dim = 3, bool gradient = false,
+                                       const std::vector<int> &species_types = {});
 
-  /// The fields in the order of field_names(dim, gradient).
-  std::vector<double> flatten(const Fields &f, int dim = 3, bool gradient = false);
+  /// The fields in the order of field_names(dim, gradient, species_types);
+  /// `species_types` must be those the fields were computed with.
+  std::vector<double> flatten(const Fields &f, int dim = 3, bool gradient = false,
+                              const std::vector<int> &species_types = {});
 } // namespace granular::cg
 
 #endif

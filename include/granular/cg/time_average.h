@@ -20,8 +20,10 @@ namespace granular::cg
   class TimeAverage
   {
   public:
-    /// `gradient`: also average the velocity gradient (see field_names()).
-    TimeAverage(std::size_t n_points, int dimension = 3, bool gradient = false);
+    /// `gradient`: also average the velocity gradient; `species_types`: the
+    /// per-species solid fractions (see field_names()).
+    TimeAverage(std::size_t n_points, int dimension = 3, bool gradient = false,
+                std::vector<int> species_types = {});
 
     /// Adds one snapshot's fields (one Fields per point) taken at `time`.
     void add(const std::vector<Fields> &fields, double time);
@@ -43,6 +45,7 @@ namespace granular::cg
     std::size_t                      points;
     int                              dim;
     bool                             with_gradient;
+    std::vector<int>                 species;
     std::size_t                      n = 0;
     double                           t_first = 0.0, t_last = 0.0;
     std::vector<std::string>         column_names;
