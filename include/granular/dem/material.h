@@ -12,6 +12,8 @@
  * Both sets live in PairCoefficients; each sub-model reads the fields it needs.
  */
 
+#include <cmath>
+#include <random>
 #include <vector>
 
 namespace granular::dem
@@ -73,6 +75,30 @@ namespace granular::dem
    * (LIGGGHTS' check/timestep/gran); reported, the automatic dt uses the contact time.
    */
   double rayleigh_time(const Material &m, double radius);
+
+  /// Per-species size distribution: d uniform in [d (1 - p), d (1 + p)].
+  struct SpeciesSize
+  {
+    double diameter       = 5e-3; ///< [m]
+    double polydispersity = 0.0;  ///< [-] p (thesis: 0.1)
+
+    /// A diameter [m] drawn uniformly from [d (1 - p), d (1 + p)].
+    template <class Random>
+    double sample_diameter(Random &rng) const
+    {
+      std::uniform_real_distribution<double> u(1.0 - polydispersity, 1.0 + polydispersity);
+      return diameter * u(rng);
+    }
+    double largest() const { return diameter * (1.0 + polydispersity); }
+    /// Mean volume π <d³>/6 = π d³ (1 + p²)/6 (dimension 3) or mean area
+    /// π <d²>/4 = π d² (1 + p²/3)/4 (dimension 2, disks) of the distribution.
+    double mean_measure(int dimension) const
+    {
+      const double p2 = polydispersity * polydispersity;
+      return dimension == 2 ? M_PI / 4.0 * diameter * diameter * (1.0 + p2 / 3.0)
+                            : M_PI / 6.0 * diameter * diameter * diameter * (1.0 + p2);
+    }
+  };
 } // namespace granular::dem
 
 #endif

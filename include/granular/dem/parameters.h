@@ -12,7 +12,6 @@
 #include <granular/dem/material.h>
 #include <granular/dem/system.h>
 
-#include <random>
 #include <vector>
 
 namespace dealii
@@ -22,21 +21,6 @@ namespace dealii
 
 namespace granular::dem
 {
-  /// Per-species size distribution: d uniform in [d (1 - p), d (1 + p)].
-  struct SpeciesSize
-  {
-    double diameter       = 5e-3; ///< [m]
-    double polydispersity = 0.0;  ///< [-] p (thesis: 0.1)
-
-    /// A diameter [m] drawn uniformly from [d (1 - p), d (1 + p)].
-    template <class Random>
-    double sample_diameter(Random &rng) const
-    {
-      std::uniform_real_distribution<double> u(1.0 - polydispersity, 1.0 + polydispersity);
-      return diameter * u(rng);
-    }
-  };
-
   struct DemParameters
   {
     static constexpr int max_species = 4;
