@@ -51,7 +51,7 @@ TEST_CASE("cg species: per-species solid fractions sum to the total to 1e-12", "
   for (const int dim : {3, 2})
     for (const KernelType kernel : {KernelType::gaussian, KernelType::heaviside})
       {
-        const Snapshot snap = random_particles(dim, dim == 3 ? 600 : 300, 11 + dim);
+        const Snapshot snap = random_particles(dim, dim == 3 ? 600 : 100, 11 + dim); // mean phi 0.3, 0.8
         const EvaluationSet sets[] = {
           EvaluationSet::grid(Vector3d::Zero(), Vector3d::Constant(10 * d),
                               {{5, 5, dim == 3 ? 5 : 1}}),
