@@ -71,13 +71,15 @@ namespace granular::continuum
     struct LocalSystem
     {
       explicit LocalSystem(unsigned int n)
-        : matrix(n, n), prec(n, n), rhs(n), sym_grad_phi(n), phi_u(n), grad_phi_u(n), div_phi(n), phi_p(n)
+        : matrix(n, n), prec(n, n), lap(n, n), rhs(n), sym_grad_phi(n), phi_u(n), grad_phi_u(n), div_phi(n), phi_p(n)
+        , grad_phi_p(n)
       {}
 
       void reset()
       {
         matrix = 0;
         prec   = 0;
+        lap    = 0;
         rhs    = 0;
       }
 
@@ -92,7 +94,16 @@ namespace granular::continuum
             grad_phi_u[k]   = fe_values[velocities].gradient(k, q);
             div_phi[k]      = fe_values[velocities].divergence(k, q);
             phi_p[k]        = fe_values[pressure].value(k, q);
+            grad_phi_p[k]   = fe_values[pressure].gradient(k, q);
           }
+      }
+
+      /// The Cahouet–Chabard Laplacian ∫ (1/ρ) ∇q·∇p + shift (1/ρ) q p at one point.
+      void add_schur_laplacian(double inverse_density, double shift, double JxW)
+      {
+        for (unsigned int i = 0; i < rhs.size(); ++i)
+          for (unsigned int j = 0; j < rhs.size(); ++j)
+            lap(i, j) += inverse_density * (grad_phi_p[i] * grad_phi_p[j] + shift * phi_p[i] * phi_p[j]) * JxW;
       }
 
       struct Coefficients
@@ -155,23 +166,35 @@ namespace granular::continuum
           }
       }
 
-      FullMatrix<double>                   matrix, prec;
+      FullMatrix<double>                   matrix, prec, lap;
       Vector<double>                       rhs;
       std::vector<SymmetricTensor<2, dim>> sym_grad_phi;
       std::vector<Tensor<1, dim>>          phi_u;
       std::vector<Tensor<2, dim>>          grad_phi_u;
       std::vector<double>                  div_phi, phi_p;
+      std::vector<Tensor<1, dim>>          grad_phi_p;
     };
   } // namespace
 
   template <int dim>
   double StokesProblem<dim>::Data::assemble(AssemblyMode mode, bool assemble_matrix)
   {
+    // The Cahouet–Chabard Laplacian comes with the transient terms; a
+    // shift of 1e-8/diameter² keeps it invertible when no boundary fixes
+    // the pressure (pure Neumann), without changing it where it matters.
+    const bool with_laplacian = assemble_matrix && transient.active && transient.mass_coefficient > 0;
     if (assemble_matrix)
       {
         system_matrix         = 0;
         preconditioner_matrix = 0;
       }
+    if (with_laplacian)
+      schur_laplacian = 0;
+    schur_laplacian_assembled = with_laplacian;
+    double diameter2 = 0;
+    for (unsigned int k = 0; k < geometry.lower.size(); ++k)
+      diameter2 += (geometry.upper[k] - geometry.lower[k]) * (geometry.upper[k] - geometry.lower[k]);
+    const double laplacian_shift = 1e-8 / diameter2;
     system_rhs = 0;
 
     const QGauss<dim> quadrature(fe.degree + 1); // degree 3: exact for Q2 products
@@ -232,6 +255,8 @@ namespace granular::continuum
                   tr.u      = in.velocity[q];
                   tr.grad_u = grad_u[q];
                   local.add_transient(tr, assemble_matrix, fe_values.JxW(q));
+                  if (with_laplacian)
+                    local.add_schur_laplacian(1.0 / out.density[q], laplacian_shift, fe_values.JxW(q));
                 }
             }
           cell->get_dof_indices(dof_indices);
@@ -240,6 +265,8 @@ namespace granular::continuum
               zero_constraints.distribute_local_to_global(local.matrix, local.rhs, dof_indices,
                                                           system_matrix, system_rhs);
               zero_constraints.distribute_local_to_global(local.prec, dof_indices, preconditioner_matrix);
+              if (with_laplacian)
+                zero_constraints.distribute_local_to_global(local.lap, dof_indices, schur_laplacian);
             }
           else
             zero_constraints.distribute_local_to_global(local.rhs, dof_indices, system_rhs);
@@ -256,6 +283,8 @@ namespace granular::continuum
         system_matrix.compress(VectorOperation::add);
         preconditioner_matrix.compress(VectorOperation::add);
       }
+    if (with_laplacian)
+      schur_laplacian.compress(VectorOperation::add);
     system_rhs.compress(VectorOperation::add);
     const double norm = system_rhs.l2_norm();
     if (!std::isfinite(norm))

@@ -42,10 +42,9 @@ namespace granular::continuum
    * (Σ β_k u^{n−k})/Δt, evaluated from `history` (a ghosted solution-type
    * vector; only its velocity is read). The convective term is linearised
    * about the current iterate: Newton adds (w·∇)u + (u·∇)w, Picard (Oseen)
-   * only (u·∇)w, for the increment w. The Schur preconditioner keeps its
-   * 1/η mass matrix (no Cahouet–Chabard Laplacian part): adequate while
-   * ρ h²/(η Δt) stays O(1–10), as in the chute start-up (FGMRES counts
-   * are reported per step).
+   * only (u·∇)w, for the increment w. The Schur preconditioner then gets
+   * the Cahouet–Chabard part a L_p(1/ρ)⁻¹ next to the 1/η mass matrix, so
+   * it stays good when ρ a h²/η ≫ 1 (stokes_linear_solver.cc).
    */
   template <class BlockVector>
   struct TransientTerms
@@ -121,11 +120,20 @@ namespace granular::continuum
 
     dealii::TrilinosWrappers::BlockSparseMatrix system_matrix;
     dealii::TrilinosWrappers::BlockSparseMatrix preconditioner_matrix; ///< (1,1): M_p/η
+    /// (1,1): the pressure Laplacian ∫ (1/ρ) ∇q·∇p (+ a tiny mass shift),
+    /// the Cahouet–Chabard part of the Schur preconditioner; assembled
+    /// with the transient terms only (stokes_linear_solver.cc).
+    dealii::TrilinosWrappers::BlockSparseMatrix schur_laplacian;
+    bool schur_laplacian_assembled = false;
     BlockVector solution;     ///< ghosted, satisfies nonzero_constraints
     BlockVector system_rhs;   ///< owned
     BlockVector update;       ///< owned
 
     bool   pressure_fixed_by_boundary = false; ///< a traction-free face exists
+    /// ≥ 0: a closed box's pressure level is set so that the mean of p
+    /// over this boundary is 0 (the two-phase flow's lid: the contact
+    /// pressure vanishes at the top of the bed); −1: zero domain mean.
+    int    pressure_reference_boundary = -1;
     double regularisation_shear_rate  = 0.0;   ///< current continuation δ
     TransientTerms<BlockVector> transient;     ///< off for a steady solve
     /// The phase (composition) at a cell's points, for a two-phase flow

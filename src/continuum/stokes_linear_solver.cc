@@ -8,6 +8,16 @@
 // S⁻¹ (step-32's choice). FGMRES, not GMRES, because the inner CG makes
 // the preconditioner vary from one application to the next. B1 is the
 // Newton (0,1) block, which contains the ∂η/∂p term and differs from Bᵀ.
+//
+// With the transient terms the velocity block is ρ a M + A(η), whose Schur
+// complement behaves like M_p(1/η) for slow (viscous) and like
+// L_p(1/ρ)/a for fast (inertial) steps. The Cahouet–Chabard approximation
+// adds both inverses,
+//
+//   S⁻¹ ≈ M_p(1/η)⁻¹ + a L_p(1/ρ)⁻¹,   L_p(1/ρ) = ∫ (1/ρ) ∇q·∇p,
+//
+// the second applied by one AMG V-cycle; it keeps the FGMRES count flat
+// as ρ a h²/η grows (docs/theory/two_phase.md has the measured counts).
 #include "stokes_data.h"
 
 #include <granular/core/errors.h>
@@ -18,6 +28,7 @@
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_precondition.h>
 
+#include <memory>
 #include <sstream>
 
 namespace granular::continuum
@@ -35,8 +46,11 @@ namespace granular::continuum
       BlockTriangularPreconditioner(const TrilinosWrappers::BlockSparseMatrix &system,
                                     const TrilinosWrappers::SparseMatrix      &schur_mass,
                                     const TrilinosWrappers::PreconditionAMG   &amg,
-                                    const TrilinosWrappers::PreconditionJacobi &jacobi)
-        : system(system), schur_mass(schur_mass), amg(amg), jacobi(jacobi)
+                                    const TrilinosWrappers::PreconditionJacobi &jacobi,
+                                    const TrilinosWrappers::PreconditionAMG   *laplacian_amg = nullptr,
+                                    double                                     mass_coefficient = 0.0)
+        : system(system), schur_mass(schur_mass), amg(amg), jacobi(jacobi), laplacian_amg(laplacian_amg)
+        , mass_coefficient(mass_coefficient)
       {}
 
       void vmult(BlockVector &dst, const BlockVector &src) const
@@ -47,6 +61,13 @@ namespace granular::continuum
           SolverCG<Vector> cg(control);
           dst.block(1) = 0;
           cg.solve(schur_mass, dst.block(1), src.block(1), jacobi);
+          if (laplacian_amg)
+            {
+              // Cahouet–Chabard: + a L_p(1/ρ)⁻¹ src_p, one V-cycle.
+              Vector inertial(src.block(1));
+              laplacian_amg->vmult(inertial, src.block(1));
+              dst.block(1).add(mass_coefficient, inertial);
+            }
           dst.block(1) *= -1.0;
         }
         // Velocity: dst_u = A⁻¹ (src_u − B1 dst_p).
@@ -62,6 +83,8 @@ namespace granular::continuum
       const TrilinosWrappers::SparseMatrix       &schur_mass;
       const TrilinosWrappers::PreconditionAMG    &amg;
       const TrilinosWrappers::PreconditionJacobi &jacobi;
+      const TrilinosWrappers::PreconditionAMG    *laplacian_amg;
+      double                                      mass_coefficient;
     };
   } // namespace
 
@@ -84,8 +107,18 @@ namespace granular::continuum
     TrilinosWrappers::PreconditionJacobi jacobi;
     jacobi.initialize(preconditioner_matrix.block(1, 1));
 
-    const BlockTriangularPreconditioner preconditioner(system_matrix, preconditioner_matrix.block(1, 1),
-                                                       amg, jacobi);
+    std::unique_ptr<TrilinosWrappers::PreconditionAMG> laplacian_amg;
+    if (schur_laplacian_assembled)
+      {
+        TrilinosWrappers::PreconditionAMG::AdditionalData lap_data;
+        lap_data.elliptic              = true;
+        lap_data.higher_order_elements = false;
+        lap_data.smoother_sweeps       = 2;
+        laplacian_amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+        laplacian_amg->initialize(schur_laplacian.block(1, 1), lap_data);
+      }
+    const BlockTriangularPreconditioner preconditioner(system_matrix, preconditioner_matrix.block(1, 1), amg,
+                                                       jacobi, laplacian_amg.get(), transient.mass_coefficient);
     SolverControl control(settings.max_linear_iterations, tolerance);
     SolverFGMRES<BlockVector> solver(control, SolverFGMRES<BlockVector>::AdditionalData(100));
     update = 0;

@@ -10,6 +10,7 @@
 #include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/grid_tools.h>
@@ -205,6 +206,8 @@ namespace granular::continuum
     };
     make_matrix(false, system_matrix);
     make_matrix(true, preconditioner_matrix);
+    make_matrix(true, schur_laplacian);
+    schur_laplacian_assembled = false;
 
     solution.reinit(owned_partitioning, relevant_partitioning, comm);
     system_rhs.reinit(owned_partitioning, comm);
@@ -218,8 +221,31 @@ namespace granular::continuum
       return;
     BlockVector ghosted(owned_partitioning, relevant_partitioning, comm);
     ghosted = owned;
-    const double mean =
-      VectorTools::compute_mean_value(dof_handler, QGauss<dim>(2), ghosted, dim);
+    double mean = 0;
+    if (pressure_reference_boundary < 0)
+      mean = VectorTools::compute_mean_value(dof_handler, QGauss<dim>(2), ghosted, dim);
+    else
+      {
+        // The mean of p over the reference boundary.
+        const QGauss<dim - 1>            quadrature(2);
+        FEFaceValues<dim>                face_values(fe, quadrature, update_values | update_JxW_values);
+        const FEValuesExtractors::Scalar pressure(dim);
+        std::vector<double>              p(quadrature.size());
+        double                           integral = 0, area = 0;
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const auto f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  cell->face(f)->boundary_id() == types::boundary_id(pressure_reference_boundary))
+                {
+                  face_values.reinit(cell, f);
+                  face_values[pressure].get_function_values(ghosted, p);
+                  for (unsigned int q = 0; q < p.size(); ++q)
+                    integral += p[q] * face_values.JxW(q), area += face_values.JxW(q);
+                }
+        area = Utilities::MPI::sum(area, comm);
+        mean = area > 0 ? Utilities::MPI::sum(integral, comm) / area : 0.0;
+      }
     // Q1 nodal values: adding a constant to every pressure dof shifts p by
     // that constant and keeps hanging/periodic constraints satisfied.
     owned.block(1).add(-mean);

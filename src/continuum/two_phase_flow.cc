@@ -55,6 +55,9 @@ namespace granular::continuum
     ps.entropy_c_R      = settings.entropy_c_R;
     ps.solver_tolerance = settings.phase_solver_tolerance;
     d->phase            = std::make_unique<PhaseField<dim>>(d->problem.d->triangulation, periodic, ps);
+    // A closed bed: the contact pressure is zero at its top (the lid), not
+    // zero on average; the yield stress μ_s P depends on the level.
+    d->problem.d->pressure_reference_boundary = 2 * dim - 1;
   }
 
   template <int dim>

@@ -241,13 +241,14 @@ granular_e2e(chute_startup
   --file ${work}/chute_startup checkpoint/state
   -- ${granular} ${params}/chute-startup.prm --output ${work}/chute_startup)
 # Killed at t = 0.5 s (End time 0.5, checkpoint at step 50) and resumed to 1 s
-# in the same directory: the final surface velocity equals the uninterrupted
-# run's 0.4452364733128153 (bit-equal when measured; tolerance 1e-9 for other
-# BLAS/compilers; the unit test checks the restart to 1e-12).
+# in the same directory: the final surface velocity equals that of an
+# uninterrupted run made in the same test (bit-equal when measured; 1e-12
+# allows nothing but round-off; the unit test checks the restart to 1e-12).
 granular_e2e(chute_startup_resume
-  --exit 0 --figure ${work}/chute_startup_resume final_surface_velocity_fe_m_per_s 0.4452364733128153 1e-9
+  --exit 0 --same ${work}/chute_startup_resume_uninterrupted ${work}/chute_startup_resume
+     final_surface_velocity_fe_m_per_s 1e-12
   --stdout "resumed from the checkpoint at t = 0.5 s, step 50"
-  -- sh -c "'${granular}' '${params}/chute-startup.prm' --output '${work}/chute_startup_resume' --set 'Time stepping/End time=0.5' --set 'Chute startup/Field output interval=0' > /dev/null && '${granular}' '${params}/chute-startup.prm' --output '${work}/chute_startup_resume' --set 'Time stepping/Resume from checkpoint=true' --set 'Chute startup/Field output interval=0'")
+  -- sh -c "'${granular}' '${params}/chute-startup.prm' --output '${work}/chute_startup_resume_uninterrupted' --set 'Chute startup/Field output interval=0' > /dev/null && '${granular}' '${params}/chute-startup.prm' --output '${work}/chute_startup_resume' --set 'Time stepping/End time=0.5' --set 'Chute startup/Field output interval=0' > /dev/null && '${granular}' '${params}/chute-startup.prm' --output '${work}/chute_startup_resume' --set 'Time stepping/Resume from checkpoint=true' --set 'Chute startup/Field output interval=0'")
 # Collapse: one Newton iteration never meets 1e-9, every attempt is rejected;
 # 1e-3 -> 5e-4 -> 2.5e-4 -> 1.25e-4 < 2e-4: exit 3 with t, dt and residuals.
 granular_e2e(chute_startup_collapse
@@ -341,3 +342,5 @@ granular_e2e(bingham_poiseuille_hdf5
 
 # Probe cases of issue 11 (hostile input, signals, the fuzzer).
 include(probe_cases.cmake)
+# The two-phase Rayleigh-Taylor scene.
+include(rayleigh_taylor.cmake)

@@ -3,14 +3,16 @@
 
 usage: check_run.py --exit N [--absent DIR] [--stderr TEXT] [--stdout TEXT]
                     [--figure DIR KEY VALUE RELTOL]... [--below DIR KEY BOUND]...
-                    [--above DIR KEY BOUND]...
+                    [--above DIR KEY BOUND]... [--same DIR_A DIR_B KEY RELTOL]...
                     [--status DIR STATUS] [--file DIR NAME]...
                     [--once TEXT] -- COMMAND...
 
 Runs COMMAND, then checks the exit code, that DIR does not exist (nothing
 written on bad input), that stderr/stdout contain TEXT, that
 DIR/summary.json has key_figures[KEY] within RELTOL of VALUE, that files
-exist, and that TEXT is printed exactly once (MPI runs print on rank 0).
+exist, that two runs' key_figures[KEY] agree within RELTOL (--same: a
+resumed run against the uninterrupted one, two ranks against one), and that
+TEXT is printed exactly once (MPI runs print on rank 0).
 """
 import json, os, subprocess, sys
 
@@ -63,6 +65,18 @@ def main(argv):
                 failures.append(f"{key} = {got}, expected {o[2:]} {bound}")
             else:
                 print(f"  {key} = {got} ({'<' if below else '>'} {bound})")
+        elif o == "--same":
+            a, b, key, tol = opts[i + 1:i + 5]; i += 5
+            got = []
+            for d in (a, b):
+                with open(os.path.join(d, "summary.json")) as f:
+                    got.append(json.load(f)["key_figures"].get(key))
+            if None in got:
+                failures.append(f"{key} missing in {a} or {b}")
+            elif abs(got[0] - got[1]) > float(tol) * abs(got[0]):
+                failures.append(f"{key}: {got[0]} ({a}) and {got[1]} ({b}) differ by more than {tol} relative")
+            else:
+                print(f"  {key}: {got[0]} and {got[1]} agree within {tol}")
         elif o == "--status":
             d, want = opts[i + 1:i + 3]; i += 3
             with open(os.path.join(d, "summary.json")) as f:
