@@ -55,6 +55,10 @@ namespace granular::analysis
 
   /// The value heavy_fraction_field() gives a cell that holds no weight.
   constexpr double empty_cell = -1.0;
+  /// Whether a value marks an empty cell. A continuum phase field dips a
+  /// little below 0 (the discrete field's undershoot), so only values far
+  /// below, near empty_cell, count as empty.
+  constexpr bool is_empty(double value) { return value < 0.5 * empty_cell; }
 
   /**
    * Heavy-fraction field of a point set: the box [x_lo, x_hi] × [z_lo, z_hi]

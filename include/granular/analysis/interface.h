@@ -29,7 +29,7 @@ namespace granular::analysis
    * the scan goes upward from the bottom and takes the FIRST crossing of
    * `level` (a value < level followed by one ≥ level), linearly interpolated
    * between the two samples that bracket it; a finger folded over the column
-   * thus gives its lowest crossing. Empty cells (value < 0) are skipped: the
+   * thus gives its lowest crossing. Empty cells (is_empty: near −1) are skipped: the
    * interpolation bridges them. A column with no crossing gets the z of its
    * lowest non-empty sample if that sample is already ≥ level (heavy down to
    * the bottom: the interface is at or below it), or the z of its highest
@@ -46,6 +46,19 @@ namespace granular::analysis
    */
   InterfaceProfile extract_interface(const GridField &field, double level = 0.5,
                                      double wall_margin = 0.0);
+
+  /**
+   * The equivalent height of every column: z_top − ∫ c dz, the height the
+   * interface would have if the column's heavy phase sat above it
+   * undiluted. The samples in z must be cell centres of [z0 − dz/2,
+   * z0 + (nz − ½) dz] (midpoint rule). For a displaced profile c(z − ζ(x))
+   * of any shape or width this is the displacement ζ exactly, so mode
+   * amplitudes do not depend on how the interface is smeared or where it
+   * sits against the grid: the measure for linear growth rates. For folded
+   * fingers it is not the contour. Throws InputError for an invalid field,
+   * an empty (is_empty) or NaN value, or a bad wall margin.
+   */
+  InterfaceProfile equivalent_height_interface(const GridField &field, double wall_margin = 0.0);
 
   /**
    * The same from a point set: heavy_fraction_field(points, x_lo, x_hi, nx,
