@@ -59,8 +59,8 @@ namespace granular::continuum
         throw InputError(name + " medium: no rheology law given");
       if (!(m.bulk_density > 0) || !std::isfinite(m.bulk_density))
         throw InputError(name + " medium: bulk density must be > 0 [kg/m^3], got " + std::to_string(m.bulk_density));
-      if (!(m.support_fraction >= 0 && m.support_fraction <= 1))
-        throw InputError(name + " medium: gas support fraction must lie in [0, 1], got " +
+      if (!(m.support_fraction >= 0) || !std::isfinite(m.support_fraction))
+        throw InputError(name + " medium: gas support fraction must be >= 0, got " +
                          std::to_string(m.support_fraction));
       if (m.grain_diameter < 0 || !(m.particle_density > 0))
         throw InputError(name + " medium: grain diameter must be >= 0 [m] and particle density > 0 [kg/m^3]");
@@ -96,13 +96,11 @@ namespace granular::continuum
         out.d_viscosity_d_pressure[q] =
           point.d_eta_d_pressure(eta.d_a * vh.d_eta_d_pressure + eta.d_b * vl.d_eta_d_pressure);
         out.density[q] = mix(prm.density_mixing, c, H.bulk_density, L.bulk_density).value;
-        // The net weight can vanish in a fully supported medium; the
-        // harmonic and geometric rules need positive arguments, so a tiny
-        // floor stands in for zero there (it changes f by < 1e-12 ρ g).
-        const double floor_w = 1e-12 * std::max(H.bulk_density, L.bulk_density);
-        const double w_H = std::max((1 - H.support_fraction) * H.bulk_density, floor_w);
-        const double w_L = std::max((1 - L.support_fraction) * L.bulk_density, floor_w);
-        out.body_force[q] = mix(prm.density_mixing, c, w_H, w_L).value * prm.gravity;
+        // The net weight may vanish or change sign (a medium the gas
+        // pushes up): it mixes arithmetically, the volume average.
+        const double w_H = (1 - H.support_fraction) * H.bulk_density;
+        const double w_L = (1 - L.support_fraction) * L.bulk_density;
+        out.body_force[q] = (c * w_H + (1 - c) * w_L) * prm.gravity;
         const double d   = c * H.grain_diameter + (1 - c) * L.grain_diameter;
         const double rho = c * H.particle_density + (1 - c) * L.particle_density;
         out.inertial_number[q] = d > 0 ? point.rate * d / std::sqrt(point.pressure_law / rho) : 0.0;

@@ -37,6 +37,10 @@ namespace granular::fluidization
     prm.declare_entry("Effective gravity", "0", Patterns::Double(0, 1e300),
                       "[m/s^2] prescribed: > 0 sets both support fractions to 1 - g_eff/g (the stability "
                       "module's (eta, g_eff) calibration); 0: use the two support fractions.");
+    prm.declare_entry("Gas pressure gradient", "0", Patterns::Double(0, 1e300),
+                      "[Pa/m] prescribed: > 0 (and Effective gravity 0): the gas carries this force per volume in "
+                      "both media, s_i = G/(phi_i rho_i g); the density contrast stays whole, the contact pressure "
+                      "falls (a medium with s_i > 1 is pushed up and its contact pressure floored).");
     prm.declare_entry("Heavy support fraction", "0", Patterns::Double(0, 1),
                       "[-] prescribed: share of the heavy medium's weight the gas carries.");
     prm.declare_entry("Light support fraction", "0", Patterns::Double(0, 1),
@@ -55,6 +59,7 @@ namespace granular::fluidization
     model = m == "none" ? Model::none : m == "prescribed" ? Model::prescribed : Model::drag;
     gravity              = prm.get_double("Gravity");
     effective_gravity    = prm.get_double("Effective gravity");
+    pressure_gradient    = prm.get_double("Gas pressure gradient");
     heavy_support        = prm.get_double("Heavy support fraction");
     light_support        = prm.get_double("Light support fraction");
     superficial_velocity = prm.get_double("Superficial gas velocity");
@@ -64,6 +69,8 @@ namespace granular::fluidization
     if (model == Model::prescribed && effective_gravity > gravity)
       throw InputError("Fluidization/Effective gravity: must be <= Gravity (" + std::to_string(gravity) +
                        " m/s^2), got " + std::to_string(effective_gravity));
+    if (model == Model::prescribed && effective_gravity > 0 && pressure_gradient > 0)
+      throw InputError("Fluidization: set either Effective gravity or Gas pressure gradient, not both");
   }
 
   SupportFractions FluidizationModel::support_fractions(const Grains &heavy, const Grains &light) const
@@ -75,6 +82,9 @@ namespace granular::fluidization
         case Model::prescribed:
           if (effective_gravity > 0)
             return {1 - effective_gravity / gravity, 1 - effective_gravity / gravity};
+          if (pressure_gradient > 0)
+            return {pressure_gradient / (heavy.solid_fraction * heavy.particle_density * gravity),
+                    pressure_gradient / (light.solid_fraction * light.particle_density * gravity)};
           return {heavy_support, light_support};
         case Model::drag:
           return {gas_support_fraction(heavy.diameter, heavy.particle_density, heavy.solid_fraction, gravity,
@@ -93,6 +103,8 @@ namespace granular::fluidization
       {
         if (effective_gravity > 0)
           s << ": effective gravity " << effective_gravity << " m/s^2 of g = " << gravity << " m/s^2";
+        else if (pressure_gradient > 0)
+          s << ": gas pressure gradient " << pressure_gradient << " Pa/m in both media";
         else
           s << ": support fractions heavy " << heavy_support << ", light " << light_support;
       }

@@ -46,7 +46,8 @@ namespace granular
                                                    "phase_iterations", "rejected_attempts", "wall_time_s"}};
       io::Table                        interface{{"time_s", "x_m", "z_m"}};
       io::Table                        spectrum{{"time_s", "k_per_m", "amplitude_m"}};
-      analysis::InterfaceHistory       history;
+      std::vector<double>              times;
+      std::vector<analysis::Spectrum>  spectra;
       std::vector<analysis::InterfaceProfile> profiles;
       std::vector<double>              pressure;  ///< mean contact pressure on the interface [Pa]
       std::vector<double>              amplitude; ///< max − min of z(x) [m]
@@ -73,9 +74,9 @@ namespace granular
       void run_in(RunContext &ctx);
       template <int dim>
       void sample(const continuum::TwoPhaseFlow<dim> &flow, double t, Record &r) const;
-      void analyse(RunContext &ctx, Record &r, double wall_time) const;
-      void write_plots(RunContext &ctx, const Record &r, const std::vector<analysis::GrowthFit> &fits,
-                       std::size_t mode_c) const;
+      void analyse(RunContext &ctx, Record &r, double wall_time, double min_cell) const;
+      void write_plots(RunContext &ctx, const Record &r, const analysis::InterfaceHistory &history,
+                       const std::vector<analysis::GrowthFit> &fits, std::size_t mode_c) const;
       analysis::Basis basis() const;
     };
 
@@ -91,7 +92,9 @@ namespace granular
     template <int dim>
     void RayleighTaylorScene::sample(const continuum::TwoPhaseFlow<dim> &flow, const double t, Record &r) const
     {
-      const unsigned int nx = setup.interface_samples;
+      const unsigned int nx = setup.interface_samples > 0 ?
+                                setup.interface_samples :
+                                std::max(64u, unsigned(std::lround(2 * setup.width / flow.min_cell_size())));
       const unsigned int nz = std::max(8u, unsigned(std::lround(nx * setup.height() / setup.width)));
       analysis::GridField field;
       field.nx = nx, field.nz = nz;
@@ -100,8 +103,10 @@ namespace granular
       field.x_sampling = analysis::Sampling::cell_centres;
       field.values     = flow.sample_phase(nx, nz);
       const analysis::InterfaceProfile profile = analysis::extract_interface(field, 0.5, setup.wall_margin);
-      const analysis::Spectrum         spectrum = analysis::amplitude_spectrum(profile, basis());
-      r.history.add(t, spectrum);
+      const analysis::Spectrum spectrum = analysis::amplitude_spectrum(
+        setup.spectrum_from_contour ? profile : analysis::equivalent_height_interface(field, setup.wall_margin), basis());
+      r.times.push_back(t);
+      r.spectra.push_back(spectrum);
       r.profiles.push_back(profile);
       r.amplitude.push_back(analysis::interface_amplitude(profile));
       std::vector<std::pair<double, double>> points;
@@ -154,7 +159,7 @@ namespace granular
       if (prediction.available)
         {
           // Follow the box mode the theory calls fastest in the per-step series.
-          const auto &k = r.history.wavenumbers();
+          const auto &k = r.spectra.front().k;
           for (std::size_t m = 0; m < k.size(); ++m)
             if (std::abs(k[m] - prediction.k_c_per_m) < std::abs(k[r.tracked_mode] - prediction.k_c_per_m))
               r.tracked_mode = m;
@@ -171,7 +176,7 @@ namespace granular
             r.interface.write_csv(ctx.path("interface.csv"));
             r.spectrum.write_csv(ctx.path("spectrum.csv"));
           }
-        analyse(ctx, r, wall);
+        analyse(ctx, r, wall, flow.min_cell_size());
       };
       try
         {
@@ -198,9 +203,7 @@ namespace granular
                   sample(flow, st.flow.time, r);
                   ++next_output;
                 }
-              const std::vector<double> &amps = r.spectrum.column("amplitude_m");
-              const std::size_t          n_k  = r.history.wavenumbers().size();
-              const double a_c = amps.empty() ? 0.0 : amps[(r.history.size() - 1) * n_k + r.tracked_mode];
+              const double a_c = r.spectra.back().amplitude.at(r.tracked_mode);
               r.statistics.add_row({double(st.flow.step), st.flow.time, st.flow.time_step,
                                     std::isfinite(st.flow.cfl_time_step) ? st.flow.cfl_time_step : 0.0, st.v_rms,
                                     st.u_max, st.volume_heavy, st.volume_light, eh, el, st.phase_min, st.phase_max,
@@ -258,7 +261,7 @@ namespace granular
         run_in<3>(ctx);
     }
 
-    void RayleighTaylorScene::analyse(RunContext &ctx, Record &r, const double wall_time) const
+    void RayleighTaylorScene::analyse(RunContext &ctx, Record &r, const double wall_time, const double min_cell) const
     {
       io::Json &s = ctx.summary();
       s["steps"]                     = r.steps;
@@ -276,8 +279,20 @@ namespace granular
       s["t_at_v_rms_max"]            = r.t_at_v_rms_max;
       s["interface_amplitude_initial_m"] = r.amplitude.front();
       s["interface_amplitude_final_m"]   = r.amplitude.back();
-      const std::vector<analysis::GrowthFit> fits = r.history.growth_rates(setup.amplitude_limit_factor);
-      const auto &k = r.history.wavenumbers();
+      const std::vector<double> vh = r.statistics.column("volume_heavy_m");
+      s["volume_heavy_final_m"] = vh.empty() ? r.volume0_heavy : vh.back();
+      // The fits see the samples from Fit start time on (a second history,
+      // so that the whole record stays in the CSV files).
+      analysis::InterfaceHistory history;
+      for (std::size_t i = 0; i < r.times.size(); ++i)
+        if (r.times[i] >= setup.fit_start_time * (1 - 1e-12))
+          history.add(r.times[i], r.spectra[i]);
+      if (history.size() < 3)
+        throw InputError("Rayleigh-Taylor/Fit start time: leaves " + std::to_string(history.size()) +
+                         " samples to fit; at least 3 needed");
+      const std::vector<analysis::GrowthFit> fits = history.growth_rates(setup.amplitude_limit_factor);
+      const auto &k = history.wavenumbers();
+      const double lambda_min = setup.minimum_wavelength > 0 ? setup.minimum_wavelength : 8 * min_cell;
       // n(k) of every mode beside the theory's for the same box.
       io::Table dispersion({"k_per_m", "n_simulated_per_s", "n_error_per_s", "valid", "onset_time_s",
                             "n_theory_per_s"});
@@ -294,8 +309,28 @@ namespace granular
       std::size_t mode_c  = 0;
       bool        growing = false;
       for (std::size_t m = 0; m < fits.size(); ++m)
-        if (fits[m].valid && (!growing || fits[m].growth_rate > fits[mode_c].growth_rate))
+        if (fits[m].valid && 1.0 / k[m] >= lambda_min * (1 - 1e-12) &&
+            (!growing || fits[m].growth_rate > fits[mode_c].growth_rate))
           mode_c = m, growing = true;
+      s["minimum_wavelength_mm"] = 1e3 * lambda_min;
+      if (setup.seeded_wavelength > 0)
+        {
+          std::size_t ms = 0;
+          for (std::size_t m = 0; m < k.size(); ++m)
+            if (std::abs(1 / k[m] - setup.seeded_wavelength) < std::abs(1 / k[ms] - setup.seeded_wavelength))
+              ms = m;
+          s["seeded_mode_lambda_mm"]         = 1e3 / k[ms];
+          s["seeded_mode_n_per_s"]           = fits[ms].growth_rate;
+          s["seeded_mode_n_error_per_s"]     = fits[ms].growth_rate_error;
+          s["seeded_mode_fit_valid"]         = fits[ms].valid;
+          s["seeded_mode_fit_window_s"]      = std::vector<double>{fits[ms].t_begin, fits[ms].t_end};
+          const double nt                    = dispersion.at(ms, 5);
+          if (nt > 0)
+            {
+              s["seeded_mode_n_theory_per_s"]    = nt;
+              s["seeded_mode_relative_error"]    = (fits[ms].growth_rate - nt) / nt;
+            }
+        }
       s["fingering"] = growing;
       if (growing)
         {
@@ -311,7 +346,7 @@ namespace granular
               (f.growth_rate - dispersion.at(mode_c, 5)) / dispersion.at(mode_c, 5);
           // Y at onset: the mean contact pressure on the interface then,
           // with the measured λ_c.
-          const auto &times = r.history.times();
+          const auto &times = history.times();
           std::size_t i     = 0;
           while (i + 1 < times.size() && times[i + 1] <= f.onset_time)
             ++i;
@@ -343,11 +378,11 @@ namespace granular
       if (!ctx.is_root())
         return;
       dispersion.write_csv(ctx.path("growth-rates.csv"));
-      write_plots(ctx, r, fits, mode_c);
+      write_plots(ctx, r, history, fits, mode_c);
     }
 
-    void RayleighTaylorScene::write_plots(RunContext &ctx, const Record &r, const std::vector<analysis::GrowthFit> &fits,
-                                          const std::size_t mode_c) const
+    void RayleighTaylorScene::write_plots(RunContext &ctx, const Record &r, const analysis::InterfaceHistory &history,
+                                          const std::vector<analysis::GrowthFit> &fits, const std::size_t mode_c) const
     {
       // Interface snapshots, evenly spaced in time (thesis Fig. 6.3/6.4).
       io::Plot snap("Interface z(x)", "x [mm]", "z [mm]");
@@ -359,7 +394,7 @@ namespace granular
           for (std::size_t p = 0; p < r.profiles[i].x.size(); ++p)
             x.push_back(1e3 * r.profiles[i].x[p]), z.push_back(1e3 * r.profiles[i].z[p]);
           std::ostringstream label;
-          label << "t = " << r.history.times()[i] << " s";
+          label << "t = " << r.times[i] << " s";
           snap.add({label.str(), x, z, "-"});
           if (setup.snapshots == 1)
             break;
@@ -367,10 +402,10 @@ namespace granular
       snap.write_png(ctx.path("rayleigh-taylor-interface.png"));
 
       // A(k_c, t) and its fit (thesis Fig. 6.5).
-      const std::vector<double> t = r.history.times(), a = r.history.amplitude_series(mode_c);
+      const std::vector<double> t = history.times(), a = history.amplitude_series(mode_c);
       const analysis::GrowthFit &f = fits[mode_c];
       std::ostringstream         title;
-      title << "Amplitude of lambda = " << 1e3 / r.history.wavenumbers()[mode_c] << " mm";
+      title << "Amplitude of lambda = " << 1e3 / history.wavenumbers()[mode_c] << " mm";
       io::Plot amp(title.str(), "t [s]", "A(k, t) [m]");
       amp.add({"simulation", t, a, "o"});
       if (f.points > 0)
@@ -391,7 +426,7 @@ namespace granular
       std::vector<double> ks, ns, es;
       for (std::size_t m = 0; m < fits.size(); ++m)
         if (fits[m].valid)
-          ks.push_back(1e-3 * r.history.wavenumbers()[m]), ns.push_back(fits[m].growth_rate),
+          ks.push_back(1e-3 * history.wavenumbers()[m]), ns.push_back(fits[m].growth_rate),
             es.push_back(fits[m].growth_rate_error);
       disp.add({"simulation (valid fits)", ks, ns, "o", es});
       if (prediction.available)

@@ -143,9 +143,23 @@ namespace granular
     prm.declare_entry("Field output interval", "1", Patterns::Double(0, 1e12),
                       "[s] ParaView fields (rayleigh-taylor.pvd) every this long, and at the start and the end; 0: "
                       "start and end only.");
-    prm.declare_entry("Interface samples", "400", Patterns::Integer(8, 100000),
+    prm.declare_entry("Interface samples", "0", Patterns::Integer(0, 100000),
                       "[-] Sampling points of the phase across the width (the interface's x grid); the vertical "
-                      "spacing is the same.");
+                      "spacing is the same. 0: two per finest cell (at least 64).");
+    prm.declare_entry("Spectrum from", "contour", Patterns::Selection("contour|equivalent height"),
+                      "[-] What the spectrum A(k, t) transforms: the 0.5 contour z(x) (first crossing from below), or "
+                      "the equivalent height z_top - integral of c dz of every column, which equals the interface "
+                      "displacement exactly for any interface width (the measure for linear growth rates; not the "
+                      "contour once fingers fold).");
+    prm.declare_entry("Fit start time", "0", Patterns::Double(0, 1e12),
+                      "[s] The growth fits ignore samples before this time (e.g. the start-up from rest of an "
+                      "inertial run, before the growing eigenmode dominates).");
+    prm.declare_entry("Minimum wavelength", "0", Patterns::Double(0, 1e12),
+                      "[m] k_c is sought among modes at least this long (shorter ones are listed but are mesh "
+                      "scale); 0: 8 finest cells.");
+    prm.declare_entry("Seeded wavelength", "0", Patterns::Double(0, 1e12),
+                      "[m] > 0: summary.json reports the growth rate of the box mode nearest to this wavelength "
+                      "and its error against the linear theory (validation runs).");
     prm.declare_entry("Wall margin", "0", Patterns::Double(0, 1e9),
                       "[m] Columns closer than this to a side wall are left out of the interface analysis.");
     prm.declare_entry("Spectrum basis", "auto", Patterns::Selection("auto|cosine|fourier"),
@@ -170,6 +184,10 @@ namespace granular
                       "[-] The noise uses the box's modes 1..this (cosines between walls, random phases if periodic), "
                       "Gaussian amplitudes (a flat spectrum).");
     prm.declare_entry("Random seed", "1", Patterns::Integer(0, 1 << 30), "[-] Seed of the noise.");
+    prm.declare_entry("Random spectrum", "gaussian", Patterns::Selection("gaussian|flat"),
+                      "[-] gaussian: independent Gaussian amplitudes; flat: every mode the same amplitude with a "
+                      "random sign (walls) or phase (periodic), so the mode that dominates later is the fastest "
+                      "growing one.");
     prm.leave_subsection();
 
     declare_medium(prm, "Heavy medium", "6000", "0.00116", "heavy (upper)");
@@ -234,6 +252,10 @@ namespace granular
     output_interval        = prm.get_double("Output interval");
     field_interval         = prm.get_double("Field output interval");
     interface_samples      = prm.get_integer("Interface samples");
+    spectrum_from_contour  = prm.get("Spectrum from") == "contour";
+    fit_start_time         = prm.get_double("Fit start time");
+    minimum_wavelength     = prm.get_double("Minimum wavelength");
+    seeded_wavelength      = prm.get_double("Seeded wavelength");
     wall_margin            = prm.get_double("Wall margin");
     spectrum_basis         = prm.get("Spectrum basis");
     amplitude_limit_factor = prm.get_double("Fit amplitude limit");
@@ -256,6 +278,7 @@ namespace granular
     random_amplitude   = prm.get_double("Random amplitude");
     random_modes       = prm.get_integer("Random modes");
     random_seed        = prm.get_integer("Random seed");
+    random_flat        = prm.get("Random spectrum") == "flat";
     prm.leave_subsection();
     try
       {
@@ -402,7 +425,8 @@ namespace granular
         double                           sum2 = 0;
         for (unsigned int m = 1; m <= random_modes; ++m)
           {
-            a.push_back(normal(rng));
+            const double g = normal(rng);
+            a.push_back(random_flat ? (g < 0 ? -1.0 : 1.0) : g);
             phase.push_back(periodic_sides() ? uniform(rng) : 0.0);
             sum2 += a.back() * a.back();
           }

@@ -67,6 +67,7 @@ namespace granular
     double       interface_width = 0;
     double       random_amplitude = 0;
     unsigned int random_modes = 16, random_seed = 1;
+    bool         random_flat = false; ///< equal amplitudes (random signs/phases) instead of Gaussian ones
 
     RtMedium heavy, light;
     continuum::MixingRule viscosity_mixing = continuum::MixingRule::arithmetic;
@@ -80,7 +81,11 @@ namespace granular
 
     double       output_interval = 0.1;       ///< [s] statistics, interface, spectrum
     double       field_interval  = 1.0;       ///< [s] ParaView fields; 0: first and last only
-    unsigned int interface_samples = 400;     ///< grid points across the width
+    unsigned int interface_samples = 0;       ///< grid points across the width; 0: two per finest cell
+    bool         spectrum_from_contour = true; ///< else the equivalent height (column integral)
+    double       fit_start_time = 0;          ///< [s] fits ignore earlier samples
+    double       minimum_wavelength = 0;      ///< [m] k_c among longer modes; 0: 8 finest cells
+    double       seeded_wavelength = 0;       ///< [m] > 0: report this mode's growth against the theory
     double       wall_margin = 0;             ///< [m]
     std::string  spectrum_basis = "auto";
     double       amplitude_limit_factor = 0.4; ///< fit A < this · λ

@@ -7,14 +7,16 @@
  * a light one (c = 0), each with its own rheology law (any ViscosityLaw:
  * Newtonian, Bingham, Herschel–Bulkley, μ(I) with any regularisation), bulk
  * density φρ_p and gas support fraction s (the part of its weight the
- * fluidising gas carries, fluidization.h). At a point with phase value c
+ * fluidising gas carries, fluidization_model.h; s > 1 pushes the medium
+ * up). At a point with phase value c
  * (clipped to [0, 1]: the advected field over- and undershoots slightly):
  *
  *   η   = mix(c; η_H, η_L)            viscosity, each law at the same (γ̇_δ, P)
  *   ρ   = mix(c; φρ_H, φρ_L)          inertia
- *   f   = mix(c; (1−s_H)φρ_H, (1−s_L)φρ_L) g   body force (the net weight)
+ *   f   = [c (1−s_H)φρ_H + (1−c)(1−s_L)φρ_L] g   body force (the net weight)
  *
- * with the mixing rule a parameter: arithmetic c a + (1−c) b, harmonic
+ * with the mixing rule a parameter for η and ρ (the net weight mixes
+ * arithmetically: it may vanish or change sign): arithmetic c a + (1−c) b, harmonic
  * 1/(c/a + (1−c)/b), geometric a^c b^(1−c). The derivatives of η follow
  * by the chain rule from each law's. Because the body force is the weight
  * less what the gas carries, the solution pressure p is the contact
@@ -57,7 +59,7 @@ namespace granular::continuum
   {
     std::shared_ptr<const rheology::ViscosityLaw> law;
     double bulk_density     = 1500.0; ///< φ ρ_p [kg/m^3]
-    double support_fraction = 0.0;    ///< s ∈ [0, 1]: share of the weight carried by the gas
+    double support_fraction = 0.0;    ///< s ≥ 0: share of the weight carried by the gas
     /// For the inertial-number output: d [m] and ρ_p [kg/m^3]; 0 = not granular.
     double grain_diameter   = 0.0;
     double particle_density = 2500.0;

@@ -4,7 +4,7 @@
 /**
  * @file
  * How much of each medium's weight the fluidising gas carries: the support
- * fraction s_i ∈ [0, 1] of medium i. A continuum medium then feels the net
+ * fraction s_i ≥ 0 of medium i (s_i > 1: the gas pushes the medium up). A continuum medium then feels the net
  * weight (1 − s_i) φ_i ρ_i g, and because the gas pressure never enters the
  * solids' momentum balance, the solution pressure is the contact pressure
  * that sets the yield stress μ_s P. Both the driving buoyancy and the
@@ -15,6 +15,7 @@
  *     set Gravity = 9.81                   # [m/s^2] the full gravity
  *     # prescribed:
  *     set Effective gravity      = 0       # [m/s^2] > 0: s_i = 1 − g_eff/g for both
+ *     set Gas pressure gradient  = 0       # [Pa/m] > 0: s_i = G/(φ_i ρ_i g), one gradient for both
  *     set Heavy support fraction = 0       # else each medium's own s
  *     set Light support fraction = 0
  *     # drag (Koch–Hill, koch_hill.h, grains at rest):
@@ -24,7 +25,12 @@
  *   end
  *
  * The stability module's (η, g_eff) calibration is a `prescribed` model
- * with Effective gravity = its g_eff.
+ * with Effective gravity = its g_eff: the gas carries the same share of
+ * each medium's weight, so the density contrast is reduced as much as the
+ * contact pressure. A Gas pressure gradient G carries the same force per
+ * volume in both media instead: the contrast φ(ρ_H − ρ_L) g stays whole
+ * while the contact pressure falls (docs/theory/two_phase.md says which
+ * the thesis' numbers point to).
  */
 
 #include <granular/fluidization/koch_hill.h>
@@ -65,6 +71,7 @@ namespace granular::fluidization
     Model         model             = Model::none;
     double        gravity           = 9.81; ///< [m/s^2]
     double        effective_gravity = 0.0;  ///< [m/s^2], prescribed; 0: use the fractions
+    double        pressure_gradient = 0.0;  ///< [Pa/m], prescribed; 0: use the fractions
     double        heavy_support     = 0.0;
     double        light_support     = 0.0;
     double        superficial_velocity = 1.13; ///< [m/s], drag
