@@ -8,6 +8,7 @@
 // Prints particle-timesteps per second on 1 and 2 threads. With a deck
 // directory (lig_bench.in, lig_common.in) and `liggghts` on PATH it also runs
 // LIGGGHTS on the same data file and prints our throughput as a ratio to it.
+#include <filesystem>
 #include <granular/dem/lammps_data.h>
 #include <granular/dem/system.h>
 
@@ -80,7 +81,7 @@ namespace
         std::printf("  LIGGGHTS: not installed (apt-get install liggghts), no ratio\n");
         return {};
       }
-    const std::string log = "/tmp/granular_bench_liggghts.log";
+    const std::string log = (std::filesystem::temp_directory_path() / "granular_bench_liggghts.log").string();
     const std::string cmd = "cd '" + deck_dir + "' && liggghts -in lig_bench.in -var datafile '" +
                             data + "' -var nsteps " + std::to_string(n_steps) +
                             " -var skin 0.001 -log " + log + " > /dev/null 2>&1";

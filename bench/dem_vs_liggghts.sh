@@ -5,7 +5,7 @@
 #   bench/dem_vs_liggghts.sh [REF_DIR] [N_STEPS] [ROUNDS]
 #
 #   REF_DIR  folder with lig_bench.in, lig_common.in, settled_8000.data
-#            (default /work/shared/bench/liggghts-reference)
+#            (no default: give it, or set GRANULAR_LIGGGHTS_REFERENCE)
 #   N_STEPS  time steps per run (default 2000: a quick run; the reference README uses 20000)
 #   ROUNDS   number of alternated rounds LIGGGHTS, ours, LIGGGHTS, ours, ... (default 3)
 #
@@ -29,7 +29,11 @@
 # LIGGGHTS is only used here, for comparison; it is not a build or test dependency of granular.
 set -euo pipefail
 
-REF_DIR=${1:-/work/shared/bench/liggghts-reference}
+REF_DIR=${1:-${GRANULAR_LIGGGHTS_REFERENCE:-}}
+if [ -z "$REF_DIR" ]; then
+  echo "usage: $0 REF_DIR [N_STEPS] [ROUNDS]  (REF_DIR: the reference case folder, or GRANULAR_LIGGGHTS_REFERENCE)" >&2
+  exit 2
+fi
 N_STEPS=${2:-2000}
 ROUNDS=${3:-3}
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)

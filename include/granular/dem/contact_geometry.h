@@ -6,7 +6,7 @@
  * The kinematics of one contact, the only input of the contact law besides
  * the coefficients. A wall is a partner of infinite radius and infinite mass:
  * pair and wall contacts build the same ContactGeometry through one function,
- * so there is one force law for both (style-anchors §3a, "avoid").
+ * so there is one force law for both.
  */
 
 #include <Eigen/Core>

@@ -5,7 +5,7 @@
  * @file
  * Writes a file under a temporary name in the same directory and renames it
  * into place on commit(), so an interrupted run never leaves a half-written
- * file behind (DESIGN.md §5). If commit() is never called (an exception,
+ * file behind (README.md, exit codes). If commit() is never called (an exception,
  * a crash) the temporary file is removed and the old file, if any, stays.
  */
 

@@ -9,7 +9,7 @@
  *   η_H = η_L = η (the thesis: λ_c = 66.7 mm, φ = 0.6 → η ≈ 1.95 Pa s).
  * - calibrate_viscosity_and_gravity: beyond the thesis. With the thesis' η
  *   and g = 9.81 m/s², Eq. 6.8 gives n(k_c) ≈ 12.5 1/s, while the simulated
- *   and measured growth rates are 1.67 and 1.75 1/s (DESIGN.md §3): one
+ *   and measured growth rates are 1.67 and 1.75 1/s (docs/theory/stability.md): one
  *   parameter cannot fit both λ_c and n(k_c). Fitting (η, g_eff) to the pair
  *   with the exact relation Eq. 6.8 does. The physical reading: the gas
  *   carries most of the weight near minimum fluidisation, so the buoyancy
