@@ -26,6 +26,44 @@ namespace granular::continuum
 {
   using namespace dealii;
 
+  namespace
+  {
+    /// The same cell of the shared triangulation, as a cell of `dofs`.
+    template <int dim>
+    typename DoFHandler<dim>::active_cell_iterator on(const DoFHandler<dim>                            &dofs,
+                                                      const typename Triangulation<dim>::cell_iterator &cell)
+    {
+      return {&dofs.get_triangulation(), cell->level(), cell->index(), &dofs};
+    }
+
+    /// c^n, c^{n−1} and the flow velocity at one cell's quadrature points:
+    /// what both the entropy viscosity and the advection step read.
+    template <int dim, class Vector, class BlockVector>
+    struct CellState
+    {
+      CellState(const FiniteElement<dim> &fe, const DoFHandler<dim> &stokes_dofs, const Quadrature<dim> &quadrature,
+                UpdateFlags flags)
+        : values(fe, quadrature, flags), flow(stokes_dofs.get_fe(), quadrature, update_values), stokes_dofs(stokes_dofs)
+        , c_now(quadrature.size()), c_old(quadrature.size()), u(quadrature.size())
+      {}
+
+      void reinit(const typename DoFHandler<dim>::active_cell_iterator &cell, const Vector &current,
+                  const Vector &previous, const BlockVector &stokes_solution)
+      {
+        values.reinit(cell);
+        flow.reinit(on(stokes_dofs, cell));
+        flow[FEValuesExtractors::Vector(0)].get_function_values(stokes_solution, u);
+        values.get_function_values(current, c_now);
+        values.get_function_values(previous, c_old);
+      }
+
+      FEValues<dim>               values, flow;
+      const DoFHandler<dim>      &stokes_dofs;
+      std::vector<double>         c_now, c_old;
+      std::vector<Tensor<1, dim>> u;
+    };
+  } // namespace
+
   template <int dim>
   PhaseField<dim>::PhaseField(const parallel::distributed::Triangulation<dim> &triangulation,
                               const std::vector<bool>                          &periodic_axes,
@@ -115,11 +153,9 @@ namespace granular::continuum
   {
     const QGauss<dim>                quadrature(2);
     FEValues<dim>                    values(fe, quadrature, update_values | update_gradients | update_JxW_values);
-    FEValues<dim>                    flow(stokes_dofs.get_fe(), quadrature, update_values);
-    const FEValuesExtractors::Vector velocities(0);
     const unsigned int               n_q = quadrature.size();
-    std::vector<double>              c_now(n_q), c_old(n_q);
-    std::vector<Tensor<1, dim>>      grad_now(n_q), grad_old(n_q), u(n_q);
+    std::vector<double>              c_now(n_q);
+    std::vector<Tensor<1, dim>>      grad_now(n_q), grad_old(n_q);
 
     // Global scales: the mean of c (for E) and the range of E.
     double integral = 0, volume = 0;
@@ -151,18 +187,16 @@ namespace granular::continuum
     const double e_range = std::max(e_max - e_mean, e_mean - e_min);
 
     std::vector<double> nu(triangulation.n_active_cells(), 0.0);
+    CellState<dim, Vector, BlockVector> state(fe, stokes_dofs, quadrature,
+                                              update_values | update_gradients | update_JxW_values);
+    const std::vector<double>         &c_old = state.c_old;
+    const std::vector<Tensor<1, dim>> &u     = state.u;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          values.reinit(cell);
-          const typename DoFHandler<dim>::active_cell_iterator stokes_cell(&triangulation, cell->level(),
-                                                                           cell->index(), &stokes_dofs);
-          flow.reinit(stokes_cell);
-          flow[velocities].get_function_values(stokes_solution, u);
-          values.get_function_values(current_, c_now);
-          values.get_function_values(previous_, c_old);
-          values.get_function_gradients(current_, grad_now);
-          values.get_function_gradients(previous_, grad_old);
+          state.reinit(cell, current_, previous_, stokes_solution);
+          state.values.get_function_gradients(current_, grad_now);
+          state.values.get_function_gradients(previous_, grad_old);
           double u_max = 0, residual = 0;
           for (unsigned int q = 0; q < n_q; ++q)
             {
@@ -171,9 +205,9 @@ namespace granular::continuum
                 {
                   // Entropy residual at the midpoint of the last step:
                   // (c̄ − c_m)(∂c/∂t + u·∇c̄).
-                  const double         c_bar    = 0.5 * (c_now[q] + c_old[q]);
+                  const double         c_bar    = 0.5 * (state.c_now[q] + c_old[q]);
                   const Tensor<1, dim> grad_bar = 0.5 * (grad_now[q] + grad_old[q]);
-                  const double         dcdt     = (c_now[q] - c_old[q]) / dt_previous;
+                  const double         dcdt     = (state.c_now[q] - c_old[q]) / dt_previous;
                   residual = std::max(residual, std::abs((c_bar - c_mean) * (dcdt + u[q] * grad_bar)));
                 }
             }
@@ -200,25 +234,19 @@ namespace granular::continuum
     matrix = 0;
     rhs    = 0;
     const QGauss<dim>                quadrature(3); // u is Q2: exact for φ u·∇ψ on affine cells
-    FEValues<dim>                    values(fe, quadrature, update_values | update_gradients | update_JxW_values);
-    FEValues<dim>                    flow(stokes_dofs.get_fe(), quadrature, update_values);
-    const FEValuesExtractors::Vector velocities(0);
-    const unsigned int               n_q = quadrature.size(), n = fe.n_dofs_per_cell();
-    std::vector<double>              c_now(n_q), c_old(n_q);
-    std::vector<Tensor<1, dim>>      u(n_q);
-    FullMatrix<double>               local(n, n);
-    dealii::Vector<double>           local_rhs(n);
+    CellState<dim, Vector, BlockVector> state(fe, stokes_dofs, quadrature,
+                                              update_values | update_gradients | update_JxW_values);
+    const FEValues<dim>               &values = state.values;
+    const std::vector<double>         &c_now = state.c_now, &c_old = state.c_old;
+    const std::vector<Tensor<1, dim>> &u     = state.u;
+    const unsigned int                 n_q = quadrature.size(), n = fe.n_dofs_per_cell();
+    FullMatrix<double>                 local(n, n);
+    dealii::Vector<double>             local_rhs(n);
     std::vector<types::global_dof_index> indices(n);
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          values.reinit(cell);
-          const typename DoFHandler<dim>::active_cell_iterator stokes_cell(&triangulation, cell->level(),
-                                                                           cell->index(), &stokes_dofs);
-          flow.reinit(stokes_cell);
-          flow[velocities].get_function_values(stokes_solution, u);
-          values.get_function_values(current_, c_now);
-          values.get_function_values(previous_, c_old);
+          state.reinit(cell, current_, previous_, stokes_solution);
           const double nu_K = nu[cell->active_cell_index()];
           local             = 0;
           local_rhs         = 0;
@@ -302,9 +330,7 @@ namespace granular::continuum
     const Quadrature<dim> &q = stokes_values.get_quadrature();
     if (!cached_values || !(cached_values->get_quadrature() == q))
       cached_values = std::make_unique<FEValues<dim>>(fe, q, update_values);
-    const typename DoFHandler<dim>::active_cell_iterator phase_cell(&triangulation, cell->level(), cell->index(),
-                                                                    &dof_handler);
-    cached_values->reinit(phase_cell);
+    cached_values->reinit(on(dof_handler, cell));
     out.resize(q.size());
     cached_values->get_function_values(extrapolated_, out);
   }
@@ -313,10 +339,8 @@ namespace granular::continuum
   double PhaseField<dim>::value_at(const typename Triangulation<dim>::cell_iterator &cell,
                                    const Point<dim>                                 &unit_point) const
   {
-    const typename DoFHandler<dim>::active_cell_iterator phase_cell(&triangulation, cell->level(), cell->index(),
-                                                                    &dof_handler);
     dealii::Vector<double> local(fe.n_dofs_per_cell());
-    phase_cell->get_dof_values(current_, local);
+    on(dof_handler, cell)->get_dof_values(current_, local);
     double v = 0;
     for (unsigned int i = 0; i < local.size(); ++i)
       v += local[i] * fe.shape_value(i, unit_point);
@@ -326,10 +350,8 @@ namespace granular::continuum
   template <int dim>
   double PhaseField<dim>::variation_on_cell(const typename Triangulation<dim>::cell_iterator &cell) const
   {
-    const typename DoFHandler<dim>::active_cell_iterator phase_cell(&triangulation, cell->level(), cell->index(),
-                                                                    &dof_handler);
     dealii::Vector<double> local(fe.n_dofs_per_cell());
-    phase_cell->get_dof_values(current_, local);
+    on(dof_handler, cell)->get_dof_values(current_, local);
     double lo = local[0], hi = local[0];
     for (unsigned int i = 1; i < local.size(); ++i)
       lo = std::min(lo, local[i]), hi = std::max(hi, local[i]);

@@ -29,24 +29,29 @@ namespace granular::continuum
     }
   } // namespace
 
+  void TwoPhaseSettings::validate(const TimeSteppingSettings &stepping) const
+  {
+    require(maximum_level >= minimum_level, "Adaptive refinement/Maximum level",
+            ">= Minimum level (" + std::to_string(minimum_level) + ")", maximum_level);
+    require(adapt_interval >= 1, "Adaptive refinement/Interval", ">= 1", adapt_interval);
+    require(refinement_threshold > 0 && refinement_threshold < 1, "Adaptive refinement/Refinement threshold",
+            "in (0, 1)", refinement_threshold);
+    require(stepping.cfl_number > 0, "Time stepping/CFL number",
+            "> 0 for a two-phase flow (the phase is advected)", stepping.cfl_number);
+    stepping.validate();
+  }
+
   template <int dim>
   TwoPhaseFlow<dim>::TwoPhaseFlow(MPI_Comm comm, BoxGeometry geometry, const BoundaryConditions &bcs,
                                   std::shared_ptr<const MaterialModel<dim>> material,
                                   const StokesSettings &stokes, const TimeSteppingSettings &stepping,
                                   const TwoPhaseSettings &settings)
   {
-    require(settings.maximum_level >= settings.minimum_level, "Adaptive refinement/Maximum level",
-            ">= Minimum level (" + std::to_string(settings.minimum_level) + ")", settings.maximum_level);
-    require(settings.adapt_interval >= 1, "Adaptive refinement/Interval", ">= 1", settings.adapt_interval);
-    require(settings.refinement_threshold > 0 && settings.refinement_threshold < 1,
-            "Adaptive refinement/Refinement threshold", "in (0, 1)", settings.refinement_threshold);
-    require(settings.cfl_number > 0, "CFL number", "> 0", settings.cfl_number);
+    settings.validate(stepping);
     geometry.global_refinements = settings.minimum_level;
     d = std::make_unique<Data>(comm, geometry, bcs, std::move(material), stokes, stepping, settings);
     if (stepping.inertia)
       d->stepper = std::make_unique<TimeStepper<dim>>(d->problem, stepping);
-    else
-      stepping.validate();
     std::vector<bool> periodic(dim, false);
     for (unsigned int k = 0; k < dim; ++k)
       periodic[k] = bcs.at(2 * k).kind == BoundaryKind::periodic;
@@ -127,7 +132,7 @@ namespace granular::continuum
         rest = 0;
         P.nonzero_constraints.distribute(rest);
         P.solution   = rest;
-        d->next_step = d->settings.initial_time_step;
+        d->next_step = d->stepping.initial_time_step;
       }
     d->time = 0, d->previous_step = 0, d->step_number = 0, d->solved_once = false;
     d->pvd_records.clear();
@@ -155,10 +160,11 @@ namespace granular::continuum
       {
         // Quasi-static: Δt from the CFL bound of the last velocity.
         const double rate = advective_rate<dim>(P, P.solution);
-        double       h    = std::min(d->next_step, d->settings.maximum_time_step);
+        const double cfl  = d->stepping.cfl_number;
+        double       h    = std::min(d->next_step, d->stepping.maximum_time_step);
         if (rate > 0)
-          h = std::min(h, d->settings.cfl_number / rate);
-        flow.cfl_time_step = rate > 0 ? d->settings.cfl_number / rate : std::numeric_limits<double>::infinity();
+          h = std::min(h, cfl / rate);
+        flow.cfl_time_step = rate > 0 ? cfl / rate : std::numeric_limits<double>::infinity();
         if (h >= remaining * (1 - 1e-12))
           h = remaining;
         else if (h > 0.5 * remaining)
@@ -206,7 +212,7 @@ namespace granular::continuum
         flow.final_residual       = sr.final_residual;
         flow.time                 = h == remaining ? t_stop : d->time + h;
         flow.step                 = d->step_number + 1;
-        d->next_step              = std::min(h * d->stepping.maximum_step_growth, d->settings.maximum_time_step);
+        d->next_step              = std::min(h * d->stepping.maximum_step_growth, d->stepping.maximum_time_step);
       }
 
     // The phase follows the new velocity over the same step.

@@ -148,9 +148,6 @@ namespace granular
       ctx.log() << "rayleigh_taylor: " << dim << "D, " << flow.n_dofs() << " DoFs, finest cell "
                 << flow.min_cell_size() * 1e3 << " mm, heavy volume " << r.volume0_heavy << ", light "
                 << r.volume0_light << "\n";
-      if (prediction.available)
-        r.tracked_mode = 0;
-
       unsigned int field_cycle = 0;
       double       next_field  = setup.field_interval;
       const auto   write_fields = [&] { flow.output_results(ctx.output_dir(), "rayleigh-taylor", field_cycle++); };
@@ -364,7 +361,6 @@ namespace granular
         }
       else
         s["k_c_per_mm"] = 0.0;
-      s["interface_pressure_initial_Pa"] = r.pressure.front();
       ctx.log() << "rayleigh_taylor: " << r.steps << " steps, " << r.linear << " FGMRES iterations, "
                 << wall_time << " s; volume errors heavy " << r.max_volume_error_heavy << ", light "
                 << r.max_volume_error_light << "; "

@@ -336,20 +336,12 @@ namespace granular
     two_phase.maximum_level        = prm.get_integer("Maximum level");
     two_phase.refinement_threshold = prm.get_double("Refinement threshold");
     prm.leave_subsection();
-    if (two_phase.maximum_level < two_phase.minimum_level)
-      throw InputError("Adaptive refinement/Maximum level: must be >= Minimum level (" +
-                       std::to_string(two_phase.minimum_level) + "), got " + std::to_string(two_phase.maximum_level));
     if (!two_phase.adaptive)
       two_phase.minimum_level = two_phase.maximum_level; // uniform at the finest level
 
     stokes.parse_parameters(prm);
     stepping.parse_parameters(prm);
-    if (!(stepping.cfl_number > 0))
-      throw InputError("Time stepping/CFL number: must be > 0 for a two-phase flow (the phase is advected), got " +
-                       std::to_string(stepping.cfl_number));
-    two_phase.cfl_number        = stepping.cfl_number;
-    two_phase.maximum_time_step = stepping.maximum_time_step;
-    two_phase.initial_time_step = stepping.initial_time_step;
+    two_phase.validate(stepping);
     if (output_interval > stepping.end_time)
       throw InputError(std::string(section) + "/Output interval: must be <= Time stepping/End time (" +
                        std::to_string(stepping.end_time) + " s), got " + std::to_string(output_interval));

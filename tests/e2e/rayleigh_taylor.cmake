@@ -11,6 +11,10 @@ set(rt ${CMAKE_CURRENT_SOURCE_DIR}/rayleigh_taylor)
 # (level 4, dt 5 ms). The test guards 2.5 %, above the measured error of
 # this resolution and below that of the next coarser one. Each phase's
 # volume is conserved to the solver tolerance (measured 1.6e-10).
+# The theory figure 3.5504 is the stability module's own output (its
+# 8x8 layered solver is checked in tests/stability against the closed form
+# and the thin- and thick-layer limits): a regression guard, to 1e-9, that
+# the scene hands the theory the right box, walls and driving gravity.
 granular_e2e(rayleigh_taylor_stokes_single_mode
   --exit 0
   --figure ${work}/rayleigh_taylor_stokes_single_mode seeded_mode_n_theory_per_s 3.550371716745188 1e-9
@@ -29,8 +33,11 @@ granular_e2e(rayleigh_taylor_stokes_single_mode
 # The same mode with inertia (Navier-Stokes, BDF2 TimeStepper, Cahouet-Chabard
 # Schur preconditioner): the theory with inertia gives 1.6700 1/s. From rest
 # the growing eigenmode dominates after ~0.8 s; the fit uses 0.8 s on and
-# A < 0.05 lambda (linear). Level 2 (2.5 mm), w 2 mm: see the tolerance note
-# at the figure (measured value in docs/theory/two_phase.md §8).
+# A < 0.05 lambda (linear). Level 2 (2.5 mm), w 2 mm: measured -4.35 %
+# (docs/theory/two_phase.md §8); the band [-6 %, +2 %] holds that figure
+# with the run-to-run margin of a different BLAS and catches a sign error
+# or a lost inertia term (the Stokes rate of this mode is 3.55 1/s). The
+# theory figure is a regression guard as above.
 granular_e2e(rayleigh_taylor_inertia_single_mode
   --exit 0
   --figure ${work}/rayleigh_taylor_inertia_single_mode seeded_mode_n_theory_per_s 1.6699998542492605 1e-9

@@ -55,10 +55,11 @@ namespace granular::continuum
     unsigned int minimum_level        = 0;
     unsigned int maximum_level        = 0;
     double       refinement_threshold = 0.05; ///< max − min of c on a cell [-]
-    /// Without inertia: the quasi-static step's bounds.
-    double       cfl_number        = 0.5;     ///< Δt ≤ C h/|u|
-    double       maximum_time_step = 0.1;     ///< [s]
-    double       initial_time_step = 1e-3;    ///< [s], the first step
+
+    /// Throws InputError naming the entry if a value is out of range (the
+    /// quasi-static steps take CFL number, Initial and Maximum time step
+    /// from the TimeSteppingSettings, whose CFL number must then be > 0).
+    void validate(const TimeSteppingSettings &stepping) const;
   };
 
   /// What one step of the two-phase flow did and where it left the phases.
