@@ -8,6 +8,7 @@
 // yield parameter Y, beside the linear theory for the same box.
 #include "rayleigh_taylor_setup.h"
 
+#include <granular/analysis/fingering_analysis.h>
 #include <granular/analysis/grid_field.h>
 #include <granular/analysis/growth_fit.h>
 #include <granular/analysis/interface.h>
@@ -76,7 +77,7 @@ namespace granular
       void sample(const continuum::TwoPhaseFlow<dim> &flow, double t, Record &r) const;
       void analyse(RunContext &ctx, Record &r, double wall_time, double min_cell) const;
       void write_plots(RunContext &ctx, const Record &r, const analysis::InterfaceHistory &history,
-                       const std::vector<analysis::GrowthFit> &fits, std::size_t mode_c) const;
+                       const analysis::FingeringAnalysis &fa) const;
       analysis::Basis basis() const;
     };
 
@@ -249,6 +250,15 @@ namespace granular
           s["theory_lambda_c_mm"]   = 1e3 / prediction.k_c_per_m;
           s["theory_n_c_per_s"]     = prediction.n_c_per_s;
           s["theory_driving_gravity_m_per_s2"] = prediction.driving_gravity;
+          // Between the box modes, the same way as the measured k_c.
+          const auto  &kt = prediction.k_per_m, &nt = prediction.n_per_s;
+          std::size_t  j  = 0;
+          for (std::size_t i = 1; i < nt.size(); ++i)
+            if (nt[i] > nt[j])
+              j = i;
+          if (j > 0 && j + 1 < nt.size())
+            s["theory_k_c_interpolated_per_mm"] =
+              1e-3 * analysis::parabola_vertex({kt[j - 1], kt[j], kt[j + 1]}, {nt[j - 1], nt[j], nt[j + 1]});
         }
       else
         s["theory"] = prediction.why_not;
@@ -278,18 +288,15 @@ namespace granular
       s["interface_amplitude_final_m"]   = r.amplitude.back();
       const std::vector<double> vh = r.statistics.column("volume_heavy_m");
       s["volume_heavy_final_m"] = vh.empty() ? r.volume0_heavy : vh.back();
-      // The fits see the samples from Fit start time on (a second history,
-      // so that the whole record stays in the CSV files).
       analysis::InterfaceHistory history;
       for (std::size_t i = 0; i < r.times.size(); ++i)
-        if (r.times[i] >= setup.fit_start_time * (1 - 1e-12))
-          history.add(r.times[i], r.spectra[i]);
-      if (history.size() < 3)
-        throw InputError("Rayleigh-Taylor/Fit start time: leaves " + std::to_string(history.size()) +
-                         " samples to fit; at least 3 needed");
-      const std::vector<analysis::GrowthFit> fits = history.growth_rates(setup.amplitude_limit_factor);
-      const auto &k = history.wavenumbers();
-      const double lambda_min = setup.minimum_wavelength > 0 ? setup.minimum_wavelength : 8 * min_cell;
+        history.add(r.times[i], r.spectra[i]);
+      analysis::FingeringOptions options = setup.fit;
+      const double lambda_min = options.minimum_wavelength > 0 ? options.minimum_wavelength : 8 * min_cell;
+      options.minimum_wavelength = lambda_min;
+      const analysis::FingeringAnalysis   fa   = analysis::analyse_fingering(history, r.amplitude, options);
+      const std::vector<analysis::GrowthFit> &fits = fa.fits;
+      const auto &k = fa.k;
       // n(k) of every mode beside the theory's for the same box.
       io::Table dispersion({"k_per_m", "n_simulated_per_s", "n_error_per_s", "valid", "onset_time_s",
                             "n_theory_per_s"});
@@ -303,12 +310,22 @@ namespace granular
           dispersion.add_row({k[m], fits[m].growth_rate, fits[m].growth_rate_error, fits[m].valid ? 1.0 : 0.0,
                               fits[m].onset_time, n_theory});
         }
-      std::size_t mode_c  = 0;
-      bool        growing = false;
-      for (std::size_t m = 0; m < fits.size(); ++m)
-        if (fits[m].valid && 1.0 / k[m] >= lambda_min * (1 - 1e-12) &&
-            (!growing || fits[m].growth_rate > fits[mode_c].growth_rate))
-          mode_c = m, growing = true;
+      const std::size_t mode_c  = fa.mode_c;
+      const bool        growing = fa.growing;
+      s["fit_samples_window_s"]   = std::vector<double>{fa.fit_begin, fa.linear_regime_end};
+      s["linear_regime_left"]     = fa.linear_regime_cut;
+      if (!fa.why_not.empty())
+        s["fit"] = fa.why_not;
+      if (!fa.dominant_k.empty())
+        {
+          // Thesis observation (i): the dominant wavelength settles and stays.
+          const std::size_t half = fa.dominant_k.size() / 2;
+          double            lo = fa.dominant_k[half], hi = lo;
+          for (std::size_t i = half; i < fa.dominant_k.size(); ++i)
+            lo = std::min(lo, fa.dominant_k[i]), hi = std::max(hi, fa.dominant_k[i]);
+          s["dominant_lambda_mm_late_linear"] = std::vector<double>{1e3 / hi, 1e3 / lo};
+          s["dominant_lambda_mm_at_linear_end"] = 1e3 / fa.dominant_k.back();
+        }
       s["minimum_wavelength_mm"] = 1e3 * lambda_min;
       if (setup.seeded_wavelength > 0)
         {
@@ -334,6 +351,9 @@ namespace granular
           const analysis::GrowthFit &f = fits[mode_c];
           s["k_c_per_mm"]        = k[mode_c] * 1e-3;
           s["lambda_c_mm"]       = 1e3 / k[mode_c];
+          s["k_c_interpolated_per_mm"]       = fa.k_c_interpolated * 1e-3;
+          s["k_c_interpolated_error_per_mm"] = fa.k_c_interpolated_error * 1e-3;
+          s["lambda_c_interpolated_mm"]      = 1e3 / fa.k_c_interpolated;
           s["n_c_per_s"]         = f.growth_rate;
           s["n_c_error_per_s"]   = f.growth_rate_error;
           s["onset_time_s"]      = f.onset_time;
@@ -374,12 +394,14 @@ namespace granular
       if (!ctx.is_root())
         return;
       dispersion.write_csv(ctx.path("growth-rates.csv"));
-      write_plots(ctx, r, history, fits, mode_c);
+      write_plots(ctx, r, history, fa);
     }
 
     void RayleighTaylorScene::write_plots(RunContext &ctx, const Record &r, const analysis::InterfaceHistory &history,
-                                          const std::vector<analysis::GrowthFit> &fits, const std::size_t mode_c) const
+                                          const analysis::FingeringAnalysis &fa) const
     {
+      const std::vector<analysis::GrowthFit> &fits   = fa.fits;
+      const std::size_t                       mode_c = fa.mode_c;
       // Interface snapshots, evenly spaced in time (thesis Fig. 6.3/6.4).
       io::Plot snap("Interface z(x)", "x [mm]", "z [mm]");
       const std::size_t n = r.profiles.size();

@@ -2,6 +2,8 @@
 // and what follows from them before a mesh exists (rayleigh_taylor_setup.h).
 #include "rayleigh_taylor_setup.h"
 
+#include "fingering_fit_parameters.h"
+
 #include <granular/core/errors.h>
 #include <granular/core/parameter_file.h>
 #include <granular/rheology/rheology_factory.h>
@@ -151,12 +153,7 @@ namespace granular
                       "the equivalent height z_top - integral of c dz of every column, which equals the interface "
                       "displacement exactly for any interface width (the measure for linear growth rates; not the "
                       "contour once fingers fold).");
-    prm.declare_entry("Fit start time", "0", Patterns::Double(0, 1e12),
-                      "[s] The growth fits ignore samples before this time (e.g. the start-up from rest of an "
-                      "inertial run, before the growing eigenmode dominates).");
-    prm.declare_entry("Minimum wavelength", "0", Patterns::Double(0, 1e12),
-                      "[m] k_c is sought among modes at least this long (shorter ones are listed but are mesh "
-                      "scale); 0: 8 finest cells.");
+    declare_fingering_fit_parameters(prm);
     prm.declare_entry("Seeded wavelength", "0", Patterns::Double(0, 1e12),
                       "[m] > 0: summary.json reports the growth rate of the box mode nearest to this wavelength "
                       "and its error against the linear theory (validation runs).");
@@ -164,8 +161,6 @@ namespace granular
                       "[m] Columns closer than this to a side wall are left out of the interface analysis.");
     prm.declare_entry("Spectrum basis", "auto", Patterns::Selection("auto|cosine|fourier"),
                       "[-] auto: fourier with periodic sides, cosine between walls (the walls' eigenmodes).");
-    prm.declare_entry("Fit amplitude limit", "0.4", Patterns::Double(1e-6, 10),
-                      "[-] The exponential fit of A(k, t) uses the times where A < this times lambda (thesis: 0.4).");
     prm.declare_entry("Snapshots", "6", Patterns::Integer(1, 100),
                       "[-] Interface snapshots in rayleigh-taylor-interface.png, evenly spaced in time.");
     prm.declare_entry("Theory modes", "24", Patterns::Integer(1, 10000),
@@ -253,12 +248,10 @@ namespace granular
     field_interval         = prm.get_double("Field output interval");
     interface_samples      = prm.get_integer("Interface samples");
     spectrum_from_contour  = prm.get("Spectrum from") == "contour";
-    fit_start_time         = prm.get_double("Fit start time");
-    minimum_wavelength     = prm.get_double("Minimum wavelength");
+    fit                    = parse_fingering_fit_parameters(prm);
     seeded_wavelength      = prm.get_double("Seeded wavelength");
     wall_margin            = prm.get_double("Wall margin");
     spectrum_basis         = prm.get("Spectrum basis");
-    amplitude_limit_factor = prm.get_double("Fit amplitude limit");
     snapshots              = prm.get_integer("Snapshots");
     theory_modes           = prm.get_integer("Theory modes");
     prm.leave_subsection();

@@ -7,6 +7,7 @@
 // initial interface z = f(x[, y]), the gas support, and the linear-theory
 // prediction for the same box.
 
+#include <granular/analysis/fingering_analysis.h>
 #include <granular/continuum/boundary_conditions.h>
 #include <granular/continuum/box_geometry.h>
 #include <granular/continuum/stokes_settings.h>
@@ -83,12 +84,11 @@ namespace granular
     double       field_interval  = 1.0;       ///< [s] ParaView fields; 0: first and last only
     unsigned int interface_samples = 0;       ///< grid points across the width; 0: two per finest cell
     bool         spectrum_from_contour = true; ///< else the equivalent height (column integral)
-    double       fit_start_time = 0;          ///< [s] fits ignore earlier samples
-    double       minimum_wavelength = 0;      ///< [m] k_c among longer modes; 0: 8 finest cells
+    /// The growth-rate analysis (Minimum wavelength 0: 8 finest cells).
+    analysis::FingeringOptions fit;
     double       seeded_wavelength = 0;       ///< [m] > 0: report this mode's growth against the theory
     double       wall_margin = 0;             ///< [m]
     std::string  spectrum_basis = "auto";
-    double       amplitude_limit_factor = 0.4; ///< fit A < this · λ
     unsigned int snapshots = 6;
     double       yield_mu_s = 0.38, yield_critical = 15.7;
     bool         yield_mu_s_from_law = true;
