@@ -4,13 +4,13 @@
 usage: check_run.py --exit N [--absent DIR] [--stderr TEXT] [--stdout TEXT]
                     [--figure DIR KEY VALUE RELTOL]... [--below DIR KEY BOUND]...
                     [--above DIR KEY BOUND]... [--same DIR_A DIR_B KEY RELTOL]...
-                    [--status DIR STATUS] [--file DIR NAME]...
+                    [--ratio DIR KEY_A KEY_B LOW HIGH]... [--status DIR STATUS] [--file DIR NAME]...
                     [--once TEXT] -- COMMAND...
 
 Runs COMMAND, then checks the exit code, that DIR does not exist (nothing
 written on bad input), that stderr/stdout contain TEXT, that
 DIR/summary.json has key_figures[KEY] within RELTOL of VALUE, that files
-exist, that two runs' key_figures[KEY] agree within RELTOL (--same: a
+exist, that key_figures[KEY_A] / key_figures[KEY_B] lies in [LOW, HIGH], that two runs' key_figures[KEY] agree within RELTOL (--same: a
 resumed run against the uninterrupted one, two ranks against one), and that
 TEXT is printed exactly once (MPI runs print on rank 0).
 """
@@ -77,6 +77,17 @@ def main(argv):
                 failures.append(f"{key}: {got[0]} ({a}) and {got[1]} ({b}) differ by more than {tol} relative")
             else:
                 print(f"  {key}: {got[0]} and {got[1]} agree within {tol}")
+        elif o == "--ratio":
+            d, key_a, key_b, low, high = opts[i + 1:i + 6]; i += 6
+            with open(os.path.join(d, "summary.json")) as f:
+                figures = json.load(f)["key_figures"]
+            a, b = figures.get(key_a), figures.get(key_b)
+            if a is None or b is None or b == 0:
+                failures.append(f"{key_a} or {key_b} missing (or zero) in {d}")
+            elif not float(low) <= a / b <= float(high):
+                failures.append(f"{key_a} / {key_b} = {a / b}, expected in [{low}, {high}]")
+            else:
+                print(f"  {key_a} / {key_b} = {a / b} (in [{low}, {high}])")
         elif o == "--status":
             d, want = opts[i + 1:i + 3]; i += 3
             with open(os.path.join(d, "summary.json")) as f:

@@ -80,3 +80,72 @@ granular_e2e(rayleigh_taylor_bad_function
 granular_e2e(rayleigh_taylor_bad_cfl
   --exit 2 --stderr "CFL number" --absent ${work}/rayleigh_taylor_bad_cfl
   -- ${granular} ${rt}/single-mode.prm --set "Time stepping/CFL number=0" --output ${work}/rayleigh_taylor_bad_cfl)
+
+# Stiff and extreme cases, each the single-mode Stokes run (level 2, w 2 mm)
+# with one property pushed to an end of its range. The base case's error
+# against the theory at this resolution is -3.65 %; a change that leaves the
+# physics scale-free (Stokes flow is linear in the driving weight and in
+# 1/eta) must leave that error where it is. Measured: density ratio 1.001
+# -3.54 %, 100 -3.56 %; viscosity ratio 1e4 and 1e-4 -3.04 %; a 1e-6 lambda
+# perturbation -3.08 %. The band [-4.5 %, -2.5 %] is that error with +-1 %
+# for the interface's smearing, which does not scale away (it matters most
+# for the viscosity contrast, where it mixes 0.003 with 29 Pa s).
+set(rt_same_error --above @DIR@ seeded_mode_relative_error -0.045 --below @DIR@ seeded_mode_relative_error -0.025)
+function(rt_extreme name)
+  string(REPLACE "@DIR@" "${work}/${name}" checks "${rt_same_error}")
+  granular_e2e(${name} --exit 0 ${checks} --below ${work}/${name} volume_error_heavy 1e-4
+    -- ${granular} ${rt}/single-mode.prm ${ARGN} --output ${work}/${name})
+endfunction()
+# Density ratio 1.001 (light 5994 against 6000 kg/m^3): n = 0.0061 1/s, the
+# steps 500 times longer.
+rt_extreme(rayleigh_taylor_density_ratio_1001
+  --set "Light medium/Particle density=5994" --set "Time stepping/End time=350"
+  --set "Time stepping/Initial time step=3" --set "Time stepping/Maximum time step=12"
+  --set "Rayleigh-Taylor/Output interval=12")
+# Density ratio 100 (light 60 kg/m^3): n = 6.0 1/s.
+rt_extreme(rayleigh_taylor_density_ratio_100
+  --set "Light medium/Particle density=60" --set "Time stepping/End time=0.36"
+  --set "Time stepping/Initial time step=0.003" --set "Time stepping/Maximum time step=0.012"
+  --set "Rayleigh-Taylor/Output interval=0.012")
+# Viscosity ratio 1e4 across the interface, both ways (29 and 0.0029 Pa s):
+# n = 0.071 1/s.
+set(rt_slow --set "Time stepping/End time=30" --set "Time stepping/Initial time step=0.25"
+  --set "Time stepping/Maximum time step=1" --set "Rayleigh-Taylor/Output interval=1")
+rt_extreme(rayleigh_taylor_viscosity_ratio_1e4 ${rt_slow}
+  --set "Heavy medium/Rheology/Newtonian/Viscosity=28.99186"
+  --set "Light medium/Rheology/Newtonian/Viscosity=0.002899186")
+rt_extreme(rayleigh_taylor_viscosity_ratio_1em4 ${rt_slow}
+  --set "Heavy medium/Rheology/Newtonian/Viscosity=0.002899186"
+  --set "Light medium/Rheology/Newtonian/Viscosity=28.99186")
+# A perturbation of 1e-6 lambda (67 nm): the growth is still measured.
+rt_extreme(rayleigh_taylor_tiny_perturbation
+  --set "Initial interface/Function=0.1 + 6.66667e-8*cos(6*pi*x/0.2)")
+
+# A yield stress far above the driving stress (1000 Pa against ~30 Pa):
+# nothing moves. Measured v_rms 1.4e-9 m/s (the creep of the viscosity cap,
+# 1e5 Pa s) where the same run without yield stress reaches ~1e-4 m/s; the
+# interface keeps its initial amplitude to 6e-6 and no mode counts as
+# growing.
+set(rt_bingham)
+foreach(medium "Heavy medium" "Light medium")
+  list(APPEND rt_bingham --set "${medium}/Rheology/Law=bingham" --set "${medium}/Rheology/Regularization=viscosity cap"
+    --set "${medium}/Rheology/Bingham/Yield stress=1000" --set "${medium}/Rheology/Bingham/Plastic viscosity=0.2899186")
+endforeach()
+granular_e2e(rayleigh_taylor_locked_by_yield_stress
+  --exit 0 --figure ${work}/rayleigh_taylor_locked_by_yield_stress fingering 0 0
+  --below ${work}/rayleigh_taylor_locked_by_yield_stress v_rms_max 1e-7
+  --ratio ${work}/rayleigh_taylor_locked_by_yield_stress interface_amplitude_final_m interface_amplitude_initial_m
+    0.9999 1.0001
+  -- ${granular} ${rt}/single-mode.prm ${rt_bingham} --output ${work}/rayleigh_taylor_locked_by_yield_stress)
+
+# A numerical failure is detected, reported and keeps what was written: one
+# Newton iteration per step cannot meet the tolerance, the step is halved
+# three times and then falls below the Minimum time step: exit 3, status
+# numerical_failure, the statistics and fields of the last good state kept.
+granular_e2e(rayleigh_taylor_time_step_collapse
+  --exit 3 --stderr "time step collapsed" --status ${work}/rayleigh_taylor_time_step_collapse numerical_failure
+  --file ${work}/rayleigh_taylor_time_step_collapse statistics.csv
+  --file ${work}/rayleigh_taylor_time_step_collapse rayleigh-taylor.pvd
+  -- ${granular} ${rt}/single-mode.prm --set "Time stepping/Inertia=true" --set "Time stepping/End time=1.5"
+     --set "Stokes solver/Maximum nonlinear iterations=1" --set "Time stepping/Minimum time step=1e-3"
+     --output ${work}/rayleigh_taylor_time_step_collapse)
