@@ -24,7 +24,8 @@ namespace granular
                       "continuum run seeded with broadband noise, where every mode carries signal.");
     prm.declare_entry("Minimum wavelength", "0", Double(0, 1e12),
                       "[m] k_c is sought among modes at least this long (shorter ones are listed but are "
-                      "under-resolved); 0: the scene's resolution limit (8 finest cells, or 8 particle diameters).");
+                      "under-resolved); 0: the scene's resolution limit (8 finest cells, or 8 particle diameters), and no shorter "
+                      "than the shortest seeded noise mode (unseeded modes grow by nonlinear coupling).");
   }
 
   analysis::FingeringOptions parse_fingering_fit_parameters(dealii::ParameterHandler &prm)

@@ -16,6 +16,7 @@
 #include <granular/analysis/spectrum.h>
 #include <granular/continuum/two_phase_flow.h>
 #include <granular/core/errors.h>
+#include <granular/core/interrupt.h>
 #include <granular/core/progress.h>
 #include <granular/core/run_context.h>
 #include <granular/core/scene.h>
@@ -226,6 +227,14 @@ namespace granular
           write_all(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
           throw;
         }
+      catch (const Interrupted &)
+        {
+          // Ctrl-C or a batch system's SIGTERM: the same, and the driver
+          // marks the summary "interrupted".
+          write_fields();
+          write_all(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+          throw;
+        }
       progress.finish();
       write_fields();
       write_all(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -292,7 +301,12 @@ namespace granular
       for (std::size_t i = 0; i < r.times.size(); ++i)
         history.add(r.times[i], r.spectra[i]);
       analysis::FingeringOptions options = setup.fit;
-      const double lambda_min = options.minimum_wavelength > 0 ? options.minimum_wavelength : 8 * min_cell;
+      // Default: 8 finest cells, and no shorter than the seeded noise. Modes
+      // outside the seeded band start at round-off and grow by the coupling
+      // of seeded ones, at the sum of their rates: not linear growth.
+      const double lambda_min = options.minimum_wavelength > 0 ?
+                                  options.minimum_wavelength :
+                                  std::max(8 * min_cell, setup.shortest_seeded_wavelength() * (1 - 1e-9));
       options.minimum_wavelength = lambda_min;
       const analysis::FingeringAnalysis   fa   = analysis::analyse_fingering(history, r.amplitude, options);
       const std::vector<analysis::GrowthFit> &fits = fa.fits;

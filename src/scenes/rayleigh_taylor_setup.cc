@@ -390,6 +390,13 @@ namespace granular
     return std::make_shared<continuum::TwoPhaseMaterial<dim>>(p);
   }
 
+  double RayleighTaylorSetup::shortest_seeded_wavelength() const
+  {
+    if (!(random_amplitude > 0))
+      return 0;
+    return (periodic_sides() ? 1.0 : 2.0) * width / random_modes;
+  }
+
   std::function<double(double, double)> RayleighTaylorSetup::interface_shape() const
   {
     std::shared_ptr<dealii::FunctionParser<2>> parser;

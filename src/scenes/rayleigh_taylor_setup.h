@@ -111,6 +111,9 @@ namespace granular
     /// z = f(x[, y]) of the initial interface, noise included.
     std::function<double(double x, double y)> interface_shape() const;
     RtPrediction predict() const;
+    /// [m] The shortest wavelength of the random noise (2 Width / Random
+    /// modes between walls, Width / Random modes periodic); 0 without noise.
+    double shortest_seeded_wavelength() const;
   };
 } // namespace granular
 

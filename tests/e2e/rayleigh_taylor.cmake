@@ -149,3 +149,14 @@ granular_e2e(rayleigh_taylor_time_step_collapse
   -- ${granular} ${rt}/single-mode.prm --set "Time stepping/Inertia=true" --set "Time stepping/End time=1.5"
      --set "Stokes solver/Maximum nonlinear iterations=1" --set "Time stepping/Minimum time step=1e-3"
      --output ${work}/rayleigh_taylor_time_step_collapse)
+
+# SIGTERM mid-run (a batch system's time limit): exit 143, summary.json
+# "interrupted", and the statistics, spectra and fields recorded so far
+# written, not lost.
+granular_e2e(rayleigh_taylor_sigterm
+  --exit 143 --status ${work}/rayleigh_taylor_sigterm interrupted --stderr "stopped by SIGTERM"
+  --file ${work}/rayleigh_taylor_sigterm statistics.csv --file ${work}/rayleigh_taylor_sigterm spectrum.csv
+  --file ${work}/rayleigh_taylor_sigterm rayleigh-taylor.pvd
+  -- ${GRANULAR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/probe/interrupt.py --signal TERM --after 3
+     --dir ${work}/rayleigh_taylor_sigterm
+     -- ${granular} ${rt}/single-mode.prm --set "Time stepping/End time=60" --output ${work}/rayleigh_taylor_sigterm)
