@@ -299,6 +299,14 @@ namespace granular
               << "\n(output written so far is kept)" << std::endl;
         return exit_numerical_failure;
       }
+    catch (const InternalError &e)
+      {
+        if (rank == 0)
+          err << "granular: internal error (a bug in granular, not a fault of the input; please "
+                 "report it): "
+              << e.what() << std::endl;
+        return exit_other_error;
+      }
     catch (const std::exception &e)
       {
         if (rank == 0)

@@ -134,7 +134,7 @@ namespace granular::continuum
                                              unsigned int      n_points) const
   {
     if (n_points < 2)
-      throw InputError("line_profile: at least 2 points needed, got " + std::to_string(n_points));
+      throw InternalError("line_profile: at least 2 points needed, got " + std::to_string(n_points));
     const char *axis[3] = {"x_m", "y_m", "z_m"};
     const char *vel[3]  = {"u_x_m_per_s", "u_y_m_per_s", "u_z_m_per_s"};
     std::vector<std::string> columns{"s_m"};
@@ -180,7 +180,7 @@ namespace granular::continuum
     for (unsigned int i = 0; i < n_points; ++i)
       {
         if (counts[i] == 0)
-          throw InputError("line_profile: point " + std::to_string(i) + " lies outside the domain");
+          throw InternalError("line_profile: point " + std::to_string(i) + " lies outside the domain");
         const Point<dim>    p = a + (b - a) * (double(i) / (n_points - 1));
         std::vector<double> row{p.distance(a)};
         for (unsigned int k = 0; k < dim; ++k)

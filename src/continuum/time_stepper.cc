@@ -120,13 +120,13 @@ namespace granular::continuum
   {
     Data &D = *d;
     if (!D.started)
-      throw InputError("TimeStepper::step: call start_from_rest() or load_checkpoint() first");
+      throw InternalError("TimeStepper::step: call start_from_rest() or load_checkpoint() first");
     auto                      &P        = D.operator_data();
     const TimeSteppingSettings &s       = D.settings;
     const double               remaining = t_stop - D.time;
     if (!(remaining > 0))
-      throw InputError("TimeStepper::step: stop time " + std::to_string(t_stop) + " s is not after t = " +
-                       std::to_string(D.time) + " s");
+      throw InternalError("TimeStepper::step: stop time " + std::to_string(t_stop) + " s is not after t = " +
+                          std::to_string(D.time) + " s");
     const auto start = std::chrono::steady_clock::now();
     using BlockVector = typename Data::BlockVector;
     BlockVector owned(P.owned_partitioning, P.comm), tmp(P.owned_partitioning, P.comm);

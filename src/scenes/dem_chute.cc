@@ -170,9 +170,12 @@ namespace granular
           std::abs(law.grain_density / dem_prm.species[0].density - 1.0) > 0.01)
         throw InputError("Rheology/mu(I)/Grain diameter and Grain density (" +
                          std::to_string(law.grain_diameter) + " m, " + std::to_string(law.grain_density) +
-                         " kg/m^3) must match DEM/Species 0 Diameter and Density (" + std::to_string(d) +
+                         " kg/m^3) must match DEM/Species 1/Diameter and Density (" + std::to_string(d) +
                          " m, " + std::to_string(dem_prm.species[0].density) +
                          " kg/m^3) within 1 %: include the calibration.prm made for these grains");
+      if (!(dem_prm.settings.gravity.norm() > 0.0))
+        throw InputError("DEM/Gravity: dem_chute needs gravity (its magnitude is tilted by the "
+                         "Inclination)");
       if (2.0 * c.bulk_margin + 1.0 > c.depth)
         throw InputError("DEM chute/Bulk margin: 2 x margin + 1 d must fit in the Depth (" +
                          std::to_string(c.depth) + " d)");
@@ -201,9 +204,6 @@ namespace granular
       const double d = dem_prm.sizes[0].diameter, p_d = dem_prm.sizes[0].polydispersity;
       const double d_max = d * (1.0 + p_d), rho_p = dem_prm.species[0].density;
       const double g = dem_prm.settings.gravity.norm(), theta = c.inclination * M_PI / 180.0;
-      if (!(g > 0.0))
-        throw InputError("DEM/Gravity: dem_chute needs gravity (its magnitude is tilted by the "
-                         "Inclination)");
       const double tau = std::sqrt(d / g); // time unit
       const double Lx = c.length * d, Ly = c.width * d, A = Lx * Ly;
       const double d_w = c.base_diameter * d;

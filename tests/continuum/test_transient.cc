@@ -175,7 +175,12 @@ TEST_CASE("a step whose solve fails is retried with dt/2 and then accepted", "[c
   ts.minimum_time_step = 1e-6;
   ts.end_time          = 0.05;
   TimeStepper<2> stepper(problem, ts);
+  // Misuse by the program is an internal error (exit 1), not bad input.
+  CHECK_THROWS_AS(stepper.step(0.05), InternalError); // no start yet
   stepper.start_from_rest();
+  CHECK_THROWS_AS(stepper.step(0.0), InternalError);  // stop time not after t = 0
+  CHECK_THROWS_AS(problem.line_profile(dealii::Point<2>(0, 0), dealii::Point<2>(0, depth), 1), InternalError);
+  CHECK_THROWS_AS(problem.line_profile(dealii::Point<2>(0, 0), dealii::Point<2>(0, 2 * depth), 3), InternalError);
   const StepReport r = stepper.step(0.05);
   INFO("rejected " << r.rejected_attempts << ", dt taken " << r.time_step);
   CHECK(r.rejected_attempts >= 1);

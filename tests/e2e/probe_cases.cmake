@@ -77,6 +77,17 @@ granular_e2e(probe_sigint_chute_startup
      -- ${granular} ${params}/chute-startup.prm --set "Time stepping/End time=30"
         --set "Chute startup/Field output interval=0" --output ${work}/probe_sigint_chute_startup)
 
+# dem_chute checked its gravity only inside run(), after the output
+# directory was made; the grain check names the subsection as the file does.
+granular_e2e(probe_dem_chute_no_gravity
+  --exit 2 --stderr "DEM/Gravity: dem_chute needs gravity" --absent ${work}/probe_dem_chute_no_gravity
+  -- ${granular} ${params}/dem-chute-tiny.prm --set "DEM/Gravity=0,0,0"
+     --output ${work}/probe_dem_chute_no_gravity)
+granular_e2e(probe_dem_chute_species_name
+  --exit 2 --stderr "must match DEM/Species 1/Diameter and Density" --absent ${work}/probe_dem_chute_species_name
+  -- ${granular} ${params}/dem-chute-tiny.prm --set "DEM/Species 1/Density=2000"
+     --output ${work}/probe_dem_chute_species_name)
+
 # The fuzzer: seeded mutations of the shipped params/*.prm, each run with a
 # timeout; exit in {0, 2, 3}, no signal, no hang, nothing written on exit 2.
 # Each run costs ~1 s of CPU (most of it MPI and library start-up; a valid

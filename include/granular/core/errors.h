@@ -3,12 +3,13 @@
 
 /**
  * @file
- * The three ways a run can end badly, each with its own exit code (the
- * exit-code paragraph of README.md): bad input (2, nothing written),
- * numerical failure (3, diagnostics printed, last good output kept),
- * anything else (1). A run stopped by a signal ends with 128 + its number
- * (interrupt.h). Code anywhere in the library throws these; only the
- * driver (src/app) turns them into exit codes.
+ * The ways a run can end badly, each with its exit code (the exit-code
+ * paragraph of README.md): bad input (2, nothing written), numerical
+ * failure (3, diagnostics printed, last good output kept), a bug of the
+ * program itself (InternalError, 1), anything else (1). A run stopped by a
+ * signal ends with 128 + its number (interrupt.h). Code anywhere in the
+ * library throws these; only the driver (src/app) turns them into exit
+ * codes.
  */
 
 #include <stdexcept>
@@ -37,6 +38,17 @@ namespace granular
   {
   public:
     using std::runtime_error::runtime_error;
+  };
+
+  /**
+   * The program misused itself: a caller broke a precondition of a
+   * function (a step before a start, a profile of one point). A bug in
+   * granular, never the user's input; the driver says so and exits 1.
+   */
+  class InternalError : public std::logic_error
+  {
+  public:
+    using std::logic_error::logic_error;
   };
 
   /**
