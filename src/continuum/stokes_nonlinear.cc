@@ -161,7 +161,7 @@ namespace granular::continuum
           {
             std::ostringstream msg;
             msg << "Stokes " << to_string(s.nonlinear_solver) << " iteration did not converge: stage "
-                << k + 1 << "/" << deltas.size() << " (regularisation shear rate " << deltas[k]
+                << k + 1 << "/" << deltas.size() << " (regularization shear rate " << deltas[k]
                 << " 1/s), " << stage.nonlinear_iterations << " nonlinear and "
                 << stage.linear_iterations << " linear iterations, residual "
                 << stage.initial_residual << " -> " << stage.final_residual << " > " << tol << " * "

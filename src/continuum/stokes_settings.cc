@@ -34,13 +34,18 @@ namespace granular::continuum
                       "[-] FGMRES iterations per linear solve.");
     prm.declare_entry("Reference viscosity", "1", Double(1e-12, 1e15),
                       "[Pa s] Viscosity of the one linear Stokes solve that gives the initial guess.");
-    prm.declare_entry("Initial regularisation shear rate", "0", Double(0, 1e12),
+    prm.declare_entry("Initial regularization shear rate", "0", Double(0, 1e12),
                       "[1/s] First continuation value δ_0: laws are evaluated at "
                       "sqrt(|γ̇|² + δ²). Pick it of the order of the expected shear rate.");
-    prm.declare_entry("Final regularisation shear rate", "0", Double(0, 1e12),
-                      "[1/s] Last continuation value (0: only the law's own regularisation).");
-    prm.declare_entry("Regularisation reduction factor", "0.1", Double(1e-6, 0.99),
+    prm.declare_entry("Final regularization shear rate", "0", Double(0, 1e12),
+                      "[1/s] Last continuation value (0: only the law's own regularization).");
+    prm.declare_entry("Regularization reduction factor", "0.1", Double(1e-6, 0.99),
                       "[-] δ is multiplied by this factor from one stage to the next.");
+    // The old British spellings: still read for one release, with a
+    // warning that names the new entry (deal.II's deprecated aliases).
+    prm.declare_alias("Initial regularization shear rate", "Initial regularisation shear rate", true);
+    prm.declare_alias("Final regularization shear rate", "Final regularisation shear rate", true);
+    prm.declare_alias("Regularization reduction factor", "Regularisation reduction factor", true);
     prm.leave_subsection();
   }
 
@@ -54,9 +59,9 @@ namespace granular::continuum
     linear_tolerance                  = prm.get_double("Linear tolerance");
     max_linear_iterations             = prm.get_integer("Maximum linear iterations");
     reference_viscosity               = prm.get_double("Reference viscosity");
-    initial_regularisation_shear_rate = prm.get_double("Initial regularisation shear rate");
-    final_regularisation_shear_rate   = prm.get_double("Final regularisation shear rate");
-    regularisation_reduction_factor   = prm.get_double("Regularisation reduction factor");
+    initial_regularisation_shear_rate = prm.get_double("Initial regularization shear rate");
+    final_regularisation_shear_rate   = prm.get_double("Final regularization shear rate");
+    regularisation_reduction_factor   = prm.get_double("Regularization reduction factor");
     prm.leave_subsection();
     validate();
   }
@@ -72,14 +77,14 @@ namespace granular::continuum
     require(max_nonlinear_iterations >= 1, "Maximum nonlinear iterations", ">= 1");
     require(max_linear_iterations >= 1, "Maximum linear iterations", ">= 1");
     require(reference_viscosity > 0, "Reference viscosity", "> 0 [Pa s]");
-    require(initial_regularisation_shear_rate >= 0, "Initial regularisation shear rate", ">= 0 [1/s]");
-    require(final_regularisation_shear_rate >= 0, "Final regularisation shear rate", ">= 0 [1/s]");
+    require(initial_regularisation_shear_rate >= 0, "Initial regularization shear rate", ">= 0 [1/s]");
+    require(final_regularisation_shear_rate >= 0, "Final regularization shear rate", ">= 0 [1/s]");
     require(regularisation_reduction_factor > 0 && regularisation_reduction_factor < 1,
-            "Regularisation reduction factor", "in (0, 1)");
+            "Regularization reduction factor", "in (0, 1)");
     // A reduction to exactly 0 would never end: the continuation needs a floor.
     require(initial_regularisation_shear_rate <= final_regularisation_shear_rate ||
               final_regularisation_shear_rate > 0,
-            "Final regularisation shear rate",
-            "> 0 when the initial regularisation shear rate is > 0 (the geometric continuation cannot reach 0)");
+            "Final regularization shear rate",
+            "> 0 when the Initial regularization shear rate is > 0 (the geometric continuation cannot reach 0)");
   }
 } // namespace granular::continuum

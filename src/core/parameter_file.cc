@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <optional>
 #include <regex>
 #include <sstream>
@@ -59,6 +60,48 @@ namespace granular
   namespace
   {
     namespace fs = std::filesystem;
+
+    // Every declaration as deal.II lists it: a subsection is an object, an
+    // entry an object with "value", a deprecated spelling (declare_alias) an
+    // object with "alias", the entry it stands for.
+    io::Json declarations(const ParameterHandler &prm)
+    {
+      std::ostringstream s;
+      prm.print_parameters(s, ParameterHandler::JSON);
+      return io::Json::parse(s.str());
+    }
+
+    bool is_alias(const io::Json &node)
+    {
+      return node.type() == io::Json::Type::object && node.contains("alias");
+    }
+
+    // The entry `a` stands for if it names a deprecated spelling, else "".
+    std::string alias_target(const ParameterHandler &prm, const Assignment &a)
+    {
+      const io::Json  all  = declarations(prm);
+      const io::Json *node = &all;
+      for (const auto &section : a.sections)
+        {
+          if (!node->contains(section))
+            return "";
+          node = &node->at(section);
+        }
+      return node->contains(a.entry) && is_alias(node->at(a.entry)) ? node->at(a.entry).at("alias").as_string()
+                                                                     : "";
+    }
+
+    // A copy of a listing without the deprecated spellings.
+    io::Json without_aliases(const io::Json &node)
+    {
+      if (node.type() != io::Json::Type::object)
+        return node;
+      io::Json out = io::Json::object();
+      for (const auto &[name, child] : node.members())
+        if (!is_alias(child))
+          out[name] = without_aliases(child);
+      return out;
+    }
 
     std::string trim(const std::string &s)
     {
@@ -257,6 +300,12 @@ namespace granular
             ++entered;
           }
         prm.get(a.entry); // throws if undeclared
+        const std::string target = alias_target(prm, a);
+        if (!target.empty())
+          std::cerr << "granular: warning: --set '" << assignment << "': '" << a.entry
+                    << "' is the old spelling of '" << target
+                    << "'; it is still read in this release and will be removed in the next"
+                    << std::endl;
         prm.set(a.entry, a.value);
       }
     catch (const std::exception &e)
@@ -328,7 +377,7 @@ namespace granular
   {
     std::ostringstream s;
     prm.print_parameters(s, ParameterHandler::ShortJSON);
-    return s.str();
+    return without_aliases(io::Json::parse(s.str())).dump();
   }
 
   namespace
@@ -355,20 +404,13 @@ namespace granular
         if (child.contains("value"))
           on_entry(path, entry_info(name, child));
       for (const auto &[name, child] : node.members())
-        if (!child.contains("value"))
+        if (!child.contains("value") && !is_alias(child))
           {
             auto sub = path;
             sub.push_back(name);
             walk(child, sub, on_section, on_entry, on_end);
           }
       on_end(path);
-    }
-
-    io::Json declarations(const ParameterHandler &prm)
-    {
-      std::ostringstream s;
-      prm.print_parameters(s, ParameterHandler::JSON);
-      return io::Json::parse(s.str());
     }
 
     std::string join(const std::vector<std::string> &path)

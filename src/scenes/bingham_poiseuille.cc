@@ -85,7 +85,7 @@ namespace granular
                         "[-] r of the epsilon sequence.");
       prm.declare_entry("Continuation ratio", "0.01", Patterns::Double(0, 1),
                         "[-] The final continuation shear rate delta of every run is this fraction "
-                        "of its eps (overrides Stokes solver/Final regularisation shear rate), so "
+                        "of its eps (overrides Stokes solver/Final regularization shear rate), so "
                         "that delta does not mask eps.");
       prm.declare_entry("Profile points", "65", Patterns::Integer(2, 100000),
                         "[-] Points across the channel written to bingham-profile.csv.");

@@ -7,6 +7,8 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <iostream>
+#include <sstream>
 
 using namespace granular;
 namespace fs = std::filesystem;
@@ -29,6 +31,37 @@ TEST_CASE("The scene is found at top level only, overrides win")
   CHECK(find_scene_name(f, {"Scene=other"}) == "other");
   const auto none = write("granular-noscene.prm", "subsection X\n set Scene = inner\nend\n");
   CHECK_THROWS_WITH(find_scene_name(none, {}), Catch::Contains("no top-level 'set Scene"));
+}
+
+TEST_CASE("An old spelling (deprecated alias) sets the new entry, warns, and is in no listing")
+{
+  dealii::ParameterHandler prm;
+  prm.enter_subsection("Solver");
+  prm.declare_entry("Regularization rate", "1", dealii::Patterns::Double(0, 10), "[1/s] test entry");
+  prm.declare_alias("Regularization rate", "Regularisation rate", true);
+  prm.leave_subsection();
+  std::ostringstream err;
+  std::streambuf    *cerr_buffer = std::cerr.rdbuf(err.rdbuf());
+  apply_override(prm, "Solver/Regularisation rate=2");
+  std::cerr.rdbuf(cerr_buffer);
+  CHECK_THAT(err.str(), Catch::Contains("--set 'Solver/Regularisation rate=2': 'Regularisation rate' is the old "
+                                        "spelling of 'Regularization rate'"));
+  prm.enter_subsection("Solver");
+  CHECK(prm.get_double("Regularization rate") == 2);
+  prm.leave_subsection();
+  CHECK_THROWS_AS(apply_override(prm, "Solver/Regularisation rate=20"), InputError); // the new entry's range
+  // A new spelling prints nothing.
+  err.str("");
+  cerr_buffer = std::cerr.rdbuf(err.rdbuf());
+  apply_override(prm, "Solver/Regularization rate=3");
+  std::cerr.rdbuf(cerr_buffer);
+  CHECK(err.str().empty());
+  CHECK_THAT(parameters_as_json(prm), Catch::Contains("\"Regularization rate\": \"3\"") &&
+                                        !Catch::Contains("Regularisation"));
+  CHECK_THAT(parameters_as_listing(prm), Catch::Contains("set Regularization rate = 1") &&
+                                           !Catch::Contains("Regularisation") &&
+                                           !Catch::Contains("subsection Regularisation"));
+  CHECK_THAT(parameters_as_markdown(prm, "test", "test"), !Catch::Contains("Regularisation"));
 }
 
 TEST_CASE("Overrides are checked against declarations and patterns")

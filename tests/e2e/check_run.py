@@ -5,12 +5,14 @@ usage: check_run.py --exit N [--absent DIR] [--stderr TEXT] [--stdout TEXT]
                     [--figure DIR KEY VALUE RELTOL]... [--below DIR KEY BOUND]...
                     [--above DIR KEY BOUND]... [--same DIR_A DIR_B KEY RELTOL]...
                     [--status DIR STATUS] [--file DIR NAME]...
+                    [--parameter DIR SECTION/ENTRY VALUE]...
                     [--once TEXT] -- COMMAND...
 
 Runs COMMAND, then checks the exit code, that DIR does not exist (nothing
 written on bad input), that stderr/stdout contain TEXT, that
 DIR/summary.json has key_figures[KEY] within RELTOL of VALUE, that files
-exist, that two runs' key_figures[KEY] agree within RELTOL (--same: a
+exist, that DIR/summary.json records parameter SECTION/ENTRY as VALUE (None: not at all),
+that two runs' key_figures[KEY] agree within RELTOL (--same: a
 resumed run against the uninterrupted one, two ranks against one), and that
 TEXT is printed exactly once (MPI runs print on rank 0).
 """
@@ -83,6 +85,14 @@ def main(argv):
                 got = json.load(f)["status"]
             if got != want:
                 failures.append(f"summary status {got!r}, expected {want!r}")
+        elif o == "--parameter":
+            d, path, want = opts[i + 1:i + 4]; i += 4
+            with open(os.path.join(d, "summary.json")) as f:
+                node = json.load(f)["parameters"]
+            for part in path.split("/"):
+                node = node.get(part) if isinstance(node, dict) else None
+            if node != (None if want == "None" else want):
+                failures.append(f"summary parameter {path} = {node!r}, expected {want!r}")
         elif o == "--file":
             d, name = opts[i + 1:i + 3]; i += 3
             if not os.path.isfile(os.path.join(d, name)):

@@ -88,6 +88,29 @@ granular_e2e(probe_dem_chute_species_name
   -- ${granular} ${params}/dem-chute-tiny.prm --set "DEM/Species 1/Density=2000"
      --output ${work}/probe_dem_chute_species_name)
 
+# One spelling, "regularization": the old "regularisation" entries are read
+# for one release with a warning naming the new entry (in a file: deal.II's
+# deprecated-alias warning; in --set: ours), and summary.json records the
+# value under the new name only.
+granular_e2e(probe_old_spelling_file
+  --exit 0
+  --stderr "deprecated spelling <Final regularisation shear rate> of the parameter <Final regularization shear rate>"
+  --stderr "deprecated spelling <Initial regularisation shear rate> of the parameter <Initial regularization shear rate>"
+  --parameter ${work}/probe_old_spelling_file "Stokes solver/Final regularization shear rate" 0.002
+  --parameter ${work}/probe_old_spelling_file "Stokes solver/Initial regularization shear rate" 0.02
+  --parameter ${work}/probe_old_spelling_file "Stokes solver/Final regularisation shear rate" None
+  -- ${granular} ${probe}/old_spelling.prm --output ${work}/probe_old_spelling_file)
+granular_e2e(probe_old_spelling_override
+  --exit 0
+  --stderr "'Regularisation reduction factor' is the old spelling of 'Regularization reduction factor'"
+  --parameter ${work}/probe_old_spelling_override "Stokes solver/Regularization reduction factor" 0.2
+  -- ${granular} ${params}/plane-shear.prm --set "Stokes solver/Regularisation reduction factor=0.2"
+     --output ${work}/probe_old_spelling_override)
+granular_e2e(probe_old_spelling_out_of_range
+  --exit 2 --stderr "Regularisation reduction factor" --absent ${work}/probe_old_spelling_out_of_range
+  -- ${granular} ${params}/plane-shear.prm --set "Stokes solver/Regularisation reduction factor=2"
+     --output ${work}/probe_old_spelling_out_of_range)
+
 # The fuzzer: seeded mutations of the shipped params/*.prm, each run with a
 # timeout; exit in {0, 2, 3}, no signal, no hang, nothing written on exit 2.
 # Each run costs ~1 s of CPU (most of it MPI and library start-up; a valid

@@ -13,7 +13,7 @@
  * AMG V-cycle on the velocity block; the 1/η-weighted pressure mass matrix
  * for the Schur complement), as in deal.II step-32/55. Nonlinear solve:
  * Picard, or Newton with backtracking using the law's derivatives, inside a
- * continuation in the regularisation shear rate (step-57). Constraints are
+ * continuation in the regularization shear rate (step-57). Constraints are
  * hanging nodes + periodicity + Dirichlet, so refinement can be added later.
  *
  * Phases in the deal.II tutorial order: setup_system(), solve() (assembly

@@ -14,9 +14,9 @@
  *     set Linear tolerance                  = 1e-8
  *     set Maximum linear iterations         = 1000
  *     set Reference viscosity               = 1
- *     set Initial regularisation shear rate = 0
- *     set Final regularisation shear rate   = 0
- *     set Regularisation reduction factor   = 0.1
+ *     set Initial regularization shear rate = 0
+ *     set Final regularization shear rate   = 0
+ *     set Regularization reduction factor   = 0.1
  *   end
  */
 
