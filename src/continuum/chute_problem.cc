@@ -1,6 +1,7 @@
 // The inclined-chute set-up (see the header): geometry, boundary ids and
 // the tilted gravity in one place for the scene and the tests.
 #include <granular/continuum/chute_problem.h>
+#include <granular/continuum/gmsh_file.h>
 #include <granular/continuum/viscosity_law_material.h>
 #include <granular/core/errors.h>
 #include <granular/core/parameter_file.h>
@@ -50,7 +51,10 @@ namespace granular::continuum
     bulk_density       = solid_fraction * particle_density;
     mesh_file.clear();
     if (const std::string mesh = prm.get("Mesh file"); !mesh.empty())
-      mesh_file = input_file_path(mesh, section + "/Mesh file").string();
+      {
+        mesh_file = input_file_path(mesh, section + "/Mesh file").string();
+        check_gmsh_file(mesh_file, 2); // before anything is written
+      }
   }
 
   void ChuteSetup::set_grains(double grain_density, double diameter)

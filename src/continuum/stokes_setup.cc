@@ -2,6 +2,7 @@
 // step-55's setup_system, plus the periodicity of step-45).
 #include "stokes_data.h"
 
+#include <granular/continuum/gmsh_file.h>
 #include <granular/core/errors.h>
 
 #include <deal.II/base/mpi.h>
@@ -59,6 +60,7 @@ namespace granular::continuum
     void read_box_mesh(Triangulation<dim> &triangulation, const BoxGeometry &geometry)
     {
       const std::string &file = geometry.mesh_file;
+      check_gmsh_file(file, dim); // read_msh crashes or hangs on some broken files
       std::ifstream      in(file);
       if (!in)
         throw InputError("mesh file '" + file + "' cannot be opened");

@@ -111,6 +111,36 @@ granular_e2e(probe_old_spelling_out_of_range
   -- ${granular} ${params}/plane-shear.prm --set "Stokes solver/Regularisation reduction factor=2"
      --output ${work}/probe_old_spelling_out_of_range)
 
+# Corrupt copies of meshes/chute-graded.msh as Mesh file, made here at
+# configure time: element 37 turned into a triangle (deal.II's read_msh
+# crashed, exit 139), given -1 tags (read_msh looped for ever) and the
+# interior node 5 moved across its neighbours' edge (a tangled mesh, which
+# the solver then failed on: exit 3). Each is refused before anything is
+# written, naming the file and the line.
+file(READ ${CMAKE_SOURCE_DIR}/meshes/chute-graded.msh graded_mesh)
+set(probe_meshes ${CMAKE_CURRENT_BINARY_DIR}/probe-meshes)
+foreach(case "triangle|\n37 3 2 0 1 1 2 5 4\n|\n37 2 2 0 1 1 2 5\n|line 96: element 37 is of Gmsh type 2 (triangle)"
+             "negative_tags|\n37 3 2 0 1 1 2 5 4\n|\n37 3 -1 0 1 1 2 5 4\n|line 96: element 37 has -1 tags"
+             "tangled|\n5 0.00062500000000000001 0.0011433883271788018 0\n|\n5 0.00062500000000000001 0.0035 0\n|line 98: cell 39 is tangled at its corner node 5")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 name)
+  list(GET fields 1 from)
+  list(GET fields 2 to)
+  list(GET fields 3 message)
+  string(REPLACE "\\n" "\n" from "${from}")
+  string(REPLACE "\\n" "\n" to "${to}")
+  string(REPLACE "${from}" "${to}" broken "${graded_mesh}")
+  if(broken STREQUAL graded_mesh)
+    message(FATAL_ERROR "probe mesh ${name}: the line to change is not in meshes/chute-graded.msh")
+  endif()
+  file(WRITE ${probe_meshes}/${name}.msh "${broken}")
+  granular_e2e(probe_mesh_${name}
+    --exit 2 --stderr "mesh file '${probe_meshes}/${name}.msh' ${message}" --absent ${work}/probe_mesh_${name}
+    -- ${granular} ${params}/chute-graded.prm --set "Chute flow/Number of meshes=1"
+       --set "Chute flow/Mesh file=${probe_meshes}/${name}.msh" --output ${work}/probe_mesh_${name})
+  set_tests_properties(e2e:probe_mesh_${name} PROPERTIES TIMEOUT 60)
+endforeach()
+
 # The fuzzer: seeded mutations of the shipped params/*.prm, each run with a
 # timeout; exit in {0, 2, 3}, no signal, no hang, nothing written on exit 2.
 # Each run costs ~1 s of CPU (most of it MPI and library start-up; a valid
