@@ -16,6 +16,9 @@ namespace granular::dem
 
   namespace
   {
+    /// [s] Shortest fixed Time step accepted (the messages say 1e-10).
+    constexpr double minimum_time_step = 1e-10;
+
     void declare_contact(dealii::ParameterHandler &prm)
     {
       prm.declare_entry("Normal model", "hertz/material", Selection(model_selection("normal")),
@@ -45,7 +48,8 @@ namespace granular::dem
     void declare_integration(dealii::ParameterHandler &prm)
     {
       prm.declare_entry("Time step", "0", Double(0, 1),
-                        "[s] Fixed time step; 0 = automatic from the stiffest contact.");
+                        "[s] Fixed time step, 0 or at least 1e-10; 0 = automatic from the stiffest "
+                        "contact.");
       prm.declare_entry("Time step fraction", "0.02", Double(1e-6, 0.2),
                         "[-] Automatic dt = fraction x shortest contact time; the thesis bound "
                         "2 pi sqrt(m/k_n)/10 is a fraction of 0.2.");
@@ -129,6 +133,12 @@ namespace granular::dem
     springs.gamma_n = prm.get_double("Normal damping");
     springs.gamma_t = prm.get_double("Tangential damping");
     settings.time_step               = prm.get_double("Time step");
+    // A fixed step this short never ends a run (1e-301 s looped for ever):
+    // one simulated microsecond would already take more than 1e4 steps.
+    if (settings.time_step != 0 && settings.time_step < minimum_time_step)
+      throw InputError("DEM/Time step = " + prm.get("Time step") +
+                       " s: must be 0 (automatic) or in [1e-10, 1] s; a shorter fixed step makes "
+                       "the number of steps absurd");
     settings.time_step_fraction      = prm.get_double("Time step fraction");
     settings.characteristic_velocity = prm.get_double("Characteristic velocity");
     settings.skin                    = prm.get_double("Skin");

@@ -88,6 +88,20 @@ granular_e2e(probe_dem_chute_species_name
   -- ${granular} ${params}/dem-chute-tiny.prm --set "DEM/Species 1/Density=2000"
      --output ${work}/probe_dem_chute_species_name)
 
+# DEM Time step = 1e-301 was accepted and the run never ended (its ETA
+# printed -2147483648h): refused naming the entry and the allowed values.
+granular_e2e(probe_dem_tiny_time_step
+  --exit 2 --stderr "DEM/Time step = 1e-301 s: must be 0 (automatic) or in [1e-10, 1] s"
+  --absent ${work}/probe_dem_tiny_time_step
+  -- ${granular} ${params}/dem-chute-tiny.prm --set "DEM/Time step=1e-301"
+     --output ${work}/probe_dem_tiny_time_step)
+set_tests_properties(e2e:probe_dem_tiny_time_step PROPERTIES TIMEOUT 30)
+granular_e2e(probe_dem_small_time_step
+  --exit 2 --stderr "DEM/Time step = 5e-11 s" --absent ${work}/probe_dem_small_time_step
+  -- ${granular} ${params}/dem-chute-tiny.prm --set "DEM/Time step=5e-11"
+     --output ${work}/probe_dem_small_time_step)
+set_tests_properties(e2e:probe_dem_small_time_step PROPERTIES TIMEOUT 30)
+
 # One spelling, "regularization": the old "regularisation" entries are read
 # for one release with a warning naming the new entry (in a file: deal.II's
 # deprecated-alias warning; in --set: ours), and summary.json records the
