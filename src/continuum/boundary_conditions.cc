@@ -1,6 +1,5 @@
 // Parsing and checking of per-boundary velocity conditions (no deal.II).
 #include <granular/continuum/boundary_conditions.h>
-#include <granular/continuum/box_geometry.h>
 #include <granular/core/errors.h>
 
 #include <sstream>
@@ -126,21 +125,5 @@ namespace granular::continuum
       if ((bcs.at(2 * k).kind == BoundaryKind::periodic) != (bcs.at(2 * k + 1).kind == BoundaryKind::periodic))
         throw InputError("boundary ids " + std::to_string(2 * k) + " and " + std::to_string(2 * k + 1) +
                          ": periodic must be set on both faces of a pair or on neither");
-  }
-
-  void BoxGeometry::validate(unsigned int dim) const
-  {
-    const bool from_file = !mesh_file.empty();
-    if (lower.size() != dim || upper.size() != dim || (!from_file && repetitions.size() != dim))
-      throw InputError("box geometry: lower, upper and repetitions need " + std::to_string(dim) + " entries");
-    for (unsigned int k = 0; k < dim; ++k)
-      {
-        if (!(upper[k] > lower[k]))
-          throw InputError("box geometry: upper corner must exceed the lower one along axis " + std::to_string(k));
-        if (!from_file && repetitions[k] < 1)
-          throw InputError("box geometry: repetitions must be >= 1 along axis " + std::to_string(k));
-      }
-    if (global_refinements > 12)
-      throw InputError("box geometry: global refinements must be in 0..12");
   }
 } // namespace granular::continuum

@@ -3,7 +3,7 @@
 // traction-free surface, solution pressure floored at Minimum pressure),
 // integrated in time by the continuum solver (TimeStepper: BDF2, adaptive)
 // and compared at the output times with the independent 1D reference
-// rheology::ChuteStartup1D (finite volumes in z, SUNDIALS ARKStep, tight
+// continuum::ChuteStartup1D (finite volumes in z, SUNDIALS ARKStep, tight
 // tolerance, fine grid): surface velocity u(h, t) and the profile error.
 //
 // With "Time step study" set, it runs the fixed steps listed instead and
@@ -11,6 +11,7 @@
 // difference between successive step sizes (self-convergence), whose ratio
 // gives the observed order in Δt, against Δt and against wall time.
 #include <granular/continuum/chute_problem.h>
+#include <granular/continuum/chute_startup_reference.h>
 #include <granular/continuum/time_stepper.h>
 #include <granular/core/errors.h>
 #include <granular/core/progress.h>
@@ -18,7 +19,6 @@
 #include <granular/core/scene.h>
 #include <granular/io/csv.h>
 #include <granular/io/plot.h>
-#include <granular/rheology/chute_startup_1d.h>
 #include <granular/rheology/exact_solutions.h>
 #include <granular/rheology/rheology_factory.h>
 
@@ -44,7 +44,7 @@ namespace granular
       std::vector<double>              times;
       std::vector<std::vector<double>> u;
       double                           wall_time = 0;
-      rheology::ChuteStartupStatistics statistics;
+      continuum::ChuteStartupStatistics statistics;
     };
 
     /// What one transient run gives at the output times.
@@ -150,14 +150,14 @@ namespace granular
     Reference ChuteStartupScene::compute_reference(RunContext &ctx) const
     {
       const auto                     start = std::chrono::steady_clock::now();
-      rheology::ChuteStartupSettings rs;
+      continuum::ChuteStartupSettings rs;
       rs.geometry           = setup.geometry();
       rs.grain_density      = setup.particle_density;
       rs.n_cells            = reference_cells;
       rs.relative_tolerance = reference_tolerance;
       rs.absolute_tolerance = reference_tolerance * 1e-2;
       rs.max_steps          = 10000000;
-      rheology::ChuteStartup1D model(*law, rs);
+      continuum::ChuteStartup1D model(*law, rs);
       Reference                ref;
       ref.z                    = model.nodes();
       const unsigned int n_out = static_cast<unsigned int>(std::round(stepping.end_time / output_interval));

@@ -10,7 +10,7 @@
 #include <granular/continuum/boundary_conditions.h>
 #include <granular/continuum/box_geometry.h>
 #include <granular/continuum/stokes_settings.h>
-#include <granular/continuum/time_stepping.h>
+#include <granular/continuum/time_stepping_settings.h>
 #include <granular/continuum/two_phase_flow.h>
 #include <granular/continuum/two_phase_material.h>
 #include <granular/fluidization/fluidization_model.h>

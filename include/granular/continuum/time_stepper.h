@@ -39,7 +39,7 @@
  */
 
 #include <granular/continuum/stokes_problem.h>
-#include <granular/continuum/time_stepping.h>
+#include <granular/continuum/time_stepping_settings.h>
 
 #include <filesystem>
 #include <map>

@@ -30,7 +30,7 @@
 #include <granular/continuum/material_model.h>
 #include <granular/continuum/stokes_settings.h>
 #include <granular/continuum/time_stepper.h>
-#include <granular/continuum/time_stepping.h>
+#include <granular/continuum/time_stepping_settings.h>
 
 #include <mpi.h>
 

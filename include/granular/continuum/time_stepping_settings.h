@@ -1,5 +1,5 @@
-#ifndef granular_continuum_time_stepping_h
-#define granular_continuum_time_stepping_h
+#ifndef granular_continuum_time_stepping_settings_h
+#define granular_continuum_time_stepping_settings_h
 
 /**
  * @file

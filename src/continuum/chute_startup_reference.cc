@@ -1,5 +1,7 @@
+// The 1D chute start-up reference (chute_startup_reference.h): finite volumes
+// in z, SUNDIALS ARKStep in t.
 #include <granular/core/errors.h>
-#include <granular/rheology/chute_startup_1d.h>
+#include <granular/continuum/chute_startup_reference.h>
 
 #include <arkode/arkode_arkstep.h>
 #include <nvector/nvector_serial.h>
@@ -12,8 +14,12 @@
 #include <sstream>
 #include <utility>
 
-namespace granular::rheology
+namespace granular::continuum
 {
+  using rheology::ChuteGeometry;
+  using rheology::ViscosityLaw;
+  using rheology::ViscosityOutput;
+
   namespace
   {
     /// The semi-discrete operator du/dt = f(u) on the unknowns u_1..u_N.
@@ -261,4 +267,4 @@ namespace granular::rheology
     ARKStepGetNumJacEvals(mem, &s.jacobian_evaluations);
     return s;
   }
-} // namespace granular::rheology
+} // namespace granular::continuum

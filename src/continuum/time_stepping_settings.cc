@@ -1,5 +1,5 @@
 // Parameters of the transient solver (subsection "Time stepping").
-#include <granular/continuum/time_stepping.h>
+#include <granular/continuum/time_stepping_settings.h>
 #include <granular/core/errors.h>
 
 #include <deal.II/base/parameter_handler.h>

@@ -6,7 +6,7 @@
 // with the observed convergence orders under grid refinement.
 
 #include <granular/core/errors.h>
-#include <granular/rheology/chute_startup_1d.h>
+#include <granular/continuum/chute_startup_reference.h>
 #include <granular/rheology/mu_of_i.h>
 #include <granular/rheology/newtonian.h>
 
@@ -18,6 +18,7 @@
 
 using namespace granular;
 using namespace granular::rheology;
+using namespace granular::continuum;
 
 namespace
 {
@@ -51,7 +52,7 @@ namespace
   }
 } // namespace
 
-TEST_CASE("Newtonian start-up converges to the exact series at second order", "[rheology][startup]")
+TEST_CASE("Newtonian start-up converges to the exact series at second order", "[continuum][startup]")
 {
   ChuteStartupSettings set;
   set.relative_tolerance = 1e-10; // time error ≪ the 1e-6 spatial error of the finest grid
@@ -86,7 +87,7 @@ TEST_CASE("Newtonian start-up converges to the exact series at second order", "[
     }
 }
 
-TEST_CASE("mu(I) layer started from a uniformly sheared state accelerates at g (sin - mu cos)", "[rheology][startup]")
+TEST_CASE("mu(I) layer started from a uniformly sheared state accelerates at g (sin - mu cos)", "[continuum][startup]")
 {
   // u0 = u_Bagnold/2 has uniform I = I(θ)/2, hence τ = μ(I/2) P and the exact
   // initial acceleration g(sinθ − μ(I(θ)/2) cosθ) at every z > 0.
@@ -120,7 +121,7 @@ TEST_CASE("mu(I) layer started from a uniformly sheared state accelerates at g (
     }
 }
 
-TEST_CASE("mu(I) start-up from rest reaches the Bagnold profile at order 3/2", "[rheology][startup][bagnold]")
+TEST_CASE("mu(I) start-up from rest reaches the Bagnold profile at order 3/2", "[continuum][startup][bagnold]")
 {
   const MuOfI         law = glass_beads();
   std::vector<double> errors;
@@ -153,7 +154,7 @@ TEST_CASE("mu(I) start-up from rest reaches the Bagnold profile at order 3/2", "
   CHECK(errors.back() < 2e-4 * u_h); // measured 1.2e-4 u(h) at N = 80
 }
 
-TEST_CASE("below arctan mu_s the regularised layer only creeps at the smoothing rate", "[rheology][startup]")
+TEST_CASE("below arctan mu_s the regularised layer only creeps at the smoothing rate", "[continuum][startup]")
 {
   // Static lithostatic balance τ = tanθ P with Bercovier–Engelman gives
   // μ_s γ̇/sqrt(γ̇² + ε²) = tanθ (the rate part adds a relative 1e-4/sqrt(P[Pa])),
@@ -175,7 +176,7 @@ TEST_CASE("below arctan mu_s the regularised layer only creeps at the smoothing 
     }
 }
 
-TEST_CASE("just above arctan mu_s the slow near-plug flow still reaches the Bagnold profile", "[rheology][startup][bagnold]")
+TEST_CASE("just above arctan mu_s the slow near-plug flow still reaches the Bagnold profile", "[continuum][startup][bagnold]")
 {
   // tan θ = 1.05 μ_s: I(θ) = 0.022 and η at the base ≈ 30 Pa s, versus ≈ 2 Pa s at 24°.
   const MuOfI          law = glass_beads();
@@ -188,7 +189,7 @@ TEST_CASE("just above arctan mu_s the slow near-plug flow still reaches the Bagn
   CHECK(model.velocity().back() == Approx(bagnold.surface_velocity()).epsilon(5e-4));
 }
 
-TEST_CASE("Barker-Gray law: start-up reaches its own Bagnold profile in the regularised range", "[rheology][startup][barker-gray]")
+TEST_CASE("Barker-Gray law: start-up reaches its own Bagnold profile in the regularised range", "[continuum][startup][barker-gray]")
 {
   // θ = 21°: the plain law gives I(θ) = 0.0043 < I_1^N = 0.019, where the
   // regularised friction sqrt(α/ln(A/I)) = tan θ gives I = A exp(−α/tan²θ)
@@ -214,7 +215,7 @@ TEST_CASE("Barker-Gray law: start-up reaches its own Bagnold profile in the regu
     }
 }
 
-TEST_CASE("chute start-up rejects bad settings", "[rheology][startup]")
+TEST_CASE("chute start-up rejects bad settings", "[continuum][startup]")
 {
   const Newtonian      law(1.0);
   ChuteStartupSettings set;

@@ -1,11 +1,12 @@
-#ifndef granular_rheology_chute_startup_1d_h
-#define granular_rheology_chute_startup_1d_h
+#ifndef granular_continuum_chute_startup_reference_h
+#define granular_continuum_chute_startup_reference_h
 
 /**
  * @file
  * Transient reference for the FE solver: the 1D start-up of a uniform chute
  * flow, solved by an independent method (finite volumes in z, SUNDIALS
- * ARKStep DIRK in t).
+ * ARKStep DIRK in t). A reference of the continuum side (it takes any
+ * rheology::ViscosityLaw), not a law itself.
  *
  *   φ ρ_p ∂u/∂t = ∂τ/∂z + φ ρ_p g sinθ,   τ = η(|∂u/∂z|, P) ∂u/∂z,
  *   P = φ ρ_p g cosθ (h − z),  u(0) = 0,  τ(h) = 0.
@@ -22,11 +23,11 @@
 #include <memory>
 #include <vector>
 
-namespace granular::rheology
+namespace granular::continuum
 {
   struct ChuteStartupSettings
   {
-    ChuteGeometry geometry;
+    rheology::ChuteGeometry geometry;
     double        grain_density      = 2450.0; ///< ρ_p [kg/m^3]
     unsigned int  n_cells            = 40;     ///< N
     double        relative_tolerance = 1e-8;   ///< ARKode rtol
@@ -44,9 +45,9 @@ namespace granular::rheology
   {
   public:
     /// Starts from rest, u = 0. The law must outlive this object.
-    ChuteStartup1D(const ViscosityLaw &law, const ChuteStartupSettings &settings);
+    ChuteStartup1D(const rheology::ViscosityLaw &law, const ChuteStartupSettings &settings);
     /// Starts from the given nodal velocities (size n_cells + 1, u[0] = 0).
-    ChuteStartup1D(const ViscosityLaw         &law,
+    ChuteStartup1D(const rheology::ViscosityLaw &law,
                    const ChuteStartupSettings &settings,
                    const std::vector<double>  &initial_velocity);
     ~ChuteStartup1D();
@@ -66,11 +67,11 @@ namespace granular::rheology
     struct Integrator; // SUNDIALS state, kept out of this header
     void start(const std::vector<double> &initial_velocity);
 
-    const ViscosityLaw        &law;
+    const rheology::ViscosityLaw &law;
     ChuteStartupSettings       settings;
     std::vector<double>        z;
     std::unique_ptr<Integrator> integrator;
   };
-} // namespace granular::rheology
+} // namespace granular::continuum
 
 #endif
