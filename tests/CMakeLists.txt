@@ -19,6 +19,10 @@ granular_tests(dem       DEALII)
 granular_tests(cg        DEPENDS dem calibration)
 granular_tests(continuum DEALII LABELS fe)
 add_test(NAME continuum:mpi_two_ranks COMMAND mpirun --allow-run-as-root --oversubscribe -np 2 $<TARGET_FILE:test_continuum>)
+# The [.mpi] tests are hidden from the serial runs (one rank would compare a
+# solution with itself) and run here only.
+add_test(NAME continuum:mpi_two_ranks_chute
+  COMMAND mpirun --allow-run-as-root --oversubscribe -np 2 $<TARGET_FILE:test_continuum> "[mpi]")
 granular_tests(calibration DEALII LABELS slow)
 
 add_subdirectory(e2e)

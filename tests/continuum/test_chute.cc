@@ -45,12 +45,14 @@ TEST_CASE("Steady mu(I) chute flow converges to the Bagnold profile", "[continuu
   CHECK(study.max.back() < 1e-3);
 }
 
-TEST_CASE("Two ranks give the one-rank chute solution", "[continuum][chute][mpi]")
+// Hidden ([.mpi]): on one rank it would compare a run with itself. ctest
+// runs it only as continuum:mpi_two_ranks_chute (mpirun -np 2, "[mpi]").
+TEST_CASE("Two ranks give the one-rank chute solution", "[continuum][chute][.mpi]")
 {
   testing::ensure_mpi();
-  // Every rank also solves the problem alone (MPI_COMM_SELF): under
-  // `mpirun -np 2` this compares a 2-rank with a 1-rank solution; run
-  // serially it still checks that the two communicator paths agree.
+  // Every rank also solves the problem alone (MPI_COMM_SELF): a 2-rank
+  // against a 1-rank solution.
+  REQUIRE(dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) >= 2);
   const testing::ScaledRun world = run_chute(MPI_COMM_WORLD, 8);
   const testing::ScaledRun self  = run_chute(MPI_COMM_SELF, 8);
   INFO("ranks: " << dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD));

@@ -18,8 +18,9 @@ function(granular_e2e name)
   set_tests_properties(e2e:${name} PROPERTIES LABELS "e2e")
 endfunction()
 
-# The thesis' numbers (DESIGN.md §3): lambda_c ~ 66 mm (Eq. 6.12),
-# n(k_c) ~ 12.5 1/s (Eq. 6.8).
+# The thesis' numbers (docs/theory/stability.md): lambda_c ~ 66 mm (Eq.
+# 6.12), n(k_c) = 12.49 1/s, the root of Eq. 6.8 (tests/stability/
+# thesis_values.cc evaluates the equation itself and finds it there).
 granular_e2e(dispersion_thesis
   --exit 0 --file ${work}/dispersion_thesis dispersion.csv
   --file ${work}/dispersion_thesis dispersion.png
@@ -235,6 +236,10 @@ granular_e2e(bad_dem_chute_calibration
 granular_e2e(chute_startup
   --exit 0 --below ${work}/chute_startup surface_error_max_relative 1e-3
   --below ${work}/chute_startup profile_error_l2_max_relative 1e-3
+  # Regression guard, no independent value: the 1D reference's u(h) at
+  # t = 1 s as measured (tests/continuum/test_chute_startup_reference.cc validates that
+  # solver against exact solutions); 1e-4 lets through only a change of its
+  # grid, tolerance or of the parameters it receives.
   --figure ${work}/chute_startup final_surface_velocity_reference_m_per_s 0.445091 1e-4
   --file ${work}/chute_startup chute-startup-errors.csv --file ${work}/chute_startup chute-startup-series.csv
   --file ${work}/chute_startup chute-startup-surface.png --file ${work}/chute_startup chute-startup.pvd
@@ -262,6 +267,9 @@ granular_e2e(chute_startup_collapse
 # regularised yield front (docs/theory/continuum.md, Time stepping); BDF1
 # gives 0.97, so [1.40, 1.89] separates the schemes. Newtonian layer (smooth
 # in time): measured 2.13 then 2.05 for dt = 4 ... 0.5 ms; bound 2 +- 0.2.
+# 1.645 is a regression guard (the measured order; no theory predicts it
+# for the regularised front): its 15 % defends the BDF2 scheme against
+# BDF1-like behaviour, not the digits.
 granular_e2e(chute_startup_convergence
   --exit 0 --figure ${work}/chute_startup_convergence observed_order_time 1.645 0.15
   --file ${work}/chute_startup_convergence chute-startup-convergence.csv

@@ -1,4 +1,4 @@
-// The thesis' own numbers (ch. 6, DESIGN.md §3 and §4 step 1).
+// The thesis' own numbers (ch. 6; docs/theory/stability.md).
 #include <granular/stability/closed_form.h>
 #include <granular/stability/inversion.h>
 #include <granular/stability/viscosity_correlation.h>
@@ -6,6 +6,8 @@
 #include <granular/stability/yield_criterion.h>
 
 #include <catch2/catch.hpp>
+
+#include <cmath>
 
 using namespace granular::stability;
 
@@ -48,8 +50,20 @@ TEST_CASE("Eq. 6.8 at the thesis' k_c gives ~12.5 1/s, not the measured 1.67 1/s
 {
   const double K = angular_from_per_mm(0.015);
   const double n = growth_rate_closed_form(thesis_bed(), K);
+  // 12.49 is not the code's output copied in: it is where Eq. 6.8-6.9,
+  // typed here from the thesis for the bed above (equal viscosities eta,
+  // bulk densities phi rho), changes sign, so F brackets 12.49 +- 0.5 %.
+  const double phi = 0.6, rho_H = 6000, rho_L = 2500, eta = 1.95, g = 9.81;
+  auto F = [&](double s) {
+    const double a = eta * K + std::sqrt(eta * eta * K * K + phi * rho_L * s * eta);
+    const double b = eta * K + std::sqrt(eta * eta * K * K + phi * rho_H * s * eta);
+    return phi * (rho_H + rho_L) * s * s - g * phi * (rho_H - rho_L) * K + 4 * s * K * a * b / (a + b);
+  };
+  CHECK(F(12.49 * 0.995) < 0);
+  CHECK(F(12.49 * 1.005) > 0);
   CHECK(n == Approx(12.49).epsilon(0.005));
-  CHECK(n > 5 * 1.67); // the inconsistency of DESIGN.md §3
+  CHECK(std::abs(F(n)) < 1e-9 * g * phi * (rho_H - rho_L) * K); // the code's root is a root of it
+  CHECK(n > 5 * 1.67); // the inconsistency (docs/theory/stability.md)
 }
 
 TEST_CASE("Corrected Eq. 6.11 and Eq. 6.10 agree at the fastest mode")
