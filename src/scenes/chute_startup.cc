@@ -14,10 +14,14 @@
 #include <granular/continuum/chute_startup_reference.h>
 #include <granular/continuum/time_stepper.h>
 #include <granular/core/errors.h>
+#include <granular/core/interrupt.h>
+#include <granular/core/parameter_file.h>
 #include <granular/core/progress.h>
 #include <granular/core/run_context.h>
 #include <granular/core/scene.h>
+#include <granular/io/atomic_file.h>
 #include <granular/io/csv.h>
+#include <granular/io/json.h>
 #include <granular/io/plot.h>
 #include <granular/rheology/exact_solutions.h>
 #include <granular/rheology/rheology_factory.h>
@@ -25,8 +29,14 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <mpi.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -57,6 +67,106 @@ namespace granular
       unsigned long                    steps = 0, nonlinear = 0, linear = 0, rejected = 0;
     };
 
+    /// Entries a resumed run may set otherwise than the run that wrote the
+    /// checkpoint: they change how long it runs and what it writes, not
+    /// the result up to the checkpoint.
+    const char *const resumable_entries[] = {"Time stepping/End time", "Time stepping/Resume from checkpoint",
+                                             "Time stepping/Checkpoint interval",
+                                             "Chute startup/Field output interval", "Output directory"};
+
+    /// Every entry as "Section/Entry = value" lines, without the resumable ones.
+    std::map<std::string, std::string> result_parameters(const ParameterHandler &prm)
+    {
+      std::map<std::string, std::string> out;
+      auto visit = [&](auto &&self, const io::Json &node, const std::string &path) -> void {
+        for (const auto &[name, child] : node.members())
+          if (child.type() == io::Json::Type::object)
+            self(self, child, path + name + "/");
+          else
+            out[path + name] = child.type() == io::Json::Type::string ? child.as_string() : child.dump();
+      };
+      visit(visit, io::Json::parse(parameters_as_json(prm)), "");
+      for (const char *entry : resumable_entries)
+        out.erase(entry);
+      return out;
+    }
+
+    std::string as_lines(const std::map<std::string, std::string> &entries)
+    {
+      std::string text;
+      for (const auto &[entry, value] : entries)
+        text += entry + " = " + value + "\n";
+      return text;
+    }
+
+    std::map<std::string, std::string> from_lines(const std::string &text)
+    {
+      std::map<std::string, std::string> entries;
+      std::istringstream                 in(text);
+      std::string                        line;
+      while (std::getline(in, line))
+        if (const auto eq = line.find(" = "); eq != std::string::npos)
+          entries[line.substr(0, eq)] = line.substr(eq + 3);
+      return entries;
+    }
+
+    /// A table as exact text (hexadecimal floats), for the checkpoint.
+    std::string exact_text(const io::Table &table)
+    {
+      std::ostringstream out;
+      out << std::hexfloat;
+      for (std::size_t c = 0; c < table.n_columns(); ++c)
+        out << (c ? "," : "") << table.column_names()[c];
+      out << "\n";
+      for (std::size_t i = 0; i < table.n_rows(); ++i)
+        for (std::size_t c = 0; c < table.n_columns(); ++c)
+          out << table.at(i, c) << (c + 1 < table.n_columns() ? "," : "\n");
+      return out.str();
+    }
+
+    /// The rows of exact_text() into `table` (same columns); InputError
+    /// naming `file` if the text is not such a table.
+    void read_exact_text(const std::string &text, io::Table &table, const std::filesystem::path &file)
+    {
+      std::istringstream in(text);
+      std::string        line;
+      std::string        header;
+      for (std::size_t c = 0; c < table.n_columns(); ++c)
+        header += (c ? "," : "") + table.column_names()[c];
+      if (!std::getline(in, line) || line != header)
+        throw InputError("Resume from checkpoint: " + file.string() + ": the header is not '" + header + "'");
+      while (std::getline(in, line))
+        {
+          std::vector<double> row;
+          std::istringstream  cells(line);
+          std::string         cell;
+          while (std::getline(cells, cell, ','))
+            {
+              errno          = 0;
+              char        *end = nullptr;
+              const double v   = std::strtod(cell.c_str(), &end);
+              if (cell.empty() || *end != '\0' || errno == ERANGE)
+                throw InputError("Resume from checkpoint: " + file.string() + ": '" + cell.substr(0, 40) +
+                                 "' is not a number");
+              row.push_back(v);
+            }
+          if (row.size() != table.n_columns())
+            throw InputError("Resume from checkpoint: " + file.string() + ": a row of " +
+                             std::to_string(row.size()) + " values, not " + std::to_string(table.n_columns()));
+          table.add_row(row);
+        }
+    }
+
+    /// The chute_startup numbers a checkpoint carries besides the stepper's.
+    const char *const run_counters[] = {"next_output", "field_cycle", "run_steps", "run_nonlinear",
+                                        "run_linear",  "run_rejected"};
+    const char *const output_figures[] = {"surface_fe", "surface_error", "l2_error", "max_error"};
+
+    std::string output_key(std::size_t k, const char *figure)
+    {
+      return "output_" + std::to_string(k) + "_" + figure;
+    }
+
     class ChuteStartupScene : public Scene
     {
     public:
@@ -75,7 +185,12 @@ namespace granular
       unsigned int                             reference_cells = 400;
       double                                   reference_tolerance = 1e-10;
       std::vector<double>                      study_steps;
+      std::map<std::string, std::string>       parameters; ///< result_parameters() of this run
 
+      /// Refuses (InputError) a checkpoint that cannot be resumed here:
+      /// damaged, of another scene, written with other result-relevant
+      /// parameters, or at or after End time. Before anything is computed.
+      void      check_checkpoint(const RunContext &ctx) const;
       Reference compute_reference(RunContext &ctx) const;
       RunResult run_transient(RunContext &ctx, const continuum::TimeSteppingSettings &s,
                               const Reference &ref, double scale, bool main_run) const;
@@ -145,6 +260,60 @@ namespace granular
         }
       if (stepping.resume && !study_steps.empty())
         throw InputError("Time stepping/Resume from checkpoint: not available with a Time step study");
+      parameters = result_parameters(prm);
+    }
+
+    void ChuteStartupScene::check_checkpoint(const RunContext &ctx) const
+    {
+      namespace fs = std::filesystem;
+      std::map<std::string, std::string> files;
+      const auto     state = continuum::TimeStepper<2>::read_checkpoint(ctx.output_dir(), &files);
+      const fs::path where = fs::exists(ctx.output_dir() / "checkpoint" / "manifest") ?
+                               ctx.output_dir() / "checkpoint" :
+                               ctx.output_dir() / "checkpoint.old";
+      for (const char *name : {"parameters.txt", "chute-startup-series.csv"})
+        if (files.count(name) == 0)
+          throw InputError("Resume from checkpoint: " + (where / name).string() +
+                           " is missing: not a checkpoint of chute_startup");
+      std::vector<std::string> keys(std::begin(run_counters), std::end(run_counters));
+      const double             n_outputs = state.count("next_output") ? state.at("next_output") : 0;
+      for (std::size_t k = 0; k < n_outputs && k < 1000000; ++k)
+        for (const char *figure : output_figures)
+          keys.push_back(output_key(k, figure));
+      for (const auto &key : keys)
+        if (state.count(key) == 0 || !(state.at(key) >= 0))
+          throw InputError("Resume from checkpoint: " + (where / "state").string() + " lacks '" + key +
+                           "' (or it is negative): not a checkpoint of this version of chute_startup");
+
+      // Values are compared as typed, numbers by value ("0.05" = "5e-2").
+      const auto same = [](const std::string &a, const std::string &b) {
+        char        *end_a = nullptr, *end_b = nullptr;
+        const double x = std::strtod(a.c_str(), &end_a), y = std::strtod(b.c_str(), &end_b);
+        return a == b || (!a.empty() && !b.empty() && *end_a == '\0' && *end_b == '\0' && x == y);
+      };
+      const auto  then = from_lines(files.at("parameters.txt"));
+      std::string changed;
+      for (const auto &[entry, value] : parameters)
+        if (then.count(entry) == 0 || !same(then.at(entry), value))
+          changed += "\n  " + entry + " = " + value + " (checkpoint: " +
+                     (then.count(entry) ? then.at(entry) : std::string("not set")) + ")";
+      for (const auto &[entry, value] : then)
+        if (parameters.count(entry) == 0)
+          changed += "\n  " + entry + " (checkpoint: " + value + ") is not an entry of this run";
+      if (!changed.empty())
+        {
+          std::string allowed;
+          for (const char *entry : resumable_entries)
+            allowed += (allowed.empty() ? "" : ", ") + std::string(entry);
+          throw InputError("Resume from checkpoint: " + (where / "parameters.txt").string() +
+                           ": the checkpoint was written with other values of entries that change the "
+                           "result:" + changed + "\nOnly " + allowed + " may differ on resume.");
+        }
+      if (!(state.at("time") < stepping.end_time))
+        throw InputError("Time stepping/End time = " + std::to_string(stepping.end_time) +
+                         " s is not after the time of the checkpoint " + (where / "state").string() + " (t = " +
+                         std::to_string(state.at("time")) + " s): nothing is left to compute; set a later "
+                         "End time");
     }
 
     Reference ChuteStartupScene::compute_reference(RunContext &ctx) const
@@ -190,25 +359,30 @@ namespace granular
                                              "surface_velocity_m_per_s"};
       io::Table    series(columns);
       unsigned int next_output = 0, field_cycle = 0;
+      // What the run had before its checkpoint (a resumed run carries on
+      // from these, so its figures and files are the uninterrupted run's).
+      double wall_before = 0;
       if (main_run && s.resume)
         {
-          const auto extra = stepper.load_checkpoint(ctx.output_dir());
+          std::map<std::string, std::string> files;
+          const auto extra = stepper.load_checkpoint(ctx.output_dir(), &files);
           next_output      = static_cast<unsigned int>(extra.at("next_output"));
           field_cycle      = static_cast<unsigned int>(extra.at("field_cycle"));
-          r.profiles.resize(next_output);
-          const std::filesystem::path old = ctx.path("chute-startup-series.csv");
-          if (std::filesystem::exists(old))
+          r.steps          = static_cast<unsigned long>(extra.at("run_steps"));
+          r.nonlinear      = static_cast<unsigned long>(extra.at("run_nonlinear"));
+          r.linear         = static_cast<unsigned long>(extra.at("run_linear"));
+          r.rejected       = static_cast<unsigned long>(extra.at("run_rejected"));
+          wall_before      = extra.count("run_wall_time_s") ? extra.at("run_wall_time_s") : 0.0;
+          for (unsigned int k = 0; k < next_output; ++k)
             {
-              const io::Table previous = io::Table::read_csv(old);
-              for (std::size_t i = 0; i < previous.n_rows(); ++i)
-                if (previous.at(i, 0) <= stepper.step_number())
-                  {
-                    std::vector<double> row;
-                    for (std::size_t c = 0; c < previous.n_columns(); ++c)
-                      row.push_back(previous.at(i, c));
-                    series.add_row(row);
-                  }
+              r.surface_fe.push_back(extra.at(output_key(k, "surface_fe")));
+              r.surface_error.push_back(extra.at(output_key(k, "surface_error")));
+              r.l2_error.push_back(extra.at(output_key(k, "l2_error")));
+              r.max_error.push_back(extra.at(output_key(k, "max_error")));
             }
+          r.profiles.resize(next_output);
+          read_exact_text(files.at("chute-startup-series.csv"), series,
+                          ctx.output_dir() / "checkpoint" / "chute-startup-series.csv");
           ctx.log() << "chute_startup: resumed from the checkpoint at t = " << stepper.time() << " s, step "
                     << stepper.step_number() << "\n";
         }
@@ -226,9 +400,29 @@ namespace granular
       if (write_fields && stepper.step_number() == 0)
         problem->output_results(ctx.output_dir(), "chute-startup", field_cycle++);
 
-      // Earlier output times of a resumed run were compared before the kill.
-      for (std::size_t k = 0; k < next_output && k < ref.times.size(); ++k)
-        r.profiles[k].clear();
+      // The series travels in the checkpoint: a kill between its two writes
+      // loses nothing. So do the figures of the output times so far, so that
+      // a resumed run reports the uninterrupted run's.
+      const auto write_checkpoint = [&] {
+        std::map<std::string, double> extra{
+          {"next_output", double(next_output)}, {"field_cycle", double(field_cycle)},
+          {"run_steps", double(r.steps)},       {"run_nonlinear", double(r.nonlinear)},
+          {"run_linear", double(r.linear)},     {"run_rejected", double(r.rejected)},
+          {"run_wall_time_s",
+           wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
+        for (unsigned int k = 0; k < next_output; ++k)
+          {
+            extra[output_key(k, "surface_fe")]    = r.surface_fe[k];
+            extra[output_key(k, "surface_error")] = r.surface_error[k];
+            extra[output_key(k, "l2_error")]      = r.l2_error[k];
+            extra[output_key(k, "max_error")]     = r.max_error[k];
+          }
+        stepper.save_checkpoint(ctx.output_dir(), extra,
+                                {{"parameters.txt", as_lines(parameters)},
+                                 {"chute-startup-series.csv", exact_text(series)}});
+        if (ctx.is_root())
+          series.write_csv(ctx.path("chute-startup-series.csv"));
+      };
       while (next_output < ref.times.size())
         {
           const double              t_stop = ref.times[next_output];
@@ -242,10 +436,6 @@ namespace granular
               series.add_row({double(st.step), st.time, st.time_step, std::isfinite(st.cfl_time_step) ? st.cfl_time_step : 0.0,
                               double(st.nonlinear_iterations), double(st.linear_iterations),
                               double(st.rejected_attempts), st.final_residual, st.wall_time, surface_velocity()});
-              std::ostringstream detail;
-              detail << "t = " << st.time << " s, dt = " << st.time_step << " s, " << st.nonlinear_iterations
-                     << " nonlinear / " << st.linear_iterations << " linear";
-              progress.update(st.time, detail.str());
             }
           const bool at_output = st.time == t_stop;
           if (at_output)
@@ -274,15 +464,29 @@ namespace granular
           const bool last = next_output == ref.times.size();
           if (write_fields && (st.step % field_interval == 0 || last))
             problem->output_results(ctx.output_dir(), "chute-startup", field_cycle++);
-          if (main_run && s.checkpoint_interval > 0 && st.step % s.checkpoint_interval == 0)
+          const bool checkpoint_due = main_run && s.checkpoint_interval > 0 && st.step % s.checkpoint_interval == 0;
+          if (checkpoint_due)
+            write_checkpoint();
+          // A stop request (SIGINT/SIGTERM) ends the run here, after a
+          // checkpoint of this step; all ranks agree on it first.
+          int stop = interrupt_signal();
+          MPI_Allreduce(MPI_IN_PLACE, &stop, 1, MPI_INT, MPI_MAX, ctx.comm());
+          if (stop != 0)
             {
-              stepper.save_checkpoint(ctx.output_dir(),
-                                      {{"next_output", double(next_output)}, {"field_cycle", double(field_cycle)}});
-              if (ctx.is_root())
-                series.write_csv(ctx.path("chute-startup-series.csv"));
+              if (main_run && s.checkpoint_interval > 0 && !checkpoint_due)
+                write_checkpoint();
+              throw Interrupted(stop);
+            }
+          if (main_run)
+            {
+              std::ostringstream detail;
+              detail << "t = " << st.time << " s, dt = " << st.time_step << " s, " << st.nonlinear_iterations
+                     << " nonlinear / " << st.linear_iterations << " linear";
+              progress.update(st.time, detail.str());
             }
         }
-      r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      r.wall_time =
+        wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (main_run)
         {
           progress.finish();
@@ -294,6 +498,8 @@ namespace granular
 
     void ChuteStartupScene::run(RunContext &ctx)
     {
+      if (stepping.resume)
+        check_checkpoint(ctx); // before anything is computed or written
       io::Json &summary = ctx.summary();
       summary["pressure_model"] = "solution pressure, no lithostatic split, floored at Minimum pressure";
       summary["time_scheme"]    = continuum::to_string(stepping.scheme);
@@ -349,20 +555,19 @@ namespace granular
     void ChuteStartupScene::write_comparison(RunContext &ctx, const Reference &ref, const RunResult &r) const
     {
       io::Json &summary = ctx.summary();
-      // A resumed run compares only the output times after the checkpoint.
-      const std::size_t first = ref.times.size() - r.surface_fe.size();
       io::Table table({"time_s", "surface_velocity_fe_m_per_s", "surface_velocity_reference_m_per_s",
                        "surface_error_relative", "profile_error_l2_relative", "profile_error_max_relative"});
       std::vector<double> t, ufe, uref;
       double              max_surface = 0, max_l2 = 0, max_max = 0;
+      // All output times, a resumed run's too (it carries the comparisons
+      // made before its checkpoint).
       for (std::size_t k = 0; k < r.surface_fe.size(); ++k)
         {
-          const std::size_t j = first + k;
-          table.add_row({ref.times[j], r.surface_fe[k], ref.u[j].back(), r.surface_error[k], r.l2_error[k],
+          table.add_row({ref.times[k], r.surface_fe[k], ref.u[k].back(), r.surface_error[k], r.l2_error[k],
                          r.max_error[k]});
-          t.push_back(ref.times[j]);
+          t.push_back(ref.times[k]);
           ufe.push_back(r.surface_fe[k]);
-          uref.push_back(ref.u[j].back());
+          uref.push_back(ref.u[k].back());
           max_surface = std::max(max_surface, r.surface_error[k]);
           max_l2      = std::max(max_l2, r.l2_error[k]);
           max_max     = std::max(max_max, r.max_error[k]);

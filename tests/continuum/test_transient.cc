@@ -15,6 +15,9 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <fstream>
+#include <sstream>
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -247,15 +250,17 @@ TEST_CASE("2M steps equal M steps, checkpoint, restart and M steps", "[continuum
     b.start_from_rest();
     for (unsigned int k = 0; k < M; ++k)
       b.step(1.0);
-    b.save_checkpoint(dir, {{"answer", 42.5}});
+    b.save_checkpoint(dir, {{"answer", 42.5}}, {{"notes.txt", "the caller's file\n"}});
     at_checkpoint = surface_profile(*first);
     t_checkpoint  = b.time();
   }
   REQUIRE(TimeStepper<2>::has_checkpoint(dir));
   auto           resumed = mu_of_i_chute();
   TimeStepper<2> c(*resumed, ts);
-  const auto     extra = c.load_checkpoint(dir);
+  std::map<std::string, std::string> files;
+  const auto     extra = c.load_checkpoint(dir, &files);
   CHECK(extra.at("answer") == 42.5);
+  CHECK(files == std::map<std::string, std::string>{{"notes.txt", "the caller's file\n"}});
   CHECK(c.time() == t_checkpoint);
   CHECK(c.step_number() == M);
   CHECK(surface_profile(*resumed) == at_checkpoint); // bit-exact restore
@@ -276,6 +281,120 @@ TEST_CASE("2M steps equal M steps, checkpoint, restart and M steps", "[continuum
   auto           other = mu_of_i_chute();
   TimeStepper<2> e(*other, ts);
   CHECK_THROWS_AS(e.load_checkpoint(dir / "nothing-here"), InputError);
+}
+
+namespace
+{
+  namespace fs = std::filesystem;
+
+  std::string read_text(const fs::path &file)
+  {
+    std::ifstream      in(file, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+  void write_text(const fs::path &file, const std::string &text)
+  {
+    std::ofstream(file, std::ios::binary) << text;
+  }
+
+  /// What read_checkpoint says of a copy of `good` after `damage` is done
+  /// to the copy's checkpoint directory ("accepted" if nothing).
+  template <typename Damage>
+  std::string after(const fs::path &good, const std::string &name, Damage damage)
+  {
+    const fs::path copy = good.string() + "-" + name;
+    fs::remove_all(copy);
+    fs::create_directories(copy);
+    fs::copy(good / "checkpoint", copy / "checkpoint", fs::copy_options::recursive);
+    damage(copy / "checkpoint");
+    try
+      {
+        TimeStepper<2>::read_checkpoint(copy);
+        return "accepted";
+      }
+    catch (const InputError &e)
+      {
+        return e.what();
+      }
+  }
+
+  /// The state file with the line of `key` replaced by "key value" (the
+  /// values are checked before the sizes and checksums, so the message
+  /// names the value).
+  void set_state(const fs::path &checkpoint, const std::string &key, const std::string &value)
+  {
+    std::string       text = read_text(checkpoint / "state");
+    const std::size_t at = text.find(key + " "), end = text.find('\n', at);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, end - at, key + " " + value);
+    write_text(checkpoint / "state", text);
+  }
+} // namespace
+
+TEST_CASE("a damaged checkpoint is refused naming the file and the fault", "[continuum][transient][checkpoint]")
+{
+  testing::ensure_mpi();
+  const bool     root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  const fs::path dir  = "test_transient_damaged_checkpoint";
+  if (root)
+    fs::remove_all(dir);
+  MPI_Barrier(MPI_COMM_WORLD);
+  {
+    auto                 problem = mu_of_i_chute();
+    TimeSteppingSettings ts;
+    ts.initial_time_step = 2e-3;
+    TimeStepper<2> stepper(*problem, ts);
+    stepper.start_from_rest();
+    stepper.step(1.0);
+    stepper.save_checkpoint(dir, {{"answer", 42.5}}, {{"notes.txt", "abc"}}); // collective
+  }
+  if (!root)
+    return; // read_checkpoint only reads files: one rank damages and checks copies
+  const auto nothing = [](const fs::path &) {};
+  CHECK(after(dir, "intact", nothing) == "accepted");
+  CHECK(TimeStepper<2>::read_checkpoint(dir).at("step_number") == 1);
+
+  using Catch::Contains;
+  CHECK_THAT(after(dir, "truncated", [](const fs::path &c) {
+               fs::resize_file(c / "mesh_fixed.data", fs::file_size(c / "mesh_fixed.data") / 2);
+             }),
+             Contains("checkpoint/mesh_fixed.data: ") && Contains("bytes, the manifest says"));
+  CHECK_THAT(after(dir, "empty-mesh", [](const fs::path &c) { write_text(c / "mesh", ""); }),
+             Contains("checkpoint/mesh: 0 bytes"));
+  CHECK_THAT(after(dir, "garbage-mesh", [](const fs::path &c) {
+               std::string t = read_text(c / "mesh");
+               for (std::size_t i = 0; i < t.size(); i += 7)
+                 t[i] = 'x';
+               write_text(c / "mesh", t);
+             }),
+             Contains("checkpoint/mesh: checksum"));
+  CHECK_THAT(after(dir, "caller-file", [](const fs::path &c) { write_text(c / "notes.txt", "abd"); }),
+             Contains("checkpoint/notes.txt: checksum"));
+  CHECK_THAT(after(dir, "missing-info", [](const fs::path &c) { fs::remove(c / "mesh.info"); }),
+             Contains("checkpoint/mesh.info: missing"));
+  CHECK_THAT(after(dir, "time-abc", [](const fs::path &c) { set_state(c, "time", "abc"); }),
+             Contains("checkpoint/state: time = 'abc' is not a finite number"));
+  CHECK_THAT(after(dir, "time-step-nan", [](const fs::path &c) { set_state(c, "time_step", "nan"); }),
+             Contains("checkpoint/state: time_step = 'nan' is not a finite number"));
+  CHECK_THAT(after(dir, "negative-step", [](const fs::path &c) { set_state(c, "step_number", "-5"); }),
+             Contains("checkpoint/state: step_number = -5.000000 is outside the whole numbers"));
+  CHECK_THAT(after(dir, "no-scheme", [](const fs::path &c) { set_state(c, "scheme", ""); }),
+             Contains("checkpoint/state: scheme = '' is not a finite number"));
+  CHECK_THAT(after(dir, "manifest-version", [](const fs::path &c) {
+               std::string t = read_text(c / "manifest");
+               t.replace(0, t.find('\n'), "granular-checkpoint 7");
+               write_text(c / "manifest", t);
+             }),
+             Contains("checkpoint/manifest: first line 'granular-checkpoint 7'"));
+  CHECK_THAT(after(dir, "manifest-garbage", [](const fs::path &c) { write_text(c / "manifest", "\x01\x02"); }),
+             Contains("checkpoint/manifest: first line"));
+  CHECK_THAT(after(dir, "no-manifest", [](const fs::path &c) { fs::remove(c / "manifest"); }),
+             Contains("holds no complete checkpoint") && Contains("incomplete, or written by a version before checksums"));
+  // checkpoint.old is taken only when checkpoint itself is incomplete.
+  CHECK(after(dir, "old-only", [](const fs::path &c) { fs::rename(c, c.string() + ".old"); }) == "accepted");
 }
 
 TEST_CASE("Taylor-Green vortex: the convective term carries the exact pressure", "[continuum][transient][inertia]")

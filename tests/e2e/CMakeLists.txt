@@ -245,15 +245,17 @@ granular_e2e(chute_startup
   --file ${work}/chute_startup chute-startup-surface.png --file ${work}/chute_startup chute-startup.pvd
   --file ${work}/chute_startup checkpoint/state
   -- ${granular} ${params}/chute-startup.prm --output ${work}/chute_startup)
-# Killed at t = 0.5 s (End time 0.5, checkpoint at step 50) and resumed to 1 s
-# in the same directory: the final surface velocity equals that of an
-# uninterrupted run made in the same test (bit-equal when measured; 1e-12
-# allows nothing but round-off; the unit test checks the restart to 1e-12).
-granular_e2e(chute_startup_resume
-  --exit 0 --same ${work}/chute_startup_resume_uninterrupted ${work}/chute_startup_resume
-     final_surface_velocity_fe_m_per_s 1e-12
-  --stdout "resumed from the checkpoint at t = 0.5 s, step 50"
-  -- sh -c "'${granular}' '${params}/chute-startup.prm' --output '${work}/chute_startup_resume_uninterrupted' --set 'Chute startup/Field output interval=0' > /dev/null && '${granular}' '${params}/chute-startup.prm' --output '${work}/chute_startup_resume' --set 'Time stepping/End time=0.5' --set 'Chute startup/Field output interval=0' > /dev/null && '${granular}' '${params}/chute-startup.prm' --output '${work}/chute_startup_resume' --set 'Time stepping/Resume from checkpoint=true' --set 'Chute startup/Field output interval=0'")
+# Checkpoint and restart (tests/e2e/probe/checkpoint_probe.py): a run to
+# 0.5 s (checkpoint at step 50) resumed to 1 s, also after a kill right
+# after the checkpoint renames, gives the uninterrupted run's key figures,
+# errors and series; damaged checkpoints (truncated, emptied, overwritten or
+# missing files, 'time abc', 'time_step nan', 'step_number -5'), End time
+# not after the checkpoint and changed result-relevant entries are refused
+# with exit 2 naming the file or entry, the directory left as it was.
+add_test(NAME e2e:chute_startup_resume
+  COMMAND ${GRANULAR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/probe/checkpoint_probe.py --granular ${granular}
+          --params ${params} --work ${work}/chute_startup_resume)
+set_tests_properties(e2e:chute_startup_resume PROPERTIES LABELS "e2e" TIMEOUT 900)
 # Collapse: one Newton iteration never meets 1e-9, every attempt is rejected;
 # 1e-3 -> 5e-4 -> 2.5e-4 -> 1.25e-4 < 2e-4: exit 3 with t, dt and residuals.
 granular_e2e(chute_startup_collapse

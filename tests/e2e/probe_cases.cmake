@@ -66,13 +66,15 @@ granular_e2e(probe_scene_in_include
   -- ${granular} ${probe}/scene_in_include.prm --output ${work}/probe_scene_in_include)
 
 # SIGTERM / SIGINT mid-run: summary.json with "status": "interrupted", exit
-# 128 + signal, in a DEM scene and in a finite-element scene.
+# 128 + signal, in a DEM scene and in a finite-element scene (which also
+# leaves a checkpoint of the step it stopped at).
 granular_e2e(probe_sigterm_dem_chute
   --exit 143 --status ${work}/probe_sigterm_dem_chute interrupted --stderr "stopped by SIGTERM"
   -- ${GRANULAR_PYTHON} ${probe}/interrupt.py --signal TERM --after 2 --dir ${work}/probe_sigterm_dem_chute
      -- ${granular} ${params}/dem-chute-tiny.prm --output ${work}/probe_sigterm_dem_chute)
 granular_e2e(probe_sigint_chute_startup
   --exit 130 --status ${work}/probe_sigint_chute_startup interrupted --stderr "stopped by SIGINT"
+  --file ${work}/probe_sigint_chute_startup checkpoint/manifest
   -- ${GRANULAR_PYTHON} ${probe}/interrupt.py --signal INT --after 2 --dir ${work}/probe_sigint_chute_startup
      -- ${granular} ${params}/chute-startup.prm --set "Time stepping/End time=30"
         --set "Chute startup/Field output interval=0" --output ${work}/probe_sigint_chute_startup)

@@ -33,9 +33,12 @@
  * p4est (parallel::distributed::Triangulation::save/load), u^n and u^{n−1}
  * via parallel::distributed::SolutionTransfer serialization, and the
  * stepper state (t, Δt, Δt_prev, step number, caller's extra numbers) as
- * exact hexadecimal floats, all written into a fresh directory that then
- * replaces the old one by rename, so a killed run always leaves one
- * complete checkpoint.
+ * exact hexadecimal floats, plus files of the caller's, all written into a
+ * fresh directory that then replaces the old one by rename, so a killed run
+ * always leaves one complete checkpoint. A manifest, written last, gives
+ * the format version and every file's size and checksum; a checkpoint is
+ * checked against it (and its state values against their ranges) before
+ * anything of it is used.
  */
 
 #include <granular/continuum/stokes_problem.h>
@@ -94,15 +97,28 @@ namespace granular::continuum
 
     /// Writes the checkpoint into dir/checkpoint (atomic replacement, see
     /// the file comment). `extra` is stored with the state (the caller's
-    /// own counters). Collective.
-    void save_checkpoint(const std::filesystem::path &dir, const std::map<std::string, double> &extra = {}) const;
+    /// own numbers), `files` (name -> contents) beside it. Collective.
+    void save_checkpoint(const std::filesystem::path              &dir,
+                         const std::map<std::string, double>      &extra = {},
+                         const std::map<std::string, std::string> &files = {}) const;
     /// Restores mesh, solutions and state from dir/checkpoint into the
     /// problem (whose setup_system() need not have been called) and
-    /// returns the extra numbers. Throws InputError if there is none or it
-    /// does not fit the problem. Collective.
-    std::map<std::string, double> load_checkpoint(const std::filesystem::path &dir);
+    /// returns the extra numbers; `files`, if given, receives the caller's
+    /// files. Throws InputError naming the file if there is none, if
+    /// read_checkpoint() refuses it or if it does not fit the problem.
+    /// Collective.
+    std::map<std::string, double> load_checkpoint(const std::filesystem::path        &dir,
+                                                  std::map<std::string, std::string> *files = nullptr);
     /// Whether dir holds a complete checkpoint.
     static bool has_checkpoint(const std::filesystem::path &dir);
+    /// Checks the newest complete checkpoint of dir without a problem (a
+    /// scene refuses a bad one before it writes anything): its manifest
+    /// (version, every file's size and checksum) and its state values
+    /// (finite, in range). Returns the state, the stepper's entries (time,
+    /// time_step, step_number, ...) and the extra numbers, and fills
+    /// `files`. Throws InputError naming the file and what is wrong.
+    static std::map<std::string, double> read_checkpoint(const std::filesystem::path        &dir,
+                                                         std::map<std::string, std::string> *files = nullptr);
 
   private:
     // The two-phase flow transfers u^n, u^{n−1} when it adapts the mesh.
