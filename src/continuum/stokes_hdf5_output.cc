@@ -1,5 +1,5 @@
 // StokesProblem::output_hdf5: the HDF5/XDMF alternative to the PVTU files
-// of stokes_output.cc (issue 3, "Output"). One .h5 per cycle, written
+// of stokes_output.cc. One .h5 per cycle, written
 // collectively through parallel HDF5 (DataOutBase::write_hdf5_parallel), so
 // large runs make one file instead of one per rank, and an .xdmf that
 // tells ParaView/VisIt how to read it (deal.II step-40-style DataOutFilter).

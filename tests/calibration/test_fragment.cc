@@ -1,4 +1,4 @@
-// The round trip of issue 4: calibration.prm written from a fit, parsed by
+// The calibration round trip (docs/theory/calibration.md): calibration.prm written from a fit, parsed by
 // the rheology module (directly and through `include` from a scene file),
 // gives laws that reproduce the fit; and the summary, CSV and plots.
 

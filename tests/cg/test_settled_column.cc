@@ -1,5 +1,5 @@
-// Coarse graining of a settled DEM column (thesis Fig. 3.3–3.4, issue 4
-// "CG of a settled column gives the hydrostatic σ_zz"): ~600 frictional
+// Coarse graining of a settled DEM column (thesis Fig. 3.3–3.4: CG of a
+// settled column gives the hydrostatic σ_zz): ~600 frictional
 // polydisperse spheres poured under gravity into a box periodic in x and y
 // over a flat bottom wall, run until the kinetic energy has decayed, then
 // coarse-grained with a Gaussian z-profile. Two checks:

@@ -1,8 +1,8 @@
-// The regularised Bingham channel at the extremes (issue 3, "Stiff and
-// extreme cases"): ε from 1e-2 down to 1e-8 1/s with both smoothings, and
-// Bingham numbers from 1e-2 to 1e3. Walls at y = 0 and 2H, periodic in x,
-// uniform driving force G, exact plug solution rheology::BinghamPoiseuille
-// (plug |y − H| ≤ y_0 = τ_y/G). Every run continues in δ from a wide value
+// The regularised Bingham channel at the extremes (stiff cases): ε from
+// 1e-2 down to 1e-8 1/s with both smoothings, and Bingham numbers from
+// 1e-2 to 1e3. Walls at y = 0 and 2H, periodic in x, uniform driving
+// force G, exact plug solution rheology::BinghamPoiseuille (plug
+// |y − H| ≤ y_0 = τ_y/G). Every run continues in δ from a wide value
 // down to δ = 0.01 ε, so that δ never masks ε.
 #include "test_support.h"
 

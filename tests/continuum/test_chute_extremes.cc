@@ -1,5 +1,5 @@
-// The μ(I) chute at the edges of the flowing range (issue 3, "Stiff and
-// extreme cases"), closer to them than test_chute.cc goes: tanθ one
+// The μ(I) chute at the edges of the flowing range (stiff, extreme cases),
+// closer to them than test_chute.cc goes: tanθ one
 // thousandth above μ_s (I = 1.1e-3, a near-plug whose viscosity μ P/γ̇ is
 // ~1e3 times the default run's) and one thousandth below μ_s (static).
 // Above μ_2 (no steady state) is test_chute.cc's tanθ = 0.7 case; a case

@@ -1,5 +1,5 @@
-// A viscosity contrast of 1e6 inside one domain (issue 3, "Stiff and
-// extreme cases"): two Newtonian layers, η_1 below y = a and η_2 above,
+// A viscosity contrast of 1e6 inside one domain (a stiff, extreme case):
+// two Newtonian layers, η_1 below y = a and η_2 above,
 // with the interface on a mesh line. The exact solutions are piecewise
 // linear (Couette) and piecewise parabolic (force-driven Poiseuille), so
 // Q2 holds them exactly and any error is the solver's: the block

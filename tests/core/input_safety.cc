@@ -1,4 +1,4 @@
-// core: hostile input (issue 11's probe cases) ends in an InputError that
+// core: hostile input (the probe cases of tests/e2e/probe_cases.cmake) ends in an InputError that
 // names the argument, file or entry; never in a crash, a hang or a
 // conversion error after the checks.
 #include <granular/core/errors.h>

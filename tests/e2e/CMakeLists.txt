@@ -134,7 +134,7 @@ granular_e2e(dem_shear_cell_time_limit
      --set "Shear cell/Maximum strain=1" --set "Shear cell/Check interval=1000"
      --output ${work}/dem_shear_cell_time_limit)
 
-# Steady mu(I) chute flow against the Bagnold profile (issue 3, scene 1).
+# Steady mu(I) chute flow against the Bagnold profile.
 granular_e2e(chute_flow
   --exit 0 --below ${work}/chute_flow velocity_error_max_relative 1e-3
   --figure ${work}/chute_flow inertial_number_exact 0.1843 1e-3
@@ -162,7 +162,7 @@ granular_e2e(bad_mesh_file
   -- ${granular} ${params}/chute-flow.prm --set "Chute flow/Mesh file=no-such.msh"
      --output ${work}/bad_mesh_file)
 
-# Plane shear of a mu(I) layer at imposed normal stress (issue 3, scene 2):
+# Plane shear of a mu(I) layer at imposed normal stress:
 # I = 40 1/s * 0.5 mm / sqrt(100 Pa / 2450 kg/m^3) = 0.098995 and
 # mu(I) = 0.38 + 0.26/(0.279/I + 1) = 0.448093 by hand. The FE tau/P must
 # equal it to the regularisation error (eps/rate)^2/2 = 3e-10 (bound 1e-8);
@@ -176,7 +176,7 @@ granular_e2e(plane_shear
   --file ${work}/plane_shear plane-shear-profile.csv --file ${work}/plane_shear plane-shear.pvd
   -- ${granular} ${params}/plane-shear.prm --output ${work}/plane_shear)
 
-# Regularised Bingham channel against the plug solution (issue 3, scene 3):
+# Regularised Bingham channel against the plug solution:
 # eps = 1e-3 1/s, 32 cells: measured 4.1e-4 max relative error, bound 1e-3
 # (the eps error alone is ~0.4 eps/(1/s); a wrong plug or drive gives O(1)).
 granular_e2e(bingham_poiseuille
@@ -227,7 +227,7 @@ granular_e2e(bad_dem_chute_calibration
   -- ${granular} ${params}/dem-chute-tiny.prm --set "Rheology/mu(I)/Grain diameter=0.5e-3"
      --output ${work}/bad_dem_chute_calibration)
 
-# Start-up from rest of the mu(I) chute (issue 3, scene 4), adaptive BDF2,
+# Start-up from rest of the mu(I) chute, adaptive BDF2,
 # against the 1D ARKode reference (200 cells, rtol 1e-10). Errors relative to
 # the Bagnold surface velocity 0.56 m/s, max over the 20 output times:
 # measured surface 3.5e-4, profile L2 3.8e-4 (the 16-cell FE spatial error;
@@ -237,9 +237,9 @@ granular_e2e(chute_startup
   --exit 0 --below ${work}/chute_startup surface_error_max_relative 1e-3
   --below ${work}/chute_startup profile_error_l2_max_relative 1e-3
   # Regression guard, no independent value: the 1D reference's u(h) at
-  # t = 1 s as measured (tests/continuum/test_chute_startup_reference.cc validates that
-  # solver against exact solutions); 1e-4 lets through only a change of its
-  # grid, tolerance or of the parameters it receives.
+  # t = 1 s as measured (tests/continuum/test_chute_startup_reference.cc
+  # validates that solver against exact solutions); 1e-4 lets through only
+  # a change of its grid, tolerance or of the parameters it receives.
   --figure ${work}/chute_startup final_surface_velocity_reference_m_per_s 0.445091 1e-4
   --file ${work}/chute_startup chute-startup-errors.csv --file ${work}/chute_startup chute-startup-series.csv
   --file ${work}/chute_startup chute-startup-surface.png --file ${work}/chute_startup chute-startup.pvd
@@ -350,7 +350,7 @@ granular_e2e(bingham_poiseuille_hdf5
   -- ${granular} ${params}/bingham-poiseuille.prm --set "Bingham Poiseuille/Output format=both"
      --output ${work}/bingham_poiseuille_hdf5)
 
-# Probe cases of issue 11 (hostile input, signals, the fuzzer).
+# Probe cases (hostile input, corrupt files, signals, the fuzzer).
 include(probe_cases.cmake)
 # The two-phase Rayleigh-Taylor scene.
 include(rayleigh_taylor.cmake)

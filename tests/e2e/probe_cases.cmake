@@ -1,4 +1,4 @@
-# Probe cases of issue 11: hostile input and signals. Included at the end of
+# Probe cases: hostile input, corrupt files and signals. Included at the end of
 # tests/e2e/CMakeLists.txt (uses granular_e2e, check, granular, params, e2e,
 # work from there). Every bad-input case must exit 2 with a message naming
 # the argument, file or entry, and leave nothing written (--absent).

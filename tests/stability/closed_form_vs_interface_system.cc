@@ -1,5 +1,5 @@
-// Item 1 (closed form Eq. 6.8) against item 2 (direct solution of the four
-// interface conditions): independent derivations of the same root.
+// The closed form (Eq. 6.8) against the direct solution of the four
+// interface conditions (docs/theory/stability.md, rows 1 and 2): independent derivations of the same root.
 #include <granular/stability/closed_form.h>
 #include <granular/stability/layered_system.h>
 

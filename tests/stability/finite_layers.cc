@@ -1,4 +1,4 @@
-// Item 3: finite layers between walls, with inertia and in creeping flow.
+// Finite layers between walls (docs/theory/stability.md, row 3), with inertia and in creeping flow.
 #include <granular/stability/closed_form.h>
 #include <granular/stability/layered_system.h>
 

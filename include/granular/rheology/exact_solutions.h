@@ -3,9 +3,9 @@
 
 /**
  * @file
- * Closed-form steady shear flows that validate the FE solver (issue 3,
- * "Scenes and their exact solutions"). Pure functions; docs/theory/rheology.md
- * derives each one. z is measured from the base, y across a channel.
+ * Closed-form steady shear flows that validate the FE solver (the scenes
+ * of the README table). Pure functions; docs/theory/rheology.md derives
+ * each one. z is measured from the base, y across a channel.
  */
 
 #include <granular/rheology/dilatancy.h>

@@ -71,7 +71,8 @@ namespace granular::stability
   /// The growing root n > 0 [1/s]; 0 if the configuration is stable.
   double growth_rate_layered(const LayeredProblem &problem, double K);
 
-  /// Item 2: two semi-infinite media with inertia (the 4×4 system).
+  /// Two semi-infinite media with inertia: the four interface conditions
+  /// solved directly (the 4×4 system of docs/theory/stability.md).
   double growth_rate_interface_system(const TwoMedia &media, double K);
 } // namespace granular::stability
 
