@@ -10,6 +10,8 @@
 #include <granular/core/errors.h>
 #include <granular/rheology/newtonian.h>
 
+#include <deal.II/base/mpi.h>
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -85,7 +87,10 @@ namespace
   std::string write_mesh(const std::string &name, const std::vector<std::string> &nodes,
                          const std::vector<std::string> &elements)
   {
-    const auto path = std::filesystem::temp_directory_path() / ("granular-test-" + name + ".msh");
+    // One file per rank: under mpirun every rank runs this test.
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("granular-test-" + name + "-rank" +
+                       std::to_string(dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD)) + ".msh");
     std::ofstream out(path);
     out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n" << nodes.size() << "\n";
     for (const auto &n : nodes)
@@ -113,6 +118,7 @@ namespace
 
 TEST_CASE("check_gmsh_file refuses what read_msh would crash, hang or tangle on", "[continuum][mesh]")
 {
+  testing::ensure_mpi();
   // Two unit squares side by side: nodes 1-3 at y = 0, 4-6 at y = 1.
   const std::vector<std::string> square{"1 0 0 0", "2 1 0 0", "3 2 0 0", "4 0 1 0", "5 1 1 0", "6 2 1 0"};
   CHECK(check_message(write_mesh("two-quads", square, {"1 3 2 0 1 1 2 5 4", "2 3 2 0 1 2 3 6 5"}), 2) ==
