@@ -173,6 +173,10 @@ namespace granular
                          " kg/m^3) must match DEM/Species 1/Diameter and Density (" + std::to_string(d) +
                          " m, " + std::to_string(dem_prm.species[0].density) +
                          " kg/m^3) within 1 %: include the calibration.prm made for these grains");
+      // Checked here, not by the continuum profile after the whole DEM run.
+      if (!(c.inclination > 0.0))
+        throw InputError("DEM chute/Inclination = " + std::to_string(c.inclination) +
+                         " deg: must be > 0 (a flat chute does not flow; allowed (0, 60] deg)");
       if (!(dem_prm.settings.gravity.norm() > 0.0))
         throw InputError("DEM/Gravity: dem_chute needs gravity (its magnitude is tilted by the "
                          "Inclination)");
@@ -486,7 +490,19 @@ namespace granular
       const double I_fit = 1.5 * amp * d / (std::sqrt(phi_b * g * std::cos(theta)) * std::pow(H, 1.5));
 
       // The continuum μ(I) chute with the calibrated constants, same H and φ_b.
-      const rheology::BagnoldProfile continuum(law, rheology::ChuteGeometry{H, theta, phi_b, g});
+      // The inputs are checked before the run; what the flow measured can
+      // still give no layer (no grains left, φ outside (0, 1)).
+      const auto continuum = [&] {
+        try
+          {
+            return rheology::BagnoldProfile(law, rheology::ChuteGeometry{H, theta, phi_b, g});
+          }
+        catch (const InputError &e)
+          {
+            throw NumericalFailure("dem_chute: the measured flow (depth H = " + fmt(H) + " m, bulk phi = " +
+                                   fmt(phi_b) + ") gives no continuum Bagnold profile: " + e.what());
+          }
+      }();
       const double u_cont_surface = continuum.surface_velocity();
 
       // --- outputs

@@ -85,6 +85,13 @@ granular_e2e(probe_dem_chute_no_gravity
   --exit 2 --stderr "DEM/Gravity: dem_chute needs gravity" --absent ${work}/probe_dem_chute_no_gravity
   -- ${granular} ${params}/dem-chute-tiny.prm --set "DEM/Gravity=0,0,0"
      --output ${work}/probe_dem_chute_no_gravity)
+# DEM chute/Inclination = 0 ran the whole DEM simulation and was refused
+# only by the continuum profile after it (the timeout catches that).
+granular_e2e(probe_dem_chute_flat
+  --exit 2 --stderr "DEM chute/Inclination = 0.000000 deg: must be > 0" --absent ${work}/probe_dem_chute_flat
+  -- ${granular} ${params}/dem-chute-tiny.prm --set "DEM chute/Inclination=0"
+     --output ${work}/probe_dem_chute_flat)
+set_tests_properties(e2e:probe_dem_chute_flat PROPERTIES TIMEOUT 30)
 granular_e2e(probe_dem_chute_species_name
   --exit 2 --stderr "must match DEM/Species 1/Diameter and Density" --absent ${work}/probe_dem_chute_species_name
   -- ${granular} ${params}/dem-chute-tiny.prm --set "DEM/Species 1/Density=2000"
