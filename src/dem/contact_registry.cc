@@ -26,8 +26,8 @@ namespace granular::dem
 
     const std::vector<Row<NormalModel>> normal_table = {
       {"hooke", creator<HookeNormal>()},
-      {"hertz", creator<HertzNormal>(false)},
-      {"hertz/material", creator<HertzNormal>(true)},
+      {"hertz", creator<HertzNormalOf<false>>()},
+      {"hertz/material", creator<HertzNormalOf<true>>()},
     };
     const std::vector<Row<DampingModel>> damping_table = {
       {"none", creator<NoDamping>()},

@@ -19,10 +19,6 @@ namespace granular::dem
   } // namespace
 
   // ---- normal ---------------------------------------------------------------
-  NormalResponse HookeNormal::response(const ContactGeometry &g, const PairCoefficients &c) const
-  {
-    return {c.springs.k_n * g.overlap, c.springs.k_n};
-  }
   double HookeNormal::energy(const ContactGeometry &g, const PairCoefficients &c) const
   {
     return 0.5 * c.springs.k_n * g.overlap * g.overlap;
@@ -32,15 +28,6 @@ namespace granular::dem
     return M_PI * std::sqrt(m_eff / c.springs.k_n);
   }
 
-  double HertzNormal::prefactor(const ContactGeometry &g, const PairCoefficients &c) const
-  {
-    return use_material ? 4.0 / 3.0 * c.youngs_eff * std::sqrt(g.r_eff) : c.springs.K_n;
-  }
-  NormalResponse HertzNormal::response(const ContactGeometry &g, const PairCoefficients &c) const
-  {
-    const double k = prefactor(g, c) * std::sqrt(g.overlap); // K δ^1/2
-    return {k * g.overlap, 1.5 * k};
-  }
   double HertzNormal::energy(const ContactGeometry &g, const PairCoefficients &c) const
   {
     return 0.4 * prefactor(g, c) * g.overlap * g.overlap * std::sqrt(g.overlap);
@@ -57,20 +44,9 @@ namespace granular::dem
   }
 
   // ---- damping --------------------------------------------------------------
-  double LinearDamping::coefficient(const ContactGeometry &g, const PairCoefficients &c,
-                                    double) const
-  {
-    return 2.0 * c.springs.gamma_n * std::sqrt(g.m_eff);
-  }
-
   void RestitutionDamping::prepare(PairCoefficients &c) const
   {
     c.damping_prefactor = -2.0 * restitution_beta(c.restitution);
-  }
-  double RestitutionDamping::coefficient(const ContactGeometry &g, const PairCoefficients &c,
-                                         double normal_stiffness) const
-  {
-    return c.damping_prefactor * std::sqrt(normal_stiffness * g.m_eff);
   }
 
   void HertzLiggghtsDamping::prepare(PairCoefficients &c) const
@@ -79,28 +55,9 @@ namespace granular::dem
   }
 
   // ---- tangential -----------------------------------------------------------
-  double LinearTangential::stiffness(const ContactGeometry &, const PairCoefficients &c) const
-  {
-    return c.springs.k_t;
-  }
-  double LinearTangential::damping(const ContactGeometry &g, const PairCoefficients &c,
-                                   double) const
-  {
-    return 2.0 * c.springs.gamma_t * std::sqrt(g.m_eff);
-  }
-
   void MindlinTangential::prepare(PairCoefficients &c) const
   {
     c.tangential_prefactor = liggghts_factor * restitution_beta(c.restitution);
-  }
-  double MindlinTangential::stiffness(const ContactGeometry &g, const PairCoefficients &c) const
-  {
-    return 8.0 * c.shear_eff * std::sqrt(g.r_eff * g.overlap);
-  }
-  double MindlinTangential::damping(const ContactGeometry &g, const PairCoefficients &c,
-                                    double tangential_stiffness) const
-  {
-    return c.tangential_prefactor * std::sqrt(tangential_stiffness * g.m_eff);
   }
 
   // ---- Hertz restitution mapping --------------------------------------------

@@ -3,8 +3,9 @@
 
 /**
  * @file
- * One contact law assembled from its four sub-models. compute() is the only
- * force function in the module: pairs and walls both call it.
+ * One contact law assembled from its four sub-models. The law itself is one
+ * template (src/dem/contact_law.h): compute() runs it through the abstract
+ * sub-models, the pair and wall loops through the concrete ones.
  */
 
 #include <granular/dem/contact_submodels.h>
@@ -58,9 +59,6 @@ namespace granular::dem
     const ContactModelKeywords &keywords() const { return names; }
 
   private:
-    Vector3 tangential_force(const ContactGeometry &g, const PairCoefficients &c,
-                             double normal_force, Vector3 &history, double dt) const;
-
     ContactModelKeywords             names;
     std::shared_ptr<NormalModel>     normal_model;
     std::shared_ptr<DampingModel>    damping_model;
