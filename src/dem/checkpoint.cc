@@ -423,6 +423,7 @@ namespace granular::dem
     // The forces were stored with the state they belong to; without them
     // (a checkpoint before the first step) they are evaluated as at set-up.
     forces_valid = valid_new && pair_results.size() == neighbors.pairs.size();
+    inverse_radius.clear(); // recomputed from the restored particles
     return extras;
   }
 } // namespace granular::dem

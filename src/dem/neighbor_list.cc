@@ -199,6 +199,7 @@ namespace granular::dem
     shear_offset_at_build = d.shear.offset;
     build_incidence(p.size());
     ++n_builds;
+    ++generation;
   }
 
   void NeighborList::restore(std::vector<NeighborPair> saved_pairs, std::vector<Vector3> x_build,
@@ -209,6 +210,7 @@ namespace granular::dem
     shear_offset_at_build = offset_build;
     n_builds              = builds;
     build_incidence(n_particles);
+    ++generation;
   }
 
   void NeighborList::build_incidence(std::size_t n_particles)

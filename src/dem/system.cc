@@ -262,72 +262,23 @@ namespace granular::dem
     return dt_cached;
   }
 
-  void DemSystem::kick(double half_dt)
+  // kick + speed check, and drift + lost-particle scan, are one pass each
+  // over the particles (a particle's check needs only its own state, so the
+  // results are those of separate passes).
+  void DemSystem::kick(double half_dt, double dt)
   {
-    const bool rotation = config.rotation;
-    pool->parallel_for(p.size(), [&](std::size_t b, std::size_t e, unsigned) {
-      for (std::size_t i = b; i < e; ++i)
-        if (p.moving(i))
-          {
-            p.v[i] += half_dt / p.mass[i] * p.force[i];
-            if (rotation)
-              p.omega[i] += half_dt / p.inertia(i) * p.torque[i];
-          }
-    });
-  }
-
-  void DemSystem::drift(double dt)
-  {
-    if (box.shear.active) // the images move first: Δ(t + dt) for the wrap and the forces
-      {
-        const double Ls = box.hi[box.shear.flow] - box.lo[box.shear.flow];
-        box.shear.offset += box.shear.velocity * dt;
-        if (box.shear.offset >= Ls)
-          box.shear.offset -= Ls;
-        else if (box.shear.offset < 0.0)
-          box.shear.offset += Ls;
-      }
-    pool->parallel_for(p.size(), [&](std::size_t b, std::size_t e, unsigned) {
-      for (std::size_t i = b; i < e; ++i)
-        if (p.active[i]) // glued particles move with their (group) velocity, 0 unless set
-          {
-            p.x[i] += dt * p.v[i];
-            if (p.fixed[i])
-              box.wrap(p.x[i]); // a prescribed velocity is not remapped
-            else
-              box.wrap(p.x[i], p.v[i]);
-          }
-    });
-  }
-
-  void DemSystem::detect_lost()
-  {
-    std::vector<char> outside(pool->size(), 0);
-    pool->parallel_for(p.size(), [&](std::size_t b, std::size_t e, unsigned thread) {
-      for (std::size_t i = b; i < e; ++i)
-        if (p.active[i] && !box.inside(p.x[i]))
-          outside[thread] = 1;
-    });
-    if (std::find(outside.begin(), outside.end(), 1) == outside.end())
-      return;
-    for (std::size_t i = 0; i < p.size(); ++i) // rare: serial, in id order of indices
-      if (p.active[i] && !box.inside(p.x[i]))
-        {
-          p.active[i] = 0;
-          p.v[i].setZero();
-          p.omega[i].setZero();
-          lost.push_back(p.id[i]);
-        }
-    neighbors.build(p, box); // drop the lost particles' pairs at once
-  }
-
-  void DemSystem::check_speeds(double dt)
-  {
-    const double limit = config.max_speed > 0.0 ? config.max_speed : 0.2 * r_min / dt;
+    const bool   rotation = config.rotation;
+    const double limit    = config.max_speed > 0.0 ? config.max_speed : 0.2 * r_min / dt;
     std::vector<std::vector<std::string>> offenders(pool->size());
     pool->parallel_for(p.size(), [&](std::size_t b, std::size_t e, unsigned thread) {
       for (std::size_t i = b; i < e; ++i)
         {
+          if (p.moving(i))
+            {
+              p.v[i] += half_dt / p.mass[i] * p.force[i];
+              if (rotation)
+                p.omega[i] += half_dt / p.inertia(i) * p.torque[i];
+            }
           const double s = p.v[i].squaredNorm();
           if (p.active[i] && !(s <= limit * limit)) // also catches NaN
             offenders[thread].push_back(describe(i) + " has speed " +
@@ -346,6 +297,48 @@ namespace granular::dem
       throw NumericalFailure(m.str());
   }
 
+  void DemSystem::drift(double dt)
+  {
+    if (box.shear.active) // the images move first: Δ(t + dt) for the wrap and the forces
+      {
+        const double Ls = box.hi[box.shear.flow] - box.lo[box.shear.flow];
+        box.shear.offset += box.shear.velocity * dt;
+        if (box.shear.offset >= Ls)
+          box.shear.offset -= Ls;
+        else if (box.shear.offset < 0.0)
+          box.shear.offset += Ls;
+      }
+    std::vector<char> outside(pool->size(), 0);
+    pool->parallel_for(p.size(), [&](std::size_t b, std::size_t e, unsigned thread) {
+      for (std::size_t i = b; i < e; ++i)
+        if (p.active[i]) // glued particles move with their (group) velocity, 0 unless set
+          {
+            p.x[i] += dt * p.v[i];
+            if (p.fixed[i])
+              box.wrap(p.x[i]); // a prescribed velocity is not remapped
+            else
+              box.wrap(p.x[i], p.v[i]);
+            if (!box.inside(p.x[i]))
+              outside[thread] = 1;
+          }
+    });
+    if (std::find(outside.begin(), outside.end(), 1) != outside.end())
+      freeze_lost();
+  }
+
+  void DemSystem::freeze_lost()
+  {
+    for (std::size_t i = 0; i < p.size(); ++i) // rare: serial, in id order of indices
+      if (p.active[i] && !box.inside(p.x[i]))
+        {
+          p.active[i] = 0;
+          p.v[i].setZero();
+          p.omega[i].setZero();
+          lost.push_back(p.id[i]);
+        }
+    neighbors.build(p, box); // drop the lost particles' pairs at once
+  }
+
   std::string DemSystem::describe(std::size_t i) const
   {
     std::ostringstream s;
@@ -359,17 +352,15 @@ namespace granular::dem
     const double dt = time_step();
     if (!forces_valid)
       compute_forces(0.0);
-    kick(0.5 * dt);
-    // Before moving: an exploding contact must not carry particles out of
-    // the box (where they would count as lost) or far past each other.
-    check_speeds(dt);
+    // The speed check before moving: an exploding contact must not carry
+    // particles out of the box (where they would count as lost) or far past
+    // each other.
+    kick(0.5 * dt, dt);
     drift(dt);
     t += dt;
     ++steps;
-    detect_lost();
     compute_forces(dt);
-    kick(0.5 * dt);
-    check_speeds(dt);
+    kick(0.5 * dt, dt);
   }
 
   void DemSystem::run(std::size_t n_steps)

@@ -47,6 +47,9 @@ namespace granular::dem
     /// each encoded as 2 k + (1 if p is the pair's j, 0 if its i).
     std::vector<std::uint32_t> offsets, incidence;
     std::size_t                n_builds = 0;
+    /// Changes whenever `pairs` is replaced (build or restore): what a cache
+    /// of per-pair data (DemSystem's force schedule) compares with.
+    std::uint64_t              generation = 0;
 
     /// Positions and Lees–Edwards offset [m] of the last build (for checkpoints).
     const std::vector<Vector3> &positions_at_build() const { return x_at_build; }

@@ -5,9 +5,9 @@
  * @file
  * A DEM system: particles, species, plane walls, one contact law, gravity,
  * an optional per-particle external force, velocity-Verlet integration on
- * 1..n threads. Results do not depend on the thread count: pair forces are
- * computed in parallel into per-pair slots, then every particle sums its own
- * pairs in ascending pair order.
+ * 1..n threads. Results do not depend on the thread count: every particle
+ * sums its pair forces in ascending pair order, whichever thread computed
+ * them (system_forces.cc).
  *
  * Failures end a step with granular::NumericalFailure naming the particles:
  * overlap above `max_overlap_fraction` of the smaller radius, a non-finite
@@ -61,7 +61,8 @@ namespace granular::dem
   };
 
   /// Force [N] on particle i at time t (e.g. gas drag). Called concurrently
-  /// from several threads: it must not modify shared state.
+  /// from several threads: it must not modify shared state, nor read the
+  /// particles' force or torque (they are being summed while it runs).
   using ExternalForce = std::function<Vector3(const ParticleSet &, std::size_t i, double t)>;
 
   struct Energy
@@ -179,10 +180,11 @@ namespace granular::dem
     /// `spring_dt`: time by which the tangential springs advance (0 when the
     /// forces are re-evaluated at an unchanged state, as LAMMPS does at set-up).
     void compute_forces(double spring_dt);
-    void compute_pair(std::size_t k, std::vector<std::string> &failures);
-    void sum_particle(std::size_t i, std::vector<std::string> &failures);
-    void wall_contact(std::size_t w, std::size_t i, Vector3 &f, Vector3 &tq,
-                      std::vector<std::string> &failures);
+    /// The force loop over pairs and particles for one concrete contact law (system_forces.cc).
+    template <class Law>
+    struct ForceLoop;
+    /// Recomputes `schedule` if the pair list or the thread count changed.
+    void update_schedule();
     /// Where the container is at the current time (WallMotion offset and velocity).
     struct ContainerState
     {
@@ -200,10 +202,11 @@ namespace granular::dem
     {
       return container.moving() ? Vector3(wall.wall_velocity(t) + c.velocity) : wall.wall_velocity(t);
     }
-    void kick(double half_dt);
+    /// v += half_dt F/m (and the spin), then the speed limit for a step dt.
+    void kick(double half_dt, double dt);
+    /// x += dt v, wrapped; freezes the particles that left the box.
     void drift(double dt);
-    void detect_lost();
-    void check_speeds(double dt);
+    void freeze_lost();
     void throw_if_failed(const std::vector<std::vector<std::string>> &per_thread,
                          const char *what) const;
     std::string describe(std::size_t i) const;
@@ -232,6 +235,36 @@ namespace granular::dem
       bool    touching;
     };
     std::vector<PairResult> pair_results;
+
+    /**
+     * Which thread sums which forces. Thread t owns the particles
+     * [first[t], first[t+1]) and computes the pairs whose i it owns
+     * (pairs[pair_begin[t] .. pair_begin[t+1])), scattering each force to i
+     * and j at once. A pair whose j another thread owns ("cross" pair) is
+     * computed beforehand into its slot: its owner of i adds it in pair order,
+     * its owner of j (`incoming`) before any own pair, which is where it comes
+     * in ascending pair order. So every particle's sum runs in ascending pair
+     * order, as on one thread. Balanced by pairs per particle.
+     */
+    struct ForceSchedule
+    {
+      std::uint64_t              generation = ~std::uint64_t(0); ///< of the neighbour list
+      unsigned                   threads    = 0;
+      std::vector<std::uint32_t> first;          ///< threads + 1 particle bounds
+      std::vector<std::size_t>   pair_begin;     ///< threads + 1 pair bounds
+      std::vector<std::uint32_t> cross;          ///< cross pairs, ascending
+      std::vector<std::size_t>   incoming_begin; ///< threads + 1 bounds into incoming
+      std::vector<std::uint32_t> incoming;       ///< cross pairs by owner of j, ascending
+    };
+    ForceSchedule schedule;
+    /// The neighbour-list generation `touching_flags` belong to (until then
+    /// every pair's slot and history are set as if its contact had changed).
+    std::uint64_t slots_generation = ~std::uint64_t(0);
+    /// pair_results[k].touching, compact: what the pair pass streams through.
+    std::vector<std::uint8_t> touching_flags;
+    std::vector<std::vector<std::uint32_t>> touch_lists; ///< per thread: touching pairs
+    /// 1/r and 1/m (0 for glued particles) of every particle, as the contacts use them.
+    std::vector<double> inverse_radius, inverse_mass;
 
     struct GluedGroup
     {
