@@ -20,6 +20,19 @@ granular_module(rheology    DEALII DEPENDS core)
 granular_module(analysis    DEPENDS core io LIBS FFTW::fftw3 Eigen3::Eigen)
 granular_module(fluidization DEALII DEPENDS core)
 granular_module(dem         DEALII DEPENDS core io fluidization LIBS Eigen3::Eigen Threads::Threads)
+# The DEM force loop is the hot path of every DEM scene: the DEM library gets
+# -O3 on top of deal.II's -O2, and sqrt without errno and no FP traps, so
+# that the batched contact law vectorises (src/dem/system_forces.cc). The
+# results are the same bits (no fast-math). Opt-in: code for the build
+# machine's CPU only (not portable; FMA contraction changes the last bits).
+option(GRANULAR_DEM_NATIVE "Compile the DEM library with -march=native (not portable)" OFF)
+if(TARGET granular_dem)
+  target_compile_options(granular_dem PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>
+                         -fno-math-errno -fno-trapping-math)
+  if(GRANULAR_DEM_NATIVE)
+    target_compile_options(granular_dem PRIVATE -march=native)
+  endif()
+endif()
 granular_module(cg          DEPENDS core io LIBS Eigen3::Eigen)
 granular_module(continuum   DEALII DEPENDS core io rheology fluidization
                             LIBS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
