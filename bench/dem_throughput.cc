@@ -1,18 +1,29 @@
-// DEM throughput on the LIGGGHTS reference case (bench/liggghts-reference in
-// the shared folder): 8000 Hertz spheres, d = 5 mm, periodic in x and y over
-// a flat frictional wall at z = 0; Hertz + Mindlin + Coulomb, E = 5e7 Pa,
-// nu = 0.3, e = 0.88, mu = 0.5, dt = 1e-5 s, skin 1 mm, gravity -z.
+// DEM throughput on the LIGGGHTS reference case (docs/bench/liggghts.md):
+// 8000 Hertz spheres, d = 5 mm, periodic in x and y over a flat frictional
+// wall at z = 0; Hertz + Mindlin + Coulomb, E = 5e7 Pa, nu = 0.3, e = 0.88,
+// mu = 0.5, dt = 1e-5 s, skin 1 mm, gravity -z.
 //
 //   bench_dem_throughput DATA_FILE [N_STEPS=2000] [LIGGGHTS_DECK_DIR]
+//   bench_dem_throughput --scaling DATA_FILE [PARTICLE_STEPS=4e6]
 //
-// Prints particle-timesteps per second on 1 and 2 threads. With a deck
-// directory (lig_bench.in, lig_common.in) and `liggghts` on PATH it also runs
-// LIGGGHTS on the same data file and prints our throughput as a ratio to it.
+// The first form prints particle-timesteps per second on 1 and 2 threads.
+// With a deck directory (lig_bench.in, lig_common.in) and `liggghts` on PATH
+// it also runs LIGGGHTS on the same data file and prints our throughput as a
+// ratio to it.
+//
+// --scaling prints the cost per particle-step on 1 and 2 threads against
+// the number of particles: the bed of DATA_FILE tiled 1, 2 x 4 and 8 x 8
+// times in x and y (8e3, 6.4e4, 5.12e5 spheres for the reference bed), and
+// a static hexagonal bed of 2D disks (same material, d = 5 mm, periodic in x
+// and y, overlap 1e-5 m, no gravity) of about the same sizes. Each point runs
+// about PARTICLE_STEPS particle-steps after its neighbour list is built.
 #include <filesystem>
 #include <granular/dem/lammps_data.h>
 #include <granular/dem/system.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
@@ -26,41 +37,149 @@ using namespace granular::dem;
 
 namespace
 {
+  std::string load_average()
+  {
+    std::ifstream in("/proc/loadavg");
+    std::string   a, b, c;
+    in >> a >> b >> c;
+    return a + " " + b + " " + c;
+  }
+
   struct Throughput
   {
     double wall = 0, cpu = 0; ///< particle-timesteps per wall second and per CPU second
   };
 
-  Throughput run_ours(const LammpsData &data, unsigned threads, std::size_t n_steps)
+  DemSettings reference_settings(unsigned threads)
+  {
+    DemSettings set;
+    set.time_step = 1e-5;
+    set.skin      = 1e-3;
+    set.threads   = threads;
+    return set;
+  }
+
+  DemSystem reference_system(const Domain &box, const DemSettings &set)
+  {
+    Material glass; // E = 5e7, nu = 0.3, e = 0.88, mu = 0.5, rho = 2500 (Material defaults)
+    return DemSystem(box, {glass}, SpringCoefficients{},
+                     {"hertz/material", "hertz/liggghts", "mindlin", "coulomb"}, set);
+  }
+
+  struct Timing
+  {
+    double wall = 0, cpu = 0; ///< [s]
+  };
+
+  /// Times n_steps after the first neighbour-list build (like LIGGGHTS' set-up before its loop).
+  Timing time_run(DemSystem &sys, std::size_t n_steps)
+  {
+    sys.run(0);
+    const auto         start = std::chrono::steady_clock::now();
+    const std::clock_t cpu0  = std::clock();
+    sys.run(n_steps);
+    // CPU time of the process (all threads): shows when the machine was shared.
+    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+            double(std::clock() - cpu0) / CLOCKS_PER_SEC};
+  }
+
+  /// The bed of a data file: periodic in x and y over a wall at z = 0.
+  DemSystem sphere_bed(const LammpsData &data, unsigned threads)
   {
     Domain box;
     box.lo       = data.lo;
     box.hi       = data.hi;
     box.periodic = {{true, true, false}};
-    Material glass; // E = 5e7, nu = 0.3, e = 0.88, mu = 0.5, rho = 2500 (Material defaults)
-    DemSettings set;
-    set.time_step = 1e-5;
-    set.skin      = 1e-3;
-    set.threads   = threads;
-    DemSystem sys(box, {glass}, SpringCoefficients{},
-                  {"hertz/material", "hertz/liggghts", "mindlin", "coulomb"}, set);
+    DemSystem sys = reference_system(box, reference_settings(threads));
     sys.add_wall(PlaneWall{});
     add_particles(sys, data);
-    sys.run(0); // builds the neighbour list, like LIGGGHTS' setup before its loop
-    const auto         start = std::chrono::steady_clock::now();
-    const std::clock_t cpu0  = std::clock();
-    sys.run(n_steps);
-    const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    // CPU time of the process (all threads): shows when the machine was shared.
-    const double cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
-    const Energy e = sys.energy();
+    return sys;
+  }
+
+  Throughput run_ours(const LammpsData &data, unsigned threads, std::size_t n_steps)
+  {
+    DemSystem    sys  = sphere_bed(data, threads);
+    const Timing time = time_run(sys, n_steps);
+    const Energy e    = sys.energy();
     std::printf("  ours, %u thread(s): %zu steps in %.2f s wall (%.2f s CPU), %zu list builds, "
                 "KE %.7e J, rotational KE %.7e J, %zu contacts, %zu lost\n",
-                threads, n_steps, seconds, cpu, sys.n_neighbor_builds(), e.kinetic, e.rotational,
-                sys.contacts().size(), sys.lost_particles().size());
+                threads, n_steps, time.wall, time.cpu, sys.n_neighbor_builds(), e.kinetic,
+                e.rotational, sys.contacts().size(), sys.lost_particles().size());
     const double work = double(data.atoms.size()) * double(n_steps);
-    return {work / seconds, work / cpu};
+    return {work / time.wall, work / time.cpu};
+  }
+
+  /// The bed tiled nx x ny times in x and y (the box is periodic there).
+  LammpsData tiled(const LammpsData &data, int nx, int ny)
+  {
+    LammpsData   out  = data;
+    const double Lx   = data.hi.x() - data.lo.x(), Ly = data.hi.y() - data.lo.y();
+    out.hi.x()        = data.lo.x() + nx * Lx;
+    out.hi.y()        = data.lo.y() + ny * Ly;
+    out.atoms.clear();
+    std::int64_t id = 1;
+    for (int b = 0; b < ny; ++b)
+      for (int a = 0; a < nx; ++a)
+        for (LammpsAtom atom : data.atoms)
+          {
+            atom.id = id++;
+            atom.x += Vector3(a * Lx, b * Ly, 0.0);
+            out.atoms.push_back(atom);
+          }
+    return out;
+  }
+
+  /// A static periodic hexagonal bed of n_x x n_y 2D disks (n_y even), in
+  /// contact with overlap 1e-5 m, without gravity.
+  DemSystem disk_bed(int n_x, int n_y, unsigned threads)
+  {
+    const double d = 5e-3, a = d - 1e-5, row = a * std::sqrt(3.0) / 2.0;
+    Domain       box;
+    box.lo       = Vector3(0.0, 0.0, -d);
+    box.hi       = Vector3(n_x * a, n_y * row, d);
+    box.periodic = {{true, true, false}};
+    DemSettings set = reference_settings(threads);
+    set.dimension   = 2;
+    set.disks       = true;
+    set.gravity     = Vector3::Zero();
+    DemSystem sys   = reference_system(box, set);
+    for (int r = 0; r < n_y; ++r)
+      for (int c = 0; c < n_x; ++c)
+        sys.add_particle(0, 0.5 * d, Vector3((c + 0.5 * (r % 2) + 0.25) * a, (r + 0.5) * row, 0.0));
+    return sys;
+  }
+
+  void print_scaling(const char *what, DemSystem &sys, double particle_steps, unsigned threads)
+  {
+    const std::size_t n     = sys.particles().size();
+    const std::size_t steps = std::max<std::size_t>(10, std::size_t(particle_steps / double(n)));
+    const Timing      time  = time_run(sys, steps);
+    const double      work  = double(n) * double(steps);
+    std::printf("  %-7s %7zu particles, %u thread(s): %5zu steps, %.3f us per particle-step "
+                "(%.3e particle-steps/s; per CPU second %.3e), %zu contacts\n",
+                what, n, threads, steps, 1e6 * time.wall / work, work / time.wall,
+                work / time.cpu, sys.contacts().size());
+  }
+
+  void scaling(const LammpsData &data, double particle_steps)
+  {
+    std::printf("DEM cost per particle-step against the number of particles "
+                "(load average %s)\n", load_average().c_str());
+    const int tiles[3][2] = {{1, 1}, {2, 4}, {8, 8}};
+    for (const auto &t : tiles)
+      for (const unsigned threads : {1u, 2u})
+        {
+          DemSystem sys = sphere_bed(tiled(data, t[0], t[1]), threads);
+          print_scaling("spheres", sys, particle_steps, threads);
+        }
+    const int disks[3][2] = {{100, 80}, {320, 200}, {800, 640}};
+    for (const auto &b : disks)
+      for (const unsigned threads : {1u, 2u})
+        {
+          DemSystem sys = disk_bed(b[0], b[1], threads);
+          print_scaling("disks", sys, particle_steps, threads);
+        }
+    std::printf("  load average after: %s\n", load_average().c_str());
   }
 
   double children_cpu_seconds()
@@ -114,16 +233,24 @@ namespace
 
 int main(int argc, char **argv)
 {
-  if (argc < 2)
+  const bool scale = argc > 1 && std::string(argv[1]) == "--scaling";
+  if (argc < 2 + int(scale))
     {
-      std::cerr << "usage: " << argv[0] << " DATA_FILE [N_STEPS] [LIGGGHTS_DECK_DIR]\n";
+      std::cerr << "usage: " << argv[0] << " DATA_FILE [N_STEPS] [LIGGGHTS_DECK_DIR]\n"
+                << "       " << argv[0] << " --scaling DATA_FILE [PARTICLE_STEPS]\n";
       return 2;
     }
   try
     {
-      const LammpsData  data    = read_lammps_data(argv[1]);
+      const LammpsData data = read_lammps_data(argv[1 + int(scale)]);
+      if (scale)
+        {
+          scaling(data, argc > 3 ? std::stod(argv[3]) : 4e6);
+          return 0;
+        }
       const std::size_t n_steps = argc > 2 ? std::stoul(argv[2]) : 2000;
-      std::printf("DEM throughput, %zu spheres, %zu steps (dt = 1e-5 s)\n", data.atoms.size(), n_steps);
+      std::printf("DEM throughput, %zu spheres, %zu steps (dt = 1e-5 s), load average %s\n",
+                  data.atoms.size(), n_steps, load_average().c_str());
       const Throughput one = run_ours(data, 1, n_steps);
       const Throughput two = run_ours(data, 2, n_steps);
       std::printf("particle-timesteps/s (wall): 1 thread %.3e, 2 threads %.3e (speed-up %.2f); "

@@ -27,6 +27,7 @@
 # (each of our runs against the LIGGGHTS run just before it) and the median is printed.
 #
 # LIGGGHTS is only used here, for comparison; it is not a build or test dependency of granular.
+# Without it installed the script says so and prints our figures alone.
 set -euo pipefail
 
 REF_DIR=${1:-${GRANULAR_LIGGGHTS_REFERENCE:-}}
@@ -49,8 +50,8 @@ die() { echo "dem_vs_liggghts: $*" >&2; exit 1; }
 for f in lig_bench.in lig_common.in settled_8000.data; do
   [[ -f $REF_DIR/$f ]] || die "missing $REF_DIR/$f"
 done
-command -v "$LIGGGHTS" > /dev/null 2>&1 ||
-  die "LIGGGHTS not found ('$LIGGGHTS'); Debian: apt-get install -y liggghts"
+have_lig=1
+command -v "$LIGGGHTS" > /dev/null 2>&1 || have_lig=0
 
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/dem_vs_liggghts.XXXXXX")
 if [[ ${KEEP:-0} == 1 ]]; then
@@ -108,7 +109,12 @@ echo "DEM throughput: granular vs LIGGGHTS"
 echo "  case     : $REF_DIR ($NATOMS spheres), $N_STEPS steps per run, $ROUNDS round(s)"
 echo "  machine  : $(nproc) cores, $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo 2>/dev/null)"
 echo "  load avg : $(cut -d' ' -f1-3 /proc/loadavg) (before)"
-echo "  LIGGGHTS : $("$LIGGGHTS" -log none < /dev/null 2> /dev/null | grep -m1 -o 'LIGGGHTS-PUBLIC [0-9.]*' || echo "$LIGGGHTS"), serial (1 MPI rank)"
+if [[ $have_lig == 1 ]]; then
+  echo "  LIGGGHTS : $("$LIGGGHTS" -log none < /dev/null 2> /dev/null | grep -m1 -o 'LIGGGHTS-PUBLIC [0-9.]*' || echo "$LIGGGHTS"), serial (1 MPI rank)"
+else
+  echo "  LIGGGHTS : not found ('$LIGGGHTS'; Debian: apt-get install -y liggghts) -> our figures only"
+  [[ $have_ours == 1 ]] || die "neither LIGGGHTS nor $BENCH_DEM: nothing to run"
+fi
 if [[ $have_ours == 1 ]]; then
   echo "  ours     : $BENCH_DEM"
 else
@@ -118,11 +124,21 @@ echo
 
 lig=() lig2=() one=() two=() r1=() r2=() r2mpi=() rc1=() rc2=()
 for ((k = 1; k <= ROUNDS; k++)); do
+  if [[ $have_lig == 0 ]]; then # ours alone
+    res=$(run_ours "$k")
+    read -r o1 o2 c1 c2 <<< "$res"
+    one+=("$o1") two+=("$o2")
+    printf '  round %d  ours            : 1 thread %.3e, 2 threads %.3e particle-steps/s (load avg %s)\n' \
+      "$k" "$o1" "$o2" "$(cut -d' ' -f1 /proc/loadavg)"
+    grep -E '^  ours, ' "$WORK/ours_$k.txt" | sed 's/^/           /' || true
+    continue
+  fi
   res=$(run_liggghts "$k" 1)
   read -r tp loop cpu <<< "$res"
   lig+=("$tp")
-  printf '  round %d  LIGGGHTS 1 rank : %.3e particle-steps/s (loop %.2f s wall; process CPU %.2f s incl. setup -> %.3e per CPU second)\n' \
-    "$k" "$tp" "$loop" "$cpu" "$(awk -v n="$NATOMS" -v s="$N_STEPS" -v c="$cpu" 'BEGIN { print (c > 0 ? n * s / c : 0) }')"
+  printf '  round %d  LIGGGHTS 1 rank : %.3e particle-steps/s (loop %.2f s wall; process CPU %.2f s incl. setup -> %.3e per CPU second; load avg %s)\n' \
+    "$k" "$tp" "$loop" "$cpu" "$(awk -v n="$NATOMS" -v s="$N_STEPS" -v c="$cpu" 'BEGIN { print (c > 0 ? n * s / c : 0) }')" \
+    "$(cut -d' ' -f1 /proc/loadavg)"
   if [[ $LIGGGHTS_NP2 == 1 ]]; then
     res=$(run_liggghts "${k}_np2" 2)
     read -r tp2 loop2 cpu2 <<< "$res"
@@ -142,8 +158,8 @@ for ((k = 1; k <= ROUNDS; k++)); do
     r1+=("$(awk -v a="$o1" -v b="$tp" 'BEGIN { printf "%.4f", a / b }')")
     r2+=("$(awk -v a="$o2" -v b="$tp" 'BEGIN { printf "%.4f", a / b }')")
     [[ $LIGGGHTS_NP2 == 1 ]] && r2mpi+=("$(awk -v a="$o2" -v b="$tp2" 'BEGIN { printf "%.4f", a / b }')")
-    printf '  round %d  ours            : 1 thread %.3e, 2 threads %.3e particle-steps/s (ratio to LIGGGHTS %.2f, %.2f)\n' \
-      "$k" "$o1" "$o2" "${r1[-1]}" "${r2[-1]}"
+    printf '  round %d  ours            : 1 thread %.3e, 2 threads %.3e particle-steps/s (ratio to LIGGGHTS %.2f, %.2f; load avg %s)\n' \
+      "$k" "$o1" "$o2" "${r1[-1]}" "${r2[-1]}" "$(cut -d' ' -f1 /proc/loadavg)"
     grep -E '^  ours, ' "$WORK/ours_$k.txt" | sed 's/^/           /' || true
     if [[ ${#rc1[@]} -eq $k ]]; then
       printf '           per CPU second: ours 1 thread %.3e, 2 threads %.3e (ratio to LIGGGHTS per CPU second %.2f, %.2f)\n' \
@@ -154,6 +170,11 @@ done
 
 echo
 echo "  load avg : $(cut -d' ' -f1-3 /proc/loadavg) (after)"
+if [[ $have_lig == 0 ]]; then
+  printf 'ours median: 1 thread %.3e, 2 threads %.3e particle-timesteps/s (LIGGGHTS not installed: no ratio)\n' \
+    "$(median "${one[@]}")" "$(median "${two[@]}")"
+  exit 0
+fi
 printf 'LIGGGHTS (1 rank) median: %.3e particle-timesteps/s\n' "$(median "${lig[@]}")"
 if [[ $LIGGGHTS_NP2 == 1 ]]; then
   printf 'LIGGGHTS (2 ranks) median: %.3e particle-timesteps/s\n' "$(median "${lig2[@]}")"
