@@ -170,9 +170,16 @@ namespace granular
           std::abs(law.grain_density / dem_prm.species[0].density - 1.0) > 0.01)
         throw InputError("Rheology/mu(I)/Grain diameter and Grain density (" +
                          std::to_string(law.grain_diameter) + " m, " + std::to_string(law.grain_density) +
-                         " kg/m^3) must match DEM/Species 0 Diameter and Density (" + std::to_string(d) +
+                         " kg/m^3) must match DEM/Species 1/Diameter and Density (" + std::to_string(d) +
                          " m, " + std::to_string(dem_prm.species[0].density) +
                          " kg/m^3) within 1 %: include the calibration.prm made for these grains");
+      // Checked here, not by the continuum profile after the whole DEM run.
+      if (!(c.inclination > 0.0))
+        throw InputError("DEM chute/Inclination = " + std::to_string(c.inclination) +
+                         " deg: must be > 0 (a flat chute does not flow; allowed (0, 60] deg)");
+      if (!(dem_prm.settings.gravity.norm() > 0.0))
+        throw InputError("DEM/Gravity: dem_chute needs gravity (its magnitude is tilted by the "
+                         "Inclination)");
       if (2.0 * c.bulk_margin + 1.0 > c.depth)
         throw InputError("DEM chute/Bulk margin: 2 x margin + 1 d must fit in the Depth (" +
                          std::to_string(c.depth) + " d)");
@@ -201,9 +208,6 @@ namespace granular
       const double d = dem_prm.sizes[0].diameter, p_d = dem_prm.sizes[0].polydispersity;
       const double d_max = d * (1.0 + p_d), rho_p = dem_prm.species[0].density;
       const double g = dem_prm.settings.gravity.norm(), theta = c.inclination * M_PI / 180.0;
-      if (!(g > 0.0))
-        throw InputError("DEM/Gravity: dem_chute needs gravity (its magnitude is tilted by the "
-                         "Inclination)");
       const double tau = std::sqrt(d / g); // time unit
       const double Lx = c.length * d, Ly = c.width * d, A = Lx * Ly;
       const double d_w = c.base_diameter * d;
@@ -486,7 +490,19 @@ namespace granular
       const double I_fit = 1.5 * amp * d / (std::sqrt(phi_b * g * std::cos(theta)) * std::pow(H, 1.5));
 
       // The continuum μ(I) chute with the calibrated constants, same H and φ_b.
-      const rheology::BagnoldProfile continuum(law, rheology::ChuteGeometry{H, theta, phi_b, g});
+      // The inputs are checked before the run; what the flow measured can
+      // still give no layer (no grains left, φ outside (0, 1)).
+      const auto continuum = [&] {
+        try
+          {
+            return rheology::BagnoldProfile(law, rheology::ChuteGeometry{H, theta, phi_b, g});
+          }
+        catch (const InputError &e)
+          {
+            throw NumericalFailure("dem_chute: the measured flow (depth H = " + fmt(H) + " m, bulk phi = " +
+                                   fmt(phi_b) + ") gives no continuum Bagnold profile: " + e.what());
+          }
+      }();
       const double u_cont_surface = continuum.surface_velocity();
 
       // --- outputs

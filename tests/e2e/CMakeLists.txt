@@ -18,8 +18,9 @@ function(granular_e2e name)
   set_tests_properties(e2e:${name} PROPERTIES LABELS "e2e")
 endfunction()
 
-# The thesis' numbers (DESIGN.md §3): lambda_c ~ 66 mm (Eq. 6.12),
-# n(k_c) ~ 12.5 1/s (Eq. 6.8).
+# The thesis' numbers (docs/theory/stability.md): lambda_c ~ 66 mm (Eq.
+# 6.12), n(k_c) = 12.49 1/s, the root of Eq. 6.8 (tests/stability/
+# thesis_values.cc evaluates the equation itself and finds it there).
 granular_e2e(dispersion_thesis
   --exit 0 --file ${work}/dispersion_thesis dispersion.csv
   --file ${work}/dispersion_thesis dispersion.png
@@ -133,7 +134,7 @@ granular_e2e(dem_shear_cell_time_limit
      --set "Shear cell/Maximum strain=1" --set "Shear cell/Check interval=1000"
      --output ${work}/dem_shear_cell_time_limit)
 
-# Steady mu(I) chute flow against the Bagnold profile (issue 3, scene 1).
+# Steady mu(I) chute flow against the Bagnold profile.
 granular_e2e(chute_flow
   --exit 0 --below ${work}/chute_flow velocity_error_max_relative 1e-3
   --figure ${work}/chute_flow inertial_number_exact 0.1843 1e-3
@@ -161,7 +162,7 @@ granular_e2e(bad_mesh_file
   -- ${granular} ${params}/chute-flow.prm --set "Chute flow/Mesh file=no-such.msh"
      --output ${work}/bad_mesh_file)
 
-# Plane shear of a mu(I) layer at imposed normal stress (issue 3, scene 2):
+# Plane shear of a mu(I) layer at imposed normal stress:
 # I = 40 1/s * 0.5 mm / sqrt(100 Pa / 2450 kg/m^3) = 0.098995 and
 # mu(I) = 0.38 + 0.26/(0.279/I + 1) = 0.448093 by hand. The FE tau/P must
 # equal it to the regularisation error (eps/rate)^2/2 = 3e-10 (bound 1e-8);
@@ -175,7 +176,7 @@ granular_e2e(plane_shear
   --file ${work}/plane_shear plane-shear-profile.csv --file ${work}/plane_shear plane-shear.pvd
   -- ${granular} ${params}/plane-shear.prm --output ${work}/plane_shear)
 
-# Regularised Bingham channel against the plug solution (issue 3, scene 3):
+# Regularised Bingham channel against the plug solution:
 # eps = 1e-3 1/s, 32 cells: measured 4.1e-4 max relative error, bound 1e-3
 # (the eps error alone is ~0.4 eps/(1/s); a wrong plug or drive gives O(1)).
 granular_e2e(bingham_poiseuille
@@ -226,7 +227,7 @@ granular_e2e(bad_dem_chute_calibration
   -- ${granular} ${params}/dem-chute-tiny.prm --set "Rheology/mu(I)/Grain diameter=0.5e-3"
      --output ${work}/bad_dem_chute_calibration)
 
-# Start-up from rest of the mu(I) chute (issue 3, scene 4), adaptive BDF2,
+# Start-up from rest of the mu(I) chute, adaptive BDF2,
 # against the 1D ARKode reference (200 cells, rtol 1e-10). Errors relative to
 # the Bagnold surface velocity 0.56 m/s, max over the 20 output times:
 # measured surface 3.5e-4, profile L2 3.8e-4 (the 16-cell FE spatial error;
@@ -235,20 +236,26 @@ granular_e2e(bad_dem_chute_calibration
 granular_e2e(chute_startup
   --exit 0 --below ${work}/chute_startup surface_error_max_relative 1e-3
   --below ${work}/chute_startup profile_error_l2_max_relative 1e-3
+  # Regression guard, no independent value: the 1D reference's u(h) at
+  # t = 1 s as measured (tests/continuum/test_chute_startup_reference.cc
+  # validates that solver against exact solutions); 1e-4 lets through only
+  # a change of its grid, tolerance or of the parameters it receives.
   --figure ${work}/chute_startup final_surface_velocity_reference_m_per_s 0.445091 1e-4
   --file ${work}/chute_startup chute-startup-errors.csv --file ${work}/chute_startup chute-startup-series.csv
   --file ${work}/chute_startup chute-startup-surface.png --file ${work}/chute_startup chute-startup.pvd
   --file ${work}/chute_startup checkpoint/state
   -- ${granular} ${params}/chute-startup.prm --output ${work}/chute_startup)
-# Killed at t = 0.5 s (End time 0.5, checkpoint at step 50) and resumed to 1 s
-# in the same directory: the final surface velocity equals that of an
-# uninterrupted run made in the same test (bit-equal when measured; 1e-12
-# allows nothing but round-off; the unit test checks the restart to 1e-12).
-granular_e2e(chute_startup_resume
-  --exit 0 --same ${work}/chute_startup_resume_uninterrupted ${work}/chute_startup_resume
-     final_surface_velocity_fe_m_per_s 1e-12
-  --stdout "resumed from the checkpoint at t = 0.5 s, step 50"
-  -- sh -c "'${granular}' '${params}/chute-startup.prm' --output '${work}/chute_startup_resume_uninterrupted' --set 'Chute startup/Field output interval=0' > /dev/null && '${granular}' '${params}/chute-startup.prm' --output '${work}/chute_startup_resume' --set 'Time stepping/End time=0.5' --set 'Chute startup/Field output interval=0' > /dev/null && '${granular}' '${params}/chute-startup.prm' --output '${work}/chute_startup_resume' --set 'Time stepping/Resume from checkpoint=true' --set 'Chute startup/Field output interval=0'")
+# Checkpoint and restart (tests/e2e/probe/checkpoint_probe.py): a run to
+# 0.5 s (checkpoint at step 50) resumed to 1 s, also after a kill right
+# after the checkpoint renames, gives the uninterrupted run's key figures,
+# errors and series; damaged checkpoints (truncated, emptied, overwritten or
+# missing files, 'time abc', 'time_step nan', 'step_number -5'), End time
+# not after the checkpoint and changed result-relevant entries are refused
+# with exit 2 naming the file or entry, the directory left as it was.
+add_test(NAME e2e:chute_startup_resume
+  COMMAND ${GRANULAR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/probe/checkpoint_probe.py --granular ${granular}
+          --params ${params} --work ${work}/chute_startup_resume)
+set_tests_properties(e2e:chute_startup_resume PROPERTIES LABELS "e2e" TIMEOUT 900)
 # Collapse: one Newton iteration never meets 1e-9, every attempt is rejected;
 # 1e-3 -> 5e-4 -> 2.5e-4 -> 1.25e-4 < 2e-4: exit 3 with t, dt and residuals.
 granular_e2e(chute_startup_collapse
@@ -262,6 +269,9 @@ granular_e2e(chute_startup_collapse
 # regularised yield front (docs/theory/continuum.md, Time stepping); BDF1
 # gives 0.97, so [1.40, 1.89] separates the schemes. Newtonian layer (smooth
 # in time): measured 2.13 then 2.05 for dt = 4 ... 0.5 ms; bound 2 +- 0.2.
+# 1.645 is a regression guard (the measured order; no theory predicts it
+# for the regularised front): its 15 % defends the BDF2 scheme against
+# BDF1-like behaviour, not the digits.
 granular_e2e(chute_startup_convergence
   --exit 0 --figure ${work}/chute_startup_convergence observed_order_time 1.645 0.15
   --file ${work}/chute_startup_convergence chute-startup-convergence.csv
@@ -340,7 +350,7 @@ granular_e2e(bingham_poiseuille_hdf5
   -- ${granular} ${params}/bingham-poiseuille.prm --set "Bingham Poiseuille/Output format=both"
      --output ${work}/bingham_poiseuille_hdf5)
 
-# Probe cases of issue 11 (hostile input, signals, the fuzzer).
+# Probe cases (hostile input, corrupt files, signals, the fuzzer).
 include(probe_cases.cmake)
 # The two-phase Rayleigh-Taylor scene.
 include(rayleigh_taylor.cmake)
