@@ -1,4 +1,4 @@
-// Benchmark of the continuum μ(I) Stokes solver (issue 3, "Performance").
+// Benchmark of the continuum μ(I) Stokes solver: throughput, parallel efficiency, time to solution (docs/bench/continuum.md).
 //
 //   bench_continuum_throughput [--mode all|throughput|parallel|chute]
 //                              [--min-dofs N] [--max-dofs N] [--cells-2d N] [--cells-3d N]
@@ -127,9 +127,9 @@ namespace
                                 "  set Nonlinear solver                  = newton\n"
                                 "  set Nonlinear tolerance               = 1e-10\n"
                                 "  set Linear tolerance                  = 1e-8\n"
-                                "  set Initial regularisation shear rate = 100\n"
-                                "  set Final regularisation shear rate   = 0.01\n"
-                                "  set Regularisation reduction factor   = 0.1\n"
+                                "  set Initial regularization shear rate = 100\n"
+                                "  set Final regularization shear rate   = 0.01\n"
+                                "  set Regularization reduction factor   = 0.1\n"
                                 "end\n"
                                 "subsection Rheology\n"
                                 "  set Law                       = mu(I)\n"
