@@ -37,7 +37,7 @@
 #include <granular/continuum/stokes_settings.h>
 #include <granular/continuum/viscosity_law_material.h>
 #include <granular/core/errors.h>
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/rheology_factory.h>
 
 #include <deal.II/base/mpi.h>
@@ -317,8 +317,8 @@ namespace
 
   void chute(MPI_Comm comm, const Defaults &d, bool root)
   {
-    const rheology::BagnoldProfile exact(
-      d.mu, rheology::ChuteGeometry{d.depth, d.angle, d.solid_fraction, 9.81});
+    const continuum::BagnoldProfile exact(
+      d.mu, continuum::ChuteGeometry{d.depth, d.angle, d.solid_fraction, 9.81});
     const double u_h = exact.surface_velocity();
     if (root)
       std::printf("CHUTE exact: I = %.4f, u(h) = %.5f m/s; target max error < 1e-3 u(h)\n",

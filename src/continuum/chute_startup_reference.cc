@@ -16,7 +16,7 @@
 
 namespace granular::continuum
 {
-  using rheology::ChuteGeometry;
+  using continuum::ChuteGeometry;
   using rheology::ViscosityLaw;
   using rheology::ViscosityOutput;
 

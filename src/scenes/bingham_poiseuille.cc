@@ -3,7 +3,7 @@
 // uniform body force G per volume that stands for the pressure gradient
 // −dp/dx (the periodic pressure then has no mean gradient). The law is the
 // regularised Bingham fluid of subsection Rheology (Law = bingham); the
-// exact solution is the plug flow of rheology::BinghamPoiseuille
+// exact solution is the plug flow of continuum::BinghamPoiseuille
 // (Bird, Dai & Yarusso 1983): plug |y − H| ≤ y_0 = τ_y/G,
 // u = (G/2μ_p)(H² − (y−H)²) − (τ_y/μ_p)(H − |y−H|) outside.
 //
@@ -22,7 +22,7 @@
 #include <granular/core/scene.h>
 #include <granular/io/csv.h>
 #include <granular/io/plot.h>
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/rheology_factory.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -164,7 +164,7 @@ namespace granular
     void BinghamPoiseuilleScene::run(RunContext &ctx)
     {
       const double                      H = half_width;
-      const rheology::BinghamPoiseuille exact(H, gradient, yield_stress, plastic_viscosity);
+      const continuum::BinghamPoiseuille exact(H, gradient, yield_stress, plastic_viscosity);
       const double                      u_max = exact.velocity(0.0);
       io::Json                         &s     = ctx.summary();
       s["plug_half_width_m"]          = exact.plug_half_width();

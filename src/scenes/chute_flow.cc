@@ -16,7 +16,7 @@
 #include <granular/core/scene.h>
 #include <granular/io/csv.h>
 #include <granular/io/plot.h>
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/rheology_factory.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -53,7 +53,7 @@ namespace granular
         continuum::SolveReport report;
       };
       void write_profile(RunContext &ctx, const continuum::StokesProblem<2> &problem,
-                         const rheology::BagnoldProfile *exact) const;
+                         const continuum::BagnoldProfile *exact) const;
       void write_study(RunContext &ctx, const std::vector<MeshResult> &results) const;
     };
 
@@ -97,7 +97,7 @@ namespace granular
     {
       // The exact profile exists for μ(I) only; it throws NumericalFailure
       // for tanθ ≥ μ_2 (no steady state) before any solve.
-      std::optional<rheology::BagnoldProfile> exact;
+      std::optional<continuum::BagnoldProfile> exact;
       if (mu_of_i)
         exact.emplace(*mu_of_i, setup.geometry());
       io::Json &summary = ctx.summary();
@@ -172,7 +172,7 @@ namespace granular
     }
 
     void ChuteFlowScene::write_profile(RunContext &ctx, const continuum::StokesProblem<2> &problem,
-                                       const rheology::BagnoldProfile *exact) const
+                                       const continuum::BagnoldProfile *exact) const
     {
       // Profile at x = 0 through the depth, with the exact columns added.
       io::Table profile = problem.line_profile(dealii::Point<2>(0, 0), dealii::Point<2>(0, setup.depth),

@@ -25,7 +25,7 @@
 #include <granular/core/scene.h>
 #include <granular/io/csv.h>
 #include <granular/io/plot.h>
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/mu_of_i.h>
 #include <granular/rheology/rheology_factory.h>
 
@@ -165,7 +165,7 @@ namespace granular
       // Every law must have a steady flowing state at this slope.
       for (const auto type : laws)
         {
-          const rheology::BagnoldProfile bagnold(*law_for(type), setup.geometry());
+          const continuum::BagnoldProfile bagnold(*law_for(type), setup.geometry());
           if (!bagnold.flowing())
             throw InputError("Chute ill-posedness/Inclination: no steady flow for " + rheology::to_string(type) +
                              " at " + std::to_string(setup.angle * 180 / M_PI) + " deg");
@@ -183,7 +183,7 @@ namespace granular
                                         Progress &progress, double work_done) const
     {
       const auto                     law = law_for(type);
-      const rheology::BagnoldProfile bagnold(*law, setup.geometry());
+      const continuum::BagnoldProfile bagnold(*law, setup.geometry());
       const double                   us = bagnold.surface_velocity();
 
       continuum::ChuteSetup s = setup;
@@ -288,7 +288,7 @@ namespace granular
       summary["inclination_deg"] = setup.angle * 180 / M_PI;
       {
         const auto   bg = law_for(rheology::RegularizationType::barker_gray);
-        const double I  = rheology::BagnoldProfile(mu_of_i, setup.geometry()).inertial_number();
+        const double I  = continuum::BagnoldProfile(mu_of_i, setup.geometry()).inertial_number();
         summary["inertial_number_plain"]          = I;
         summary["barker_gray_threshold_I1"]       = bg->barker_gray_threshold();
         summary["well_posedness_indicator_plain"] =

@@ -23,7 +23,7 @@
 #include <granular/io/csv.h>
 #include <granular/io/json.h>
 #include <granular/io/plot.h>
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/rheology_factory.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -517,7 +517,7 @@ namespace granular
           const double tan_theta = std::tan(setup.angle);
           if (tan_theta > mu_of_i->mu_s && tan_theta < mu_of_i->mu_2)
             {
-              const rheology::BagnoldProfile bagnold(
+              const continuum::BagnoldProfile bagnold(
                 *mu_of_i, setup.geometry());
               scale = bagnold.surface_velocity();
               summary["surface_velocity_bagnold_m_per_s"] = scale;

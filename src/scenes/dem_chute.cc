@@ -6,7 +6,7 @@
 // of φ, u_x and σ are time-averaged. From them: the bulk solid fraction, the
 // free surface, a fit of the Bagnold shape u = u_0 + A [1 − (1 − z/h)^{3/2}]
 // (Levenberg–Marquardt of the calibration module) with its residual, the
-// local μ(I), and the continuum μ(I) chute (rheology::BagnoldProfile, the
+// local μ(I), and the continuum μ(I) chute (continuum::BagnoldProfile, the
 // exact solution the chute_flow scene reproduces) with the constants of the
 // included calibration.prm (docs/theory/dem.md §11).
 #include <granular/calibration/dem_snapshot.h>
@@ -24,7 +24,7 @@
 #include <granular/dem/system.h>
 #include <granular/io/csv.h>
 #include <granular/io/plot.h>
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/rheology_factory.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -495,7 +495,7 @@ namespace granular
       const auto continuum = [&] {
         try
           {
-            return rheology::BagnoldProfile(law, rheology::ChuteGeometry{H, theta, phi_b, g});
+            return continuum::BagnoldProfile(law, continuum::ChuteGeometry{H, theta, phi_b, g});
           }
         catch (const InputError &e)
           {

@@ -19,7 +19,7 @@
 #include <granular/core/scene.h>
 #include <granular/io/csv.h>
 #include <granular/io/plot.h>
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/rheology_factory.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -129,7 +129,7 @@ namespace granular
     void PlaneShearScene::run(RunContext &ctx)
     {
       const double rate  = wall_velocity / gap;
-      const auto   exact = rheology::plane_shear(*mu_of_i, *dilatancy, normal_stress, rate);
+      const auto   exact = continuum::plane_shear(*mu_of_i, *dilatancy, normal_stress, rate);
 
       continuum::ViscosityLawMaterial<2>::Parameters p;
       p.bulk_density     = dilatancy->solid_fraction(exact.inertial_number) * mu_of_i->grain_density;

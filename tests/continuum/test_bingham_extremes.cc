@@ -1,12 +1,12 @@
 // The regularised Bingham channel at the extremes (stiff cases): ε from
 // 1e-2 down to 1e-8 1/s with both smoothings, and Bingham numbers from
 // 1e-2 to 1e3. Walls at y = 0 and 2H, periodic in x, uniform driving
-// force G, exact plug solution rheology::BinghamPoiseuille (plug
+// force G, exact plug solution continuum::BinghamPoiseuille (plug
 // |y − H| ≤ y_0 = τ_y/G). Every run continues in δ from a wide value
 // down to δ = 0.01 ε, so that δ never masks ε.
 #include "test_support.h"
 
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/herschel_bulkley.h>
 
 #include <catch2/catch.hpp>
@@ -28,7 +28,7 @@ namespace
   testing::ScaledRun run_bingham(const Channel &c, rheology::RegularizationType type, double eps,
                                  double initial_delta, unsigned int n_cells, double tolerance)
   {
-    const rheology::BinghamPoiseuille exact(c.H, c.G, c.tau_y, c.mu_p);
+    const continuum::BinghamPoiseuille exact(c.H, c.G, c.tau_y, c.mu_p);
     rheology::Regularization          reg;
     reg.type    = type;
     reg.epsilon = eps;
@@ -57,7 +57,7 @@ TEST_CASE("Bingham channel: eps from 1e-2 to 1e-8 converges, error ~ eps down to
   // integral over the plug, ε y_0 = 0.44 ε u_max/(1/s), is the error
   // scale; 10 % above it bounds both laws.
   const Channel      c;
-  const double       u_max = rheology::BinghamPoiseuille(c.H, c.G, c.tau_y, c.mu_p).velocity(0.0);
+  const double       u_max = continuum::BinghamPoiseuille(c.H, c.G, c.tau_y, c.mu_p).velocity(0.0);
   const double       bound = c.tau_y / c.G / u_max; // y_0/u_max [s]: error ≤ bound · ε
   for (const auto type : {rheology::RegularizationType::bercovier_engelman, rheology::RegularizationType::papanastasiou})
     {
@@ -108,7 +108,7 @@ TEST_CASE("Bingham channel: Bingham numbers 1e-2 to 1e3 stay accurate", "[contin
       c.tau_y = G * s * H;
       c.mu_p  = G * H * H * (1 - s) * (1 - s) * (1 + s / 2) / (3 * u_mean);
       const double Bn = c.tau_y * H / (c.mu_p * u_mean);
-      const rheology::BinghamPoiseuille exact(c.H, c.G, c.tau_y, c.mu_p);
+      const continuum::BinghamPoiseuille exact(c.H, c.G, c.tau_y, c.mu_p);
       REQUIRE(exact.flow_rate() / (2 * H) == Approx(u_mean).epsilon(1e-12));
       // Round-off floor of ‖R‖/‖R_ref‖ measured 1.1e-8 at Bn = 1: ask 1e-7.
       const testing::ScaledRun run =

@@ -6,7 +6,7 @@
 
 #include <granular/continuum/stokes_problem.h>
 #include <granular/continuum/chute_problem.h>
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/mu_of_i.h>
 #include <granular/core/errors.h>
 
@@ -73,7 +73,7 @@ TEST_CASE("The chute pressure is lithostatic and the profile CSV has the fields"
 {
   testing::ensure_mpi();
   const double                   angle = 0.45;
-  const rheology::BagnoldProfile exact(law, chute_geometry(angle));
+  const continuum::BagnoldProfile exact(law, chute_geometry(angle));
   const auto                     problem = make_chute(MPI_COMM_WORLD, 8, angle);
   problem->run();
   // P = φρ_p g cosθ (h − z) is linear: Q1 holds it exactly, so the FE

@@ -7,7 +7,7 @@
 
 #include <granular/continuum/stokes_problem.h>
 #include <granular/continuum/viscosity_law_material.h>
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/mu_of_i.h>
 
 #include <catch2/catch.hpp>
@@ -23,8 +23,8 @@ TEST_CASE("3D mu(I) chute flow matches the Bagnold profile", "[continuum][chute]
   const unsigned int              n = 8; // cells over h; 2 × 2 × 8 cells
   const double                    angle = 0.45, h = testing::chute_depth, L = 2 * h / n;
   const rheology::MuOfIParameters law;
-  const rheology::ChuteGeometry   geo = testing::chute_geometry(angle);
-  const rheology::BagnoldProfile  exact(law, geo);
+  const continuum::ChuteGeometry   geo = testing::chute_geometry(angle);
+  const continuum::BagnoldProfile  exact(law, geo);
 
   rheology::Regularization reg; // as testing::make_chute
   reg.type    = rheology::RegularizationType::bercovier_engelman;

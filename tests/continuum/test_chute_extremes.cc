@@ -7,7 +7,7 @@
 // iterations (34 s on 2 ranks). Glass beads, h = 10 mm (test_support).
 #include "test_support.h"
 
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/mu_of_i.h>
 
 #include <catch2/catch.hpp>
@@ -26,7 +26,7 @@ TEST_CASE("Chute at tan(theta) = mu_s + 1e-3 (I -> 0) converges to Bagnold", "[c
   // relative amount 190 (ε_eff/γ̇)²: the default ε = 1e-3, δ = 1e-2 1/s
   // would shift I by 8 %. ε = 1e-5 and δ → 1e-4 1/s make that 8e-6.
   const double                   angle = std::atan(0.381);
-  const rheology::BagnoldProfile exact(rheology::MuOfIParameters{}, testing::chute_geometry(angle));
+  const continuum::BagnoldProfile exact(rheology::MuOfIParameters{}, testing::chute_geometry(angle));
   REQUIRE(exact.inertial_number() == Approx(0.279e-3 / 0.259).epsilon(1e-12));
   const testing::ScaledRun run = testing::run_chute(MPI_COMM_WORLD, 16, angle, 1e-5, 1e-4);
   INFO("near mu_s: max " << run.error.max << ", L2 " << run.error.l2 << ", Newton "

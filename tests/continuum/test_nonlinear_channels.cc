@@ -6,7 +6,7 @@
 
 #include <granular/continuum/stokes_problem.h>
 #include <granular/continuum/viscosity_law_material.h>
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/herschel_bulkley.h>
 
 #include <catch2/catch.hpp>
@@ -92,7 +92,7 @@ TEST_CASE("Regularised Bingham Poiseuille flow approaches the plug solution as e
 {
   testing::ensure_mpi();
   const double tau_y = 0.5, mu_p = 1.0; // plug half width τ_y/G = H/4: a mesh node at N = 32
-  const rheology::BinghamPoiseuille exact_flow(H, G, tau_y, mu_p);
+  const continuum::BinghamPoiseuille exact_flow(H, G, tau_y, mu_p);
   REQUIRE(exact_flow.flowing());
   const auto   exact = [&](double y) { return exact_flow.velocity(y); };
   const double u_max = exact(0.0);

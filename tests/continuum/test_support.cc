@@ -107,9 +107,9 @@ namespace granular::continuum::testing
     return run;
   }
 
-  rheology::ChuteGeometry chute_geometry(double angle)
+  continuum::ChuteGeometry chute_geometry(double angle)
   {
-    rheology::ChuteGeometry geo;
+    continuum::ChuteGeometry geo;
     geo.depth = chute_depth;
     geo.angle = angle;
     return geo;
@@ -119,7 +119,7 @@ namespace granular::continuum::testing
                                                double final_delta)
   {
     const rheology::MuOfIParameters law;
-    const rheology::ChuteGeometry geo = chute_geometry(angle);
+    const continuum::ChuteGeometry geo = chute_geometry(angle);
     rheology::Regularization      reg;
     reg.type    = rheology::RegularizationType::bercovier_engelman;
     reg.epsilon = epsilon; // 1e-3 1/s: γ̇ < ε only within 1e-10 h of the surface at I = 0.18
@@ -145,7 +145,7 @@ namespace granular::continuum::testing
   ScaledRun run_chute(MPI_Comm comm, unsigned int n_cells, double angle, double epsilon, double final_delta)
   {
     const rheology::MuOfIParameters law;
-    const rheology::BagnoldProfile  exact(law, chute_geometry(angle));
+    const continuum::BagnoldProfile  exact(law, chute_geometry(angle));
     const auto                      problem = make_chute(comm, n_cells, angle, epsilon, final_delta);
     const double                    width   = 2 * chute_depth / n_cells;
     ScaledRun                       run;

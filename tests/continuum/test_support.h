@@ -8,7 +8,7 @@
 #include <granular/continuum/stokes_problem.h>
 #include <granular/continuum/stokes_settings.h>
 #include <granular/io/csv.h>
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/mu_of_i.h>
 #include <granular/rheology/viscosity_law.h>
 
@@ -67,7 +67,7 @@ namespace granular::continuum::testing
   /// The glass-bead μ(I) chute of the chute tests (default MuOfIParameters):
   /// h = 10 mm (20 grains), φ = 0.6, g = 9.81 m/s².
   constexpr double        chute_depth = 0.01;
-  rheology::ChuteGeometry chute_geometry(double angle);
+  continuum::ChuteGeometry chute_geometry(double angle);
   /// Bercovier–Engelman ε (default 1e-3 1/s), continuation δ 100 1/s →
   /// final_delta (default 0.01 1/s), Newton to 1e-10; 2 × n_cells square cells.
   std::unique_ptr<StokesProblem<2>> make_chute(MPI_Comm comm, unsigned int n_cells, double angle,

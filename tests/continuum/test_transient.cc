@@ -9,7 +9,7 @@
 #include <granular/continuum/viscosity_law_material.h>
 #include <granular/continuum/boundary_conditions.h>
 #include <granular/core/errors.h>
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/mu_of_i.h>
 #include <granular/rheology/newtonian.h>
 
@@ -30,7 +30,7 @@ using namespace granular::continuum;
 namespace
 {
   constexpr double depth = 0.01, angle = 0.45, eta = 1.95; // [m], [rad], [Pa s]
-  const rheology::ChuteGeometry geometry{depth, angle, 0.6, 9.81};
+  const continuum::ChuteGeometry geometry{depth, angle, 0.6, 9.81};
   constexpr double              grain_density = 2450.0;
 
   ChuteSetup chute_setup(unsigned int cells)
@@ -71,7 +71,7 @@ namespace
       {
         const double y = p.at(i, p.column_index("y_m"));
         e = std::max(e, std::abs(p.at(i, p.column_index("u_x_m_per_s")) -
-                                 rheology::newtonian_startup_velocity(geometry, grain_density, eta, y, t_end)));
+                                 continuum::newtonian_startup_velocity(geometry, grain_density, eta, y, t_end)));
       }
     return e;
   }
@@ -112,7 +112,7 @@ TEST_CASE("Newtonian start-up: BDF2 converges at order 2 and BDF1 at order 1 in 
       e2.push_back(newtonian_error(TimeScheme::bdf2, t_end / n, t_end, 16));
       e1.push_back(newtonian_error(TimeScheme::bdf1, t_end / n, t_end, 16));
     }
-  const double u_steady = rheology::newtonian_startup_velocity(geometry, grain_density, eta, depth, 1e3);
+  const double u_steady = continuum::newtonian_startup_velocity(geometry, grain_density, eta, depth, 1e3);
   for (std::size_t k = 1; k < e2.size(); ++k)
     {
       const double p2 = std::log2(e2[k - 1] / e2[k]), p1 = std::log2(e1[k - 1] / e1[k]);

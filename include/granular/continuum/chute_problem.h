@@ -13,7 +13,7 @@
 
 #include <granular/continuum/stokes_problem.h>
 #include <granular/continuum/viscosity_law_material.h>
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/viscosity_law.h>
 
 #include <memory>
@@ -58,7 +58,7 @@ namespace granular::continuum
     void parse_parameters(dealii::ParameterHandler &prm, const std::string &section);
     /// The grains of a μ(I) law replace Particle density (and give d).
     void set_grains(double grain_density, double diameter);
-    rheology::ChuteGeometry geometry() const { return {depth, angle, solid_fraction, gravity}; }
+    continuum::ChuteGeometry geometry() const { return {depth, angle, solid_fraction, gravity}; }
 
     /// Length of the periodic box along the slope [m]: box_length if set,
     /// else the one that makes the cells square.

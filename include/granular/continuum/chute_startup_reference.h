@@ -17,7 +17,7 @@
  * to γ̇(z) (order 2 for smooth γ̇, 3/2 for the Bagnold γ̇ ∝ sqrt(h − z)).
  */
 
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/viscosity_law.h>
 
 #include <memory>
@@ -27,7 +27,7 @@ namespace granular::continuum
 {
   struct ChuteStartupSettings
   {
-    rheology::ChuteGeometry geometry;
+    continuum::ChuteGeometry geometry;
     double        grain_density      = 2450.0; ///< ρ_p [kg/m^3]
     unsigned int  n_cells            = 40;     ///< N
     double        relative_tolerance = 1e-8;   ///< ARKode rtol

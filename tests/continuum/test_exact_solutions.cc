@@ -3,11 +3,11 @@
 // (η(γ̇, P) γ̇ = τ(z) from the momentum balance), then integrated with
 // adaptive Simpson quadrature. No closed-form profile is used.
 
-#include "test_support.h"
+#include "root_and_quadrature.h"
 
 #include <granular/core/errors.h>
 #include <granular/rheology/bingham.h>
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/mu_of_i.h>
 
 #include <catch2/catch.hpp>
@@ -16,8 +16,9 @@
 
 using namespace granular;
 using namespace granular::rheology;
-using granular::rheology::testing::bisect;
-using granular::rheology::testing::integrate;
+using namespace granular::continuum;
+using granular::continuum::testing::bisect;
+using granular::continuum::testing::integrate;
 using Catch::Matchers::Contains;
 
 namespace

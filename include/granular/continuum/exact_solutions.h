@@ -1,5 +1,5 @@
-#ifndef granular_rheology_exact_solutions_h
-#define granular_rheology_exact_solutions_h
+#ifndef granular_continuum_exact_solutions_h
+#define granular_continuum_exact_solutions_h
 
 /**
  * @file
@@ -11,8 +11,13 @@
 #include <granular/rheology/dilatancy.h>
 #include <granular/rheology/mu_of_i.h>
 
-namespace granular::rheology
+namespace granular::continuum
 {
+  // The laws these flows are exact for.
+  using rheology::LinearDilatancy;
+  using rheology::MuOfI;
+  using rheology::MuOfIParameters;
+
   /// A layer of depth h on a slope θ (inclined chute).
   struct ChuteGeometry
   {
@@ -128,6 +133,6 @@ namespace granular::rheology
                                     double               viscosity,
                                     double               z,
                                     double               t);
-} // namespace granular::rheology
+} // namespace granular::continuum
 
 #endif

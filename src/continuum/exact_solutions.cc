@@ -1,12 +1,14 @@
 #include <granular/core/errors.h>
-#include <granular/rheology/exact_solutions.h>
+#include <granular/continuum/exact_solutions.h>
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-namespace granular::rheology
+namespace granular::continuum
 {
+  using rheology::RegularizationType;
+
   namespace
   {
     void validate(const ChuteGeometry &g)
@@ -189,4 +191,4 @@ namespace granular::rheology
       }
     return steady - sum;
   }
-} // namespace granular::rheology
+} // namespace granular::continuum

@@ -1,5 +1,5 @@
-#ifndef granular_tests_rheology_test_support_h
-#define granular_tests_rheology_test_support_h
+#ifndef granular_tests_continuum_root_and_quadrature_h
+#define granular_tests_continuum_root_and_quadrature_h
 
 // Small independent numerics for the rheology tests: root bracketing and
 // adaptive quadrature, written here so that exact solutions are checked
@@ -9,7 +9,7 @@
 #include <functional>
 #include <stdexcept>
 
-namespace granular::rheology::testing
+namespace granular::continuum::testing
 {
   /// Root of a monotone f on [lo, hi] by bisection (f(lo), f(hi) of opposite sign).
   inline double bisect(const std::function<double(double)> &f, double lo, double hi, double rel_tol = 1e-15)
@@ -50,6 +50,6 @@ namespace granular::rheology::testing
     const double fa = f(a), fb = f(b), fm = f(0.5 * (a + b));
     return detail::simpson(f, a, b, fa, fm, fb, (b - a) / 6 * (fa + 4 * fm + fb), tol, 40);
   }
-} // namespace granular::rheology::testing
+} // namespace granular::continuum::testing
 
 #endif
