@@ -14,11 +14,7 @@ build=${1:-build}
 bench="$build/bin/bench_continuum_throughput"
 [ -x "$bench" ] || { echo "continuum_parallel.sh: $bench not found (ninja bench_continuum_throughput)" >&2; exit 2; }
 
-mpi_flags=""
-if mpirun --version 2>&1 | grep -qi "open mpi"; then
-  mpi_flags="--oversubscribe"
-  [ "$(id -u)" = 0 ] && mpi_flags="$mpi_flags --allow-run-as-root"
-fi
+. "$(dirname "$0")/mpi_flags.sh"
 
 out1=$(mktemp) out2=$(mktemp)
 trap 'rm -f "$out1" "$out2"' EXIT

@@ -19,11 +19,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 prm="$here/params/rayleigh-taylor.prm"
 [ -x "$granular" ] || { echo "rayleigh_taylor.sh: $granular not found (ninja granular)" >&2; exit 2; }
 
-mpi_flags=""
-if mpirun --version 2>&1 | grep -qi "open mpi"; then
-  mpi_flags="--oversubscribe"
-  [ "$(id -u)" = 0 ] && mpi_flags="$mpi_flags --allow-run-as-root"
-fi
+. "$(dirname "$0")/mpi_flags.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
