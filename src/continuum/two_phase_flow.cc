@@ -119,11 +119,7 @@ namespace granular::continuum
         d->phase->setup_dofs();
         d->phase->interpolate(c0);
       }
-    PhaseField<dim> &phase = *d->phase;
-    P.composition_at = [&phase](const typename Triangulation<dim>::cell_iterator &cell,
-                                const FEValues<dim> &values, std::vector<double> &out) {
-      phase.values_on_cell(cell, values, out);
-    };
+    d->connect_phase_to_material();
     if (d->stepper)
       d->stepper->start_from_rest();
     else

@@ -30,6 +30,17 @@ namespace granular::continuum
       , problem(comm, geometry, bcs, std::move(material), stokes)
     {}
 
+    /// The material reads c at its quadrature points (after start() or a
+    /// restart has set the phase up).
+    void connect_phase_to_material()
+    {
+      PhaseField<dim> &c = *phase;
+      problem.d->composition_at = [&c](const typename dealii::Triangulation<dim>::cell_iterator &cell,
+                                       const dealii::FEValues<dim> &values, std::vector<double> &out) {
+        c.values_on_cell(cell, values, out);
+      };
+    }
+
     MPI_Comm                           comm;
     BoxGeometry                        geometry;
     TimeSteppingSettings               stepping;

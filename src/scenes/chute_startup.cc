@@ -10,6 +10,8 @@
 // writes the time-accuracy table: error against the reference and the
 // difference between successive step sizes (self-convergence), whose ratio
 // gives the observed order in Δt, against Δt and against wall time.
+#include "scene_checkpoint.h"
+
 #include <granular/continuum/chute_problem.h>
 #include <granular/continuum/chute_startup_reference.h>
 #include <granular/continuum/time_stepper.h>
@@ -70,92 +72,9 @@ namespace granular
     /// Entries a resumed run may set otherwise than the run that wrote the
     /// checkpoint: they change how long it runs and what it writes, not
     /// the result up to the checkpoint.
-    const char *const resumable_entries[] = {"Time stepping/End time", "Time stepping/Resume from checkpoint",
-                                             "Time stepping/Checkpoint interval",
-                                             "Chute startup/Field output interval", "Output directory"};
-
-    /// Every entry as "Section/Entry = value" lines, without the resumable ones.
-    std::map<std::string, std::string> result_parameters(const ParameterHandler &prm)
-    {
-      std::map<std::string, std::string> out;
-      auto visit = [&](auto &&self, const io::Json &node, const std::string &path) -> void {
-        for (const auto &[name, child] : node.members())
-          if (child.type() == io::Json::Type::object)
-            self(self, child, path + name + "/");
-          else
-            out[path + name] = child.type() == io::Json::Type::string ? child.as_string() : child.dump();
-      };
-      visit(visit, io::Json::parse(parameters_as_json(prm)), "");
-      for (const char *entry : resumable_entries)
-        out.erase(entry);
-      return out;
-    }
-
-    std::string as_lines(const std::map<std::string, std::string> &entries)
-    {
-      std::string text;
-      for (const auto &[entry, value] : entries)
-        text += entry + " = " + value + "\n";
-      return text;
-    }
-
-    std::map<std::string, std::string> from_lines(const std::string &text)
-    {
-      std::map<std::string, std::string> entries;
-      std::istringstream                 in(text);
-      std::string                        line;
-      while (std::getline(in, line))
-        if (const auto eq = line.find(" = "); eq != std::string::npos)
-          entries[line.substr(0, eq)] = line.substr(eq + 3);
-      return entries;
-    }
-
-    /// A table as exact text (hexadecimal floats), for the checkpoint.
-    std::string exact_text(const io::Table &table)
-    {
-      std::ostringstream out;
-      out << std::hexfloat;
-      for (std::size_t c = 0; c < table.n_columns(); ++c)
-        out << (c ? "," : "") << table.column_names()[c];
-      out << "\n";
-      for (std::size_t i = 0; i < table.n_rows(); ++i)
-        for (std::size_t c = 0; c < table.n_columns(); ++c)
-          out << table.at(i, c) << (c + 1 < table.n_columns() ? "," : "\n");
-      return out.str();
-    }
-
-    /// The rows of exact_text() into `table` (same columns); InputError
-    /// naming `file` if the text is not such a table.
-    void read_exact_text(const std::string &text, io::Table &table, const std::filesystem::path &file)
-    {
-      std::istringstream in(text);
-      std::string        line;
-      std::string        header;
-      for (std::size_t c = 0; c < table.n_columns(); ++c)
-        header += (c ? "," : "") + table.column_names()[c];
-      if (!std::getline(in, line) || line != header)
-        throw InputError("Resume from checkpoint: " + file.string() + ": the header is not '" + header + "'");
-      while (std::getline(in, line))
-        {
-          std::vector<double> row;
-          std::istringstream  cells(line);
-          std::string         cell;
-          while (std::getline(cells, cell, ','))
-            {
-              errno          = 0;
-              char        *end = nullptr;
-              const double v   = std::strtod(cell.c_str(), &end);
-              if (cell.empty() || *end != '\0' || errno == ERANGE)
-                throw InputError("Resume from checkpoint: " + file.string() + ": '" + cell.substr(0, 40) +
-                                 "' is not a number");
-              row.push_back(v);
-            }
-          if (row.size() != table.n_columns())
-            throw InputError("Resume from checkpoint: " + file.string() + ": a row of " +
-                             std::to_string(row.size()) + " values, not " + std::to_string(table.n_columns()));
-          table.add_row(row);
-        }
-    }
+    const std::vector<std::string> resumable_entries = {
+      "Time stepping/End time", "Time stepping/Resume from checkpoint", "Time stepping/Checkpoint interval",
+      "Chute startup/Field output interval", "Output directory"};
 
     /// The chute_startup numbers a checkpoint carries besides the stepper's.
     const char *const run_counters[] = {"next_output", "field_cycle", "run_steps", "run_nonlinear",
@@ -260,7 +179,7 @@ namespace granular
         }
       if (stepping.resume && !study_steps.empty())
         throw InputError("Time stepping/Resume from checkpoint: not available with a Time step study");
-      parameters = result_parameters(prm);
+      parameters = scene_checkpoint::result_parameters(prm, resumable_entries);
     }
 
     void ChuteStartupScene::check_checkpoint(const RunContext &ctx) const
@@ -285,30 +204,8 @@ namespace granular
           throw InputError("Resume from checkpoint: " + (where / "state").string() + " lacks '" + key +
                            "' (or it is negative): not a checkpoint of this version of chute_startup");
 
-      // Values are compared as typed, numbers by value ("0.05" = "5e-2").
-      const auto same = [](const std::string &a, const std::string &b) {
-        char        *end_a = nullptr, *end_b = nullptr;
-        const double x = std::strtod(a.c_str(), &end_a), y = std::strtod(b.c_str(), &end_b);
-        return a == b || (!a.empty() && !b.empty() && *end_a == '\0' && *end_b == '\0' && x == y);
-      };
-      const auto  then = from_lines(files.at("parameters.txt"));
-      std::string changed;
-      for (const auto &[entry, value] : parameters)
-        if (then.count(entry) == 0 || !same(then.at(entry), value))
-          changed += "\n  " + entry + " = " + value + " (checkpoint: " +
-                     (then.count(entry) ? then.at(entry) : std::string("not set")) + ")";
-      for (const auto &[entry, value] : then)
-        if (parameters.count(entry) == 0)
-          changed += "\n  " + entry + " (checkpoint: " + value + ") is not an entry of this run";
-      if (!changed.empty())
-        {
-          std::string allowed;
-          for (const char *entry : resumable_entries)
-            allowed += (allowed.empty() ? "" : ", ") + std::string(entry);
-          throw InputError("Resume from checkpoint: " + (where / "parameters.txt").string() +
-                           ": the checkpoint was written with other values of entries that change the "
-                           "result:" + changed + "\nOnly " + allowed + " may differ on resume.");
-        }
+      scene_checkpoint::require_same_parameters(parameters, files.at("parameters.txt"), where / "parameters.txt",
+                                                resumable_entries);
       if (!(state.at("time") < stepping.end_time))
         throw InputError("Time stepping/End time = " + std::to_string(stepping.end_time) +
                          " s is not after the time of the checkpoint " + (where / "state").string() + " (t = " +
@@ -381,7 +278,7 @@ namespace granular
               r.max_error.push_back(extra.at(output_key(k, "max_error")));
             }
           r.profiles.resize(next_output);
-          read_exact_text(files.at("chute-startup-series.csv"), series,
+          scene_checkpoint::read_exact_text(files.at("chute-startup-series.csv"), series,
                           ctx.output_dir() / "checkpoint" / "chute-startup-series.csv");
           ctx.log() << "chute_startup: resumed from the checkpoint at t = " << stepper.time() << " s, step "
                     << stepper.step_number() << "\n";
@@ -418,8 +315,8 @@ namespace granular
             extra[output_key(k, "max_error")]     = r.max_error[k];
           }
         stepper.save_checkpoint(ctx.output_dir(), extra,
-                                {{"parameters.txt", as_lines(parameters)},
-                                 {"chute-startup-series.csv", exact_text(series)}});
+                                {{"parameters.txt", scene_checkpoint::as_lines(parameters)},
+                                 {"chute-startup-series.csv", scene_checkpoint::exact_text(series)}});
         if (ctx.is_root())
           series.write_csv(ctx.path("chute-startup-series.csv"));
       };

@@ -6,7 +6,9 @@
 // the interface analysis (analysis/): z(x), its spectrum A(k, t); at the end
 // every mode's growth rate n(k), the fastest k_c, the onset time and the
 // yield parameter Y, beside the linear theory for the same box.
+#include "rayleigh_taylor_record.h"
 #include "rayleigh_taylor_setup.h"
+#include "scene_checkpoint.h"
 
 #include <granular/analysis/fingering_analysis.h>
 #include <granular/analysis/grid_field.h>
@@ -28,6 +30,8 @@
 #include <deal.II/base/point.h>
 
 #include <chrono>
+#include <filesystem>
+#include <map>
 #include <cmath>
 #include <sstream>
 
@@ -37,40 +41,35 @@ namespace granular
   {
     using dealii::ParameterHandler;
 
-    /// What the run collects at the output times.
-    struct Record
-    {
-      io::Table                        statistics{{"step", "time_s", "time_step_s", "cfl_time_step_s", "v_rms_m_per_s",
-                                                   "u_max_m_per_s", "volume_heavy_m", "volume_light_m",
-                                                   "volume_error_heavy", "volume_error_light", "phase_min",
-                                                   "phase_max", "interface_amplitude_m", "amplitude_k_c_m", "dofs",
-                                                   "nonlinear_iterations", "linear_iterations",
-                                                   "phase_iterations", "rejected_attempts", "wall_time_s"}};
-      io::Table                        interface{{"time_s", "x_m", "z_m"}};
-      io::Table                        spectrum{{"time_s", "k_per_m", "amplitude_m"}};
-      std::vector<double>              times;
-      std::vector<analysis::Spectrum>  spectra;
-      std::vector<analysis::InterfaceProfile> profiles;
-      std::vector<double>              pressure;  ///< mean contact pressure on the interface [Pa]
-      std::vector<double>              amplitude; ///< max − min of z(x) [m]
-      double                           volume0_heavy = 0, volume0_light = 0;
-      double                           max_volume_error_heavy = 0, max_volume_error_light = 0;
-      double                           max_overshoot = 0, max_undershoot = 0;
-      double                           v_rms_max = 0, t_at_v_rms_max = 0;
-      unsigned long                    dofs_max = 0, steps = 0, linear = 0, nonlinear = 0, rejected = 0;
-      std::size_t                      tracked_mode = 0; ///< the column amplitude_k_c_m follows
-    };
+    using Record = RayleighTaylorRecord;
+
+    /// Entries a resumed run may set otherwise than the run that wrote the
+    /// checkpoint: how long it runs and how often it writes fields and
+    /// checkpoints, not what it computes up to the checkpoint.
+    const std::vector<std::string> resumable_entries = {
+      "Time stepping/End time", "Time stepping/Resume from checkpoint", "Time stepping/Checkpoint interval",
+      "Rayleigh-Taylor/Field output interval", "Rayleigh-Taylor/Snapshots", "Output directory"};
 
     class RayleighTaylorScene : public Scene
     {
     public:
       void declare_parameters(ParameterHandler &prm) const override { RayleighTaylorSetup::declare_parameters(prm); }
-      void parse_parameters(ParameterHandler &prm) override { setup.parse_parameters(prm); }
+      void parse_parameters(ParameterHandler &prm) override
+      {
+        setup.parse_parameters(prm);
+        parameters = scene_checkpoint::result_parameters(prm, resumable_entries);
+      }
       void run(RunContext &ctx) override;
 
     private:
-      RayleighTaylorSetup setup;
-      RtPrediction        prediction;
+      RayleighTaylorSetup                setup;
+      RtPrediction                       prediction;
+      std::map<std::string, std::string> parameters; ///< result_parameters() of this run
+
+      /// Refuses (InputError) a checkpoint that cannot be resumed here, before
+      /// anything is computed: damaged, of another scene, written with other
+      /// result-relevant parameters, or at or after End time.
+      void check_checkpoint(const RunContext &ctx) const;
 
       template <int dim>
       void run_in(RunContext &ctx);
@@ -107,23 +106,14 @@ namespace granular
       const analysis::InterfaceProfile profile = analysis::extract_interface(field, 0.5, setup.wall_margin);
       const analysis::Spectrum spectrum = analysis::amplitude_spectrum(
         setup.spectrum_from_contour ? profile : analysis::equivalent_height_interface(field, setup.wall_margin), basis());
-      r.times.push_back(t);
-      r.spectra.push_back(spectrum);
-      r.profiles.push_back(profile);
-      r.amplitude.push_back(analysis::interface_amplitude(profile));
       std::vector<std::pair<double, double>> points;
       for (std::size_t i = 0; i < profile.x.size(); ++i)
-        {
-          r.interface.add_row({t, profile.x[i], profile.z[i]});
-          points.emplace_back(profile.x[i], profile.z[i]);
-        }
-      for (std::size_t m = 0; m < spectrum.k.size(); ++m)
-        r.spectrum.add_row({t, spectrum.k[m], spectrum.amplitude[m]});
+        points.emplace_back(profile.x[i], profile.z[i]);
       const std::vector<double> p = flow.pressure_at(points);
       double                    sum = 0;
       for (const double v : p)
         sum += v;
-      r.pressure.push_back(sum / p.size());
+      r.add_sample(t, profile, spectrum, sum / p.size());
     }
 
     template <int dim>
@@ -133,41 +123,73 @@ namespace granular
       const auto material = setup.make_material<dim>();
       continuum::TwoPhaseFlow<dim> flow(ctx.comm(), setup.geometry(), setup.boundary_conditions, material,
                                         setup.stokes, setup.stepping, setup.two_phase);
-      const auto   shape = setup.interface_shape();
-      const double w     = setup.interface_width;
-      flow.start([&](const dealii::Point<dim> &p) {
-        const double f = shape(p[0], dim == 3 ? p[1] : 0.0), s = p[dim - 1] - f;
-        if (w > 0)
-          return 0.5 * (1 + std::tanh(s / w));
-        return s > 0 ? 1.0 : s < 0 ? 0.0 : 0.5;
-      });
-
-      Record r;
-      {
-        const continuum::TwoPhaseStepReport m = flow.measure();
-        r.volume0_heavy = m.volume_heavy, r.volume0_light = m.volume_light, r.dofs_max = m.n_dofs;
-      }
-      ctx.log() << "rayleigh_taylor: " << dim << "D, " << flow.n_dofs() << " DoFs, finest cell "
-                << flow.min_cell_size() * 1e3 << " mm, heavy volume " << r.volume0_heavy << ", light "
-                << r.volume0_light << "\n";
-      unsigned int field_cycle = 0;
-      double       next_field  = setup.field_interval;
-      const auto   write_fields = [&] { flow.output_results(ctx.output_dir(), "rayleigh-taylor", field_cycle++); };
-      write_fields();
-      sample(flow, 0.0, r);
-      if (prediction.available)
+      Record        r;
+      unsigned int  field_cycle = 0;
+      double        next_field  = setup.field_interval;
+      unsigned long next_output = 1;
+      double        wall_before = 0; ///< wall time of the runs before a resume [s]
+      const auto    write_fields = [&] { flow.output_results(ctx.output_dir(), "rayleigh-taylor", field_cycle++); };
+      if (setup.stepping.resume)
         {
-          // Follow the box mode the theory calls fastest in the per-step series.
-          const auto &k = r.spectra.front().k;
-          for (std::size_t m = 0; m < k.size(); ++m)
-            if (std::abs(k[m] - prediction.k_c_per_m) < std::abs(k[r.tracked_mode] - prediction.k_c_per_m))
-              r.tracked_mode = m;
+          // Everything up to the checkpoint comes from it: the state, the
+          // series and the running figures (check_checkpoint() has vetted it).
+          std::map<std::string, std::string> files;
+          const auto numbers = flow.load_checkpoint(ctx.output_dir(), &files);
+          r.restore(numbers, files, ctx.output_dir() / "checkpoint");
+          field_cycle = static_cast<unsigned int>(numbers.at("run_field_cycle"));
+          next_field  = numbers.at("run_next_field");
+          next_output = static_cast<unsigned long>(numbers.at("run_next_output"));
+          wall_before = numbers.at("run_wall_time_s");
+          ctx.log() << "rayleigh_taylor: resumed from the checkpoint at t = " << flow.time() << " s, step "
+                    << flow.step_number() << ", " << flow.n_dofs() << " DoFs\n";
         }
+      else
+        {
+          const auto   shape = setup.interface_shape();
+          const double w     = setup.interface_width;
+          flow.start([&](const dealii::Point<dim> &p) {
+            const double f = shape(p[0], dim == 3 ? p[1] : 0.0), s = p[dim - 1] - f;
+            if (w > 0)
+              return 0.5 * (1 + std::tanh(s / w));
+            return s > 0 ? 1.0 : s < 0 ? 0.0 : 0.5;
+          });
+          const continuum::TwoPhaseStepReport m = flow.measure();
+          r.volume0_heavy = m.volume_heavy, r.volume0_light = m.volume_light, r.dofs_max = m.n_dofs;
+          ctx.log() << "rayleigh_taylor: " << dim << "D, " << flow.n_dofs() << " DoFs, finest cell "
+                    << flow.min_cell_size() * 1e3 << " mm, heavy volume " << r.volume0_heavy << ", light "
+                    << r.volume0_light << "\n";
+          write_fields();
+          sample(flow, 0.0, r);
+          if (prediction.available)
+            {
+              // Follow the box mode the theory calls fastest in the per-step series.
+              const auto &k = r.spectra.front().k;
+              for (std::size_t m = 0; m < k.size(); ++m)
+                if (std::abs(k[m] - prediction.k_c_per_m) < std::abs(k[r.tracked_mode] - prediction.k_c_per_m))
+                  r.tracked_mode = m;
+            }
+        }
+      const auto wall = [&] {
+        return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      };
+      // The series travel in the checkpoint: a kill between the writes of
+      // the CSV files loses nothing, and a resumed run reports what the
+      // uninterrupted run would have.
+      const auto write_checkpoint = [&] {
+        std::map<std::string, double> numbers = r.checkpoint_numbers();
+        numbers.insert({{"run_field_cycle", double(field_cycle)},
+                        {"run_next_field", next_field},
+                        {"run_next_output", double(next_output)},
+                        {"run_wall_time_s", wall()}});
+        std::map<std::string, std::string> files = r.checkpoint_files();
+        files["parameters.txt"] = scene_checkpoint::as_lines(parameters);
+        flow.save_checkpoint(ctx.output_dir(), numbers, files);
+      };
+      const bool checkpoints = setup.stepping.checkpoint_interval > 0;
 
       const double end   = setup.stepping.end_time;
       const auto   n_out = static_cast<unsigned long>(std::llround(end / setup.output_interval));
       Progress     progress("rayleigh_taylor", end, ctx.is_root());
-      unsigned long next_output = 1;
       const auto    write_all = [&](double wall) {
         if (ctx.is_root())
           {
@@ -219,29 +241,68 @@ namespace granular
                   while (next_field <= st.flow.time * (1 + 1e-12))
                     next_field += setup.field_interval;
                 }
+              if (checkpoints && flow.step_number() % setup.stepping.checkpoint_interval == 0)
+                write_checkpoint();
             }
         }
       catch (const NumericalFailure &)
         {
-          // The last good state stays: everything recorded so far is written.
-          write_all(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+          // The last good state stays: everything recorded so far is written
+          // (and the last checkpoint is the last good state's or older).
+          write_all(wall());
           throw;
         }
       catch (const Interrupted &)
         {
-          // Ctrl-C or a batch system's SIGTERM: the same, and the driver
-          // marks the summary "interrupted".
+          // Ctrl-C or a batch system's SIGTERM: the same, with a checkpoint
+          // of this state to resume from, and the driver marks the summary
+          // "interrupted".
+          if (checkpoints)
+            write_checkpoint();
           write_fields();
-          write_all(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+          write_all(wall());
           throw;
         }
       progress.finish();
+      // The end state too, so that a run can be extended to a later End time.
+      if (checkpoints)
+        write_checkpoint();
       write_fields();
-      write_all(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      write_all(wall());
+    }
+
+    void RayleighTaylorScene::check_checkpoint(const RunContext &ctx) const
+    {
+      namespace fs = std::filesystem;
+      std::map<std::string, std::string> files;
+      const auto     state = setup.dimension == 2 ?
+                               continuum::TwoPhaseFlow<2>::read_checkpoint(ctx.output_dir(), &files) :
+                               continuum::TwoPhaseFlow<3>::read_checkpoint(ctx.output_dir(), &files);
+      const fs::path where = fs::exists(ctx.output_dir() / "checkpoint" / "manifest") ?
+                               ctx.output_dir() / "checkpoint" :
+                               ctx.output_dir() / "checkpoint.old";
+      if (files.count("parameters.txt") == 0)
+        throw InputError("Resume from checkpoint: " + (where / "parameters.txt").string() +
+                         " is missing: not a checkpoint of rayleigh_taylor");
+      for (const char *key : {"run_field_cycle", "run_next_field", "run_next_output", "run_wall_time_s"})
+        if (state.count(key) == 0 || !(state.at(key) >= 0))
+          throw InputError("Resume from checkpoint: " + (where / "state").string() + " lacks '" + key +
+                           "' (or it is negative): not a checkpoint of this version of rayleigh_taylor");
+      Record probe; // the series and running figures, read as the resume will
+      probe.restore(state, files, where);
+      scene_checkpoint::require_same_parameters(parameters, files.at("parameters.txt"), where / "parameters.txt",
+                                                resumable_entries);
+      if (!(state.at("time") < setup.stepping.end_time))
+        throw InputError("Time stepping/End time = " + std::to_string(setup.stepping.end_time) +
+                         " s is not after the time of the checkpoint " + (where / "state").string() + " (t = " +
+                         std::to_string(state.at("time")) + " s): nothing is left to compute; set a later "
+                         "End time");
     }
 
     void RayleighTaylorScene::run(RunContext &ctx)
     {
+      if (setup.stepping.resume)
+        check_checkpoint(ctx); // before anything is computed or written
       io::Json &s = ctx.summary();
       prediction  = setup.predict();
       s["dimension"]            = int(setup.dimension);

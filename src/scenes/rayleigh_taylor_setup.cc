@@ -342,8 +342,6 @@ namespace granular
     if (n_out > 1e6)
       throw InputError(std::string(section) + "/Output interval: End time / Output interval = " +
                        std::to_string(n_out) + " samples; at most 1e6");
-    if (stepping.resume)
-      throw InputError("Time stepping/Resume from checkpoint: not available in the rayleigh_taylor scene yet");
     // Builds the material once, so that its checks run before anything is written.
     (void)make_material<2>();
   }

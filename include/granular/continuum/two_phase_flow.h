@@ -36,6 +36,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -120,6 +121,27 @@ namespace granular::continuum
     /// physical time: velocity, pressure, phase, viscosity, density,
     /// inertial number, shear rate (cell means of the material), level.
     void output_results(const std::filesystem::path &dir, const std::string &base, unsigned int cycle) const;
+
+    /// Writes a restart checkpoint into dir/checkpoint, replacing the last
+    /// one atomically: the mesh, u^n and u^{n−1} (the quasi-static velocity
+    /// twice without inertia), c^n and c^{n−1}, the stepping state and the
+    /// field output's frame list, plus the caller's `extra` numbers and
+    /// `files` (name -> contents). Collective.
+    void save_checkpoint(const std::filesystem::path              &dir,
+                         const std::map<std::string, double>      &extra,
+                         const std::map<std::string, std::string> &files) const;
+    /// Instead of start(c0): the state of the checkpoint in dir, which
+    /// goes on exactly as the run that wrote it would have. Returns the
+    /// caller's extra numbers and fills `files`. InputError naming the file
+    /// if there is none, it is damaged or it does not fit this set-up.
+    /// Collective.
+    std::map<std::string, double> load_checkpoint(const std::filesystem::path        &dir,
+                                                  std::map<std::string, std::string> *files);
+    /// Checks dir's newest complete checkpoint without a flow (a scene
+    /// refuses a bad one before it writes anything); returns its state
+    /// (time, step_number, ... and the extra numbers) and fills `files`.
+    static std::map<std::string, double> read_checkpoint(const std::filesystem::path        &dir,
+                                                         std::map<std::string, std::string> *files);
 
   private:
     /// Step 3 of the header: flag the interface band, transfer, rebuild.

@@ -1,0 +1,273 @@
+#!/usr/bin/env python3
+"""The rayleigh_taylor validation studies: sets of runs of one scene that
+differ in a few entries, their key figures gathered into one table (CSV)
+and plot (PNG) in docs/validation/ (docs/theory/two_phase.md §8 discusses
+them).
+
+  python3 scripts/rayleigh-taylor-studies.py growth   # validation 1: single modes, 3 wavelengths,
+                                                      #   Stokes and inertia, refinement + uniform
+  python3 scripts/rayleigh-taylor-studies.py yield    # validation 3: a Bingham yield-stress sweep, Y_c
+  python3 scripts/rayleigh-taylor-studies.py width    # validation 4: l_x = 200, 400, 600 mm
+  python3 scripts/rayleigh-taylor-studies.py all
+
+Each run writes into output/studies/<study>/<run>/; a run whose summary.json
+says "ok" is not run again (delete its folder to redo it), so an
+interrupted study resumes. The binary is build/bin/granular (scripts/setup.sh
+builds it); GRANULAR_BIN overrides it. Needs numpy and matplotlib.
+"""
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BIN = os.environ.get("GRANULAR_BIN", os.path.join(HERE, "build", "bin", "granular"))
+OUT = os.path.join(HERE, "output", "studies")
+DOCS = os.path.join(HERE, "docs", "validation")
+SINGLE = os.path.join(HERE, "tests", "e2e", "rayleigh_taylor", "single-mode.prm")
+MULTI = os.path.join(HERE, "params", "rayleigh-taylor-newtonian.prm")
+
+
+def run(study, name, prm, settings):
+    """Runs one configuration (or reuses a completed run); returns its summary."""
+    out = os.path.join(OUT, study, name)
+    summary = os.path.join(out, "summary.json")
+    if os.path.exists(summary):
+        with open(summary) as f:
+            s = json.load(f)
+        if s.get("status") == "ok":
+            return s["key_figures"]
+    cmd = [BIN, prm, "--output", out]
+    for key, value in settings.items():
+        cmd += ["--set", f"{key}={value}"]
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    print(f"== {study}/{name}", flush=True)
+    t0 = time.time()
+    with open(out + ".log", "w") as log:
+        rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
+    print(f"   exit {rc}, {time.time() - t0:.1f} s (load average {os.getloadavg()[0]:.2f})", flush=True)
+    if rc != 0:
+        sys.exit(f"{study}/{name} failed (exit {rc}), see {out}.log")
+    with open(summary) as f:
+        return json.load(f)["key_figures"]
+
+
+def write_table(name, header, rows):
+    os.makedirs(DOCS, exist_ok=True)
+    path = os.path.join(DOCS, name)
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+    print(f"table: {path}")
+    for r in rows:
+        print("  " + ", ".join(f"{v:.6g}" if isinstance(v, float) else str(v) for v in r))
+
+
+def save(fig, name):
+    path = os.path.join(DOCS, name)
+    fig.savefig(path, dpi=120, bbox_inches="tight")
+    plt.close(fig)
+    print(f"plot:  {path}")
+
+
+# ---------------------------------------------------------------------------
+# Validation 1: single-mode growth against the box theory, three wavelengths
+# (the longest-but-one, the fastest k_c, a short one), Stokes and inertia, a
+# refinement ladder in which the finest cell, the interface width and the
+# largest time step halve together; the uniform mesh beside the adaptive one
+# at the two coarser levels.
+WAVELENGTH_MODES = {"100": 4, "66.7": 6, "40": 10}  # cosine mode m: lambda = 2 l_x / m
+LADDER = [(2, 0.002, 0.02), (3, 0.001, 0.01), (4, 0.0005, 0.005)]  # level, width, dt_max
+
+
+def growth_settings(m, level, width, dt, inertia, adaptive=True):
+    amplitude = 0.00005 if inertia else 0.0005
+    s = {
+        "Initial interface/Function": f"0.1 + {amplitude}*cos({m}*pi*x/0.2)",
+        "Initial interface/Width": width,
+        "Rayleigh-Taylor/Seeded wavelength": 0.4 / m,
+        "Adaptive refinement/Maximum level": level,
+        "Adaptive refinement/Enabled": "true" if adaptive else "false",
+        "Time stepping/Maximum time step": dt,
+        "Time stepping/Initial time step": min(dt, 0.005),
+    }
+    if inertia:
+        # From rest the decaying eigenmode dies out after ~1 s; the fits stay
+        # below 0.05 lambda, where the growth is linear.
+        s.update({"Time stepping/Inertia": "true", "Time stepping/End time": 2.5,
+                  "Rayleigh-Taylor/Fit start time": 1.0, "Rayleigh-Taylor/Fit amplitude limit": 0.05,
+                  "Rayleigh-Taylor/Output interval": 0.05})
+    return s
+
+
+def growth_study():
+    rows = []
+    for regime in ("stokes", "inertia"):
+        for lam, m in WAVELENGTH_MODES.items():
+            for level, width, dt in LADDER:
+                meshes = ["adaptive"] + (["uniform"] if level < 4 and lam == "66.7" else [])
+                for mesh in meshes:
+                    name = f"{regime}-lambda{lam}-level{level}-{mesh}"
+                    s = run("growth", name, SINGLE,
+                            growth_settings(m, level, width, dt, regime == "inertia", mesh == "adaptive"))
+                    rows.append([regime, float(s["seeded_mode_lambda_mm"]), level, mesh, 1e3 * width, 1e3 * dt,
+                                 s["dofs_max"], s["steps"], s["wall_time_s"], s["seeded_mode_n_per_s"],
+                                 s["seeded_mode_n_error_per_s"], s["seeded_mode_n_theory_per_s"],
+                                 s["seeded_mode_relative_error"], s["volume_error_heavy"]])
+    header = ["regime", "lambda_mm", "max_level", "mesh", "interface_width_mm", "dt_max_ms", "dofs_max", "steps",
+              "wall_time_s", "n_per_s", "n_fit_error_per_s", "n_theory_per_s", "relative_error",
+              "volume_error_heavy"]
+    write_table("rayleigh-taylor-growth-study.csv", header, rows)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    for ax, regime in zip(axes, ("stokes", "inertia")):
+        for lam in WAVELENGTH_MODES:
+            for mesh, style in (("adaptive", "o-"), ("uniform", "s--")):
+                pts = [(r[8], 100 * abs(r[12])) for r in rows
+                       if r[0] == regime and abs(r[1] - float(lam)) < 1 and r[3] == mesh]
+                if pts:
+                    ax.loglog(*zip(*pts), style, label=f"lambda {lam} mm, {mesh}")
+        ax.axhline(1.0, color="grey", lw=0.8, ls=":")
+        ax.set_title("Stokes limit" if regime == "stokes" else "with inertia")
+        ax.set_xlabel("wall time [s]")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].set_ylabel("|n - n_theory| / n_theory [%]")
+    axes[1].legend(fontsize=8)
+    fig.suptitle("Single-mode growth rate against the box theory: levels 2-4 (cell, width, dt halve together)")
+    save(fig, "rayleigh-taylor-growth-study.png")
+
+
+# ---------------------------------------------------------------------------
+# Validation 3: the yield criterion. Both media Bingham with the calibrated
+# viscosity as plastic viscosity; the yield stress tau_y sets
+# Y = (rho_H - rho_L) phi g_eff lambda / tau_y for the seeded lambda = 66.7 mm.
+# Bercovier-Engelman regularisation: where the material does not yield it
+# creeps at the viscosity tau_y / eps, so an unyielded bed's growth rate is
+# proportional to eps, a yielded one's is not. Each tau_y runs at two eps
+# (1e-3 and 3e-3 1/s): the ratio of the two rates, 3 for a bed that does not
+# yield and 1 for one that flows, says which side of Y_c a run is on.
+YIELD_STRESSES = [0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0]
+YIELD_EPSILONS = [1e-3, 3e-3]
+
+
+def yield_settings(tau, eps):
+    s = {"Time stepping/End time": 1.5, "Time stepping/Maximum time step": 0.02}
+    for medium in ("Heavy medium", "Light medium"):
+        s.update({f"{medium}/Rheology/Law": "bingham", f"{medium}/Rheology/Regularization": "bercovier-engelman",
+                  f"{medium}/Rheology/Regularization shear rate": eps,
+                  f"{medium}/Rheology/Bingham/Yield stress": tau,
+                  f"{medium}/Rheology/Bingham/Plastic viscosity": 0.2899186})
+    return s
+
+
+def yield_study():
+    rows = []
+    drive = (6000 - 2500) * 0.6 * 0.18478314 * (0.2 / 3)  # (rho_H - rho_L) phi g_eff lambda [Pa]
+    newtonian = run("yield", "newtonian", SINGLE, {"Time stepping/Maximum time step": 0.02})
+    n0 = newtonian["seeded_mode_n_per_s"]
+    for tau in YIELD_STRESSES:
+        n = []
+        for eps in YIELD_EPSILONS:
+            s = run("yield", f"tau{tau:g}" + ("" if eps == 1e-3 else f"-eps{eps:g}"), SINGLE, yield_settings(tau, eps))
+            n.append(s["seeded_mode_n_per_s"])
+            growth = s["interface_amplitude_final_m"] / s["interface_amplitude_initial_m"]
+        ratio = n[1] / n[0] if n[0] != 0 else float("nan")
+        rows.append([tau, drive / tau, n[0], n[1], ratio, n[0] / n0, growth, s["v_rms_max"],
+                     "flows" if abs(ratio - 1) < 0.5 else "creeps"])
+    write_table("rayleigh-taylor-yield-sweep.csv",
+                ["yield_stress_Pa", "Y", "n_eps_1e-3_per_s", "n_eps_3e-3_per_s", "n_ratio", "n_over_newtonian",
+                 "amplitude_growth_eps_3e-3", "v_rms_max_m_per_s_eps_3e-3", "bed"], rows)
+    flows = [r[1] for r in rows if r[8] == "flows"]
+    creeps = [r[1] for r in rows if r[8] == "creeps"]
+    if flows and creeps and min(flows) > max(creeps):
+        print(f"Y_c between {max(creeps):.4g} and {min(flows):.4g}")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    axes[0].loglog([r[1] for r in rows], [max(r[5], 1e-6) for r in rows], "o-", label="eps = 1e-3 1/s")
+    axes[0].loglog([r[1] for r in rows], [max(r[3] / n0, 1e-6) for r in rows], "s--", label="eps = 3e-3 1/s")
+    axes[0].set_ylabel("n / n_Newtonian (seeded 66.7 mm mode)")
+    axes[1].semilogx([r[1] for r in rows], [r[4] for r in rows], "o-")
+    axes[1].axhline(1, color="grey", ls=":")
+    axes[1].axhline(3, color="grey", ls=":")
+    axes[1].set_ylabel("n(eps 3e-3) / n(eps 1e-3): 1 flows, 3 creeps")
+    for ax in axes:
+        ax.axvspan(15.7 - 1.98, 15.7 + 1.98, color="orange", alpha=0.3, label="thesis Y_c = 15.7 +- 1.98 (DEM)")
+        ax.set_xlabel("Y = (rho_H - rho_L) phi g lambda / tau_y")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle("Bingham two-phase RT (Bercovier-Engelman): where the bed starts to flow")
+    save(fig, "rayleigh-taylor-yield-sweep.png")
+
+
+# ---------------------------------------------------------------------------
+# Validation 4: the width study, the multimode Newtonian run at l_x = 200,
+# 400 and 600 mm with the same noise band (modes down to 16.7 mm), against
+# the box theory and the thesis, with two calibrations of the stability
+# module (dispersion scene, Viscosity/Source = calibrate, finite box): the
+# 200 mm bed's (lambda_c, n) = (66.7 mm, 1.67 1/s) and the wide beds'
+# (100 mm, 1.45 1/s). Each run uses one of them for every width.
+CALIBRATIONS = {
+    "narrow": ("(66.7 mm, 1.67 1/s)", 0.2899186, 0.18478314),
+    "wide": ("(100 mm, 1.45 1/s)", 0.566382336449653, 0.2089567718843122),
+}
+
+
+def width_settings(width, calibration):
+    _, eta, g = CALIBRATIONS[calibration]
+    cells, modes = 25 * width // 200, 24 * width // 200
+    return {"Rayleigh-Taylor/Width": width / 1000, "Rayleigh-Taylor/Coarse cells": f"{cells}, 25",
+            "Rayleigh-Taylor/Theory modes": modes, "Initial interface/Random modes": modes,
+            "Heavy medium/Rheology/Newtonian/Viscosity": eta, "Light medium/Rheology/Newtonian/Viscosity": eta,
+            "Fluidization/Effective gravity": g}
+
+
+def width_study():
+    rows = []
+    for calibration in CALIBRATIONS:
+        for width in (200, 400, 600):
+            name = f"width{width}" + ("" if calibration == "narrow" else f"-{calibration}")
+            s = run("width", name, MULTI, width_settings(width, calibration))
+            rows.append([calibration, width, s.get("lambda_c_mm", 0.0), s.get("lambda_c_interpolated_mm", 0.0),
+                         s.get("theory_lambda_c_mm", 0.0), s.get("n_c_per_s", 0.0), s.get("n_c_error_per_s", 0.0),
+                         s.get("theory_n_c_per_s", 0.0), s.get("n_c_relative_error_to_theory", 0.0),
+                         s["dofs_max"], s["steps"], s["wall_time_s"]])
+    write_table("rayleigh-taylor-width-study.csv",
+                ["calibration", "width_mm", "lambda_c_mm", "lambda_c_interpolated_mm", "theory_lambda_c_mm",
+                 "n_c_per_s", "n_c_fit_error_per_s", "theory_n_c_per_s", "n_c_relative_error", "dofs_max", "steps",
+                 "wall_time_s"], rows)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for calibration, (label, _, _) in CALIBRATIONS.items():
+        sel = [r for r in rows if r[0] == calibration]
+        w = [r[1] for r in sel]
+        axes[0].plot(w, [r[2] for r in sel], "o-", label=f"simulation, calibration {label}")
+        axes[0].plot(w, [r[4] for r in sel], "s--", label=f"box theory, calibration {label}")
+        axes[1].plot(w, [r[5] for r in sel], "o-", label=f"simulation, calibration {label}")
+        axes[1].plot(w, [r[7] for r in sel], "s--", label=f"box theory, calibration {label}")
+    axes[0].plot([200, 400, 600], [66.7, 100, 100], "k^:", label="thesis (DEM)")
+    axes[1].plot([200, 400, 600], [1.67, 1.45, 1.45], "k^:", label="thesis (DEM)")
+    axes[0].set_ylabel("lambda_c [mm] (fastest box mode)")
+    axes[1].set_ylabel("n(k_c) [1/s]")
+    for ax in axes:
+        ax.set_xlabel("box width l_x [mm]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    save(fig, "rayleigh-taylor-width-study.png")
+
+
+STUDIES = {"growth": growth_study, "yield": yield_study, "width": width_study}
+
+if __name__ == "__main__":
+    names = sys.argv[1:] or ["all"]
+    if names == ["all"]:
+        names = list(STUDIES)
+    for n in names:
+        if n not in STUDIES:
+            sys.exit(f"unknown study '{n}': growth, yield, width or all")
+        STUDIES[n]()
