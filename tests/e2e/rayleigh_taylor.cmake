@@ -180,3 +180,24 @@ granular_e2e(rayleigh_taylor_restart
 granular_e2e(rayleigh_taylor_resume_changed_entry
   --exit 2 --stderr "Heavy medium/Particle density = 6500 (checkpoint: 6000"
   -- sh -c "${rt_restart_cmd} --set 'Time stepping/End time=0.05' --output '${work}/rayleigh_taylor_resume_changed_entry' > /dev/null && ${rt_restart_cmd} --set 'Time stepping/Resume from checkpoint=true' --set 'Heavy medium/Particle density=6500' --output '${work}/rayleigh_taylor_resume_changed_entry'")
+
+# Rejected steps, retried, and the run goes on: a yielding Bingham bed
+# (0.02 Pa, Bercovier-Engelman) with inertia and only 4 Newton iterations
+# per attempt. Its first step from rest is rejected (measured: 6 times,
+# 5 ms halved to 78 us, where the mass term makes Newton converge in 4);
+# then the step grows back to the output interval, never rejected again.
+# Against the same run with 50 iterations (no rejection): growth rate and
+# final amplitude measured 0.24 % and 0.06 % apart.
+set(rt_yielding --set "Time stepping/Inertia=true" --set "Time stepping/End time=0.8"
+  --set "Time stepping/Maximum time step=0.1" --set "Time stepping/CFL number=1")
+foreach(medium "Heavy medium" "Light medium")
+  list(APPEND rt_yielding --set "${medium}/Rheology/Law=bingham" --set "${medium}/Rheology/Regularization=bercovier-engelman"
+    --set "${medium}/Rheology/Bingham/Yield stress=0.02" --set "${medium}/Rheology/Bingham/Plastic viscosity=0.2899186")
+endforeach()
+string(REPLACE ";" "' '" rt_yielding_args "${rt_yielding}")
+granular_e2e(rayleigh_taylor_rejected_steps_continue
+  --exit 0 --above ${work}/rayleigh_taylor_rejected_steps_continue rejected_attempts 1
+  --figure ${work}/rayleigh_taylor_no_rejection rejected_attempts 0 0
+  --same ${work}/rayleigh_taylor_no_rejection ${work}/rayleigh_taylor_rejected_steps_continue seeded_mode_n_per_s 1e-2
+  --same ${work}/rayleigh_taylor_no_rejection ${work}/rayleigh_taylor_rejected_steps_continue interface_amplitude_final_m 5e-3
+  -- sh -c "'${granular}' '${rt}/single-mode.prm' '${rt_yielding_args}' --output '${work}/rayleigh_taylor_no_rejection' > /dev/null && '${granular}' '${rt}/single-mode.prm' '${rt_yielding_args}' --set 'Stokes solver/Maximum nonlinear iterations=4' --output '${work}/rayleigh_taylor_rejected_steps_continue'")
