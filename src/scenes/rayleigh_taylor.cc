@@ -190,14 +190,17 @@ namespace granular
       const double end   = setup.stepping.end_time;
       const auto   n_out = static_cast<unsigned long>(std::llround(end / setup.output_interval));
       Progress     progress("rayleigh_taylor", end, ctx.is_root());
-      const auto    write_all = [&](double wall) {
+      const auto    write_series = [&] {
         if (ctx.is_root())
           {
             r.statistics.write_csv(ctx.path("statistics.csv"));
             r.interface.write_csv(ctx.path("interface.csv"));
             r.spectrum.write_csv(ctx.path("spectrum.csv"));
           }
-        analyse(ctx, r, wall, flow.min_cell_size());
+      };
+      const auto write_all = [&](double wall_time) {
+        write_series();
+        analyse(ctx, r, wall_time, flow.min_cell_size());
       };
       try
         {
@@ -242,7 +245,12 @@ namespace granular
                     next_field += setup.field_interval;
                 }
               if (checkpoints && flow.step_number() % setup.stepping.checkpoint_interval == 0)
-                write_checkpoint();
+                {
+                  // The CSV series with it: a run killed without warning
+                  // (kill -9, a node lost) keeps them up to here.
+                  write_checkpoint();
+                  write_series();
+                }
             }
         }
       catch (const NumericalFailure &)
