@@ -134,6 +134,8 @@ namespace granular::continuum
             for (unsigned int j = 0; j < rhs.size(); ++j)
               {
                 double m = t.rho_a * (phi_u[j] * phi_u[i]);
+                if (picard_velocity)
+                  prec(i, j) += m * JxW;
                 if (t.inertia)
                   {
                     m += t.rho * ((grad_phi_u[j] * t.u) * phi_u[i]);
@@ -161,11 +163,14 @@ namespace granular::continuum
                 matrix(i, j) += (2.0 * c.eta * (sym_grad_phi[j] * sym_grad_phi[i]) +
                                  c.c_rate * (D * sym_grad_phi[j]) * D_Dv + c.c_p * phi_p[j] * D_Dv -
                                  phi_p[j] * div_phi[i] - phi_p[i] * div_phi[j]) * JxW;
-                prec(i, j) += phi_p[i] * phi_p[j] / c.eta * JxW;
+                prec(i, j) += (phi_p[i] * phi_p[j] / c.eta +
+                               (picard_velocity ? 2.0 * c.eta * (sym_grad_phi[j] * sym_grad_phi[i]) : 0.0)) *
+                              JxW;
               }
           }
       }
 
+      bool                                 picard_velocity = false; ///< prec gets the Picard velocity block
       FullMatrix<double>                   matrix, prec, lap;
       Vector<double>                       rhs;
       std::vector<SymmetricTensor<2, dim>> sym_grad_phi;
@@ -203,6 +208,7 @@ namespace granular::continuum
                               update_JxW_values);
     const unsigned int n_q = quadrature.size(), n_dofs = fe.n_dofs_per_cell();
     LocalSystem<dim>                     local(n_dofs);
+    local.picard_velocity = settings.picard_velocity_preconditioner;
     std::vector<types::global_dof_index> dof_indices(n_dofs);
     MaterialInputs<dim>                  in(n_q);
     MaterialOutputs<dim>                 out(n_q);

@@ -103,7 +103,9 @@ namespace granular::continuum
     amg_data.smoother_sweeps       = 2;
     amg_data.aggregation_threshold = 0.02;
     TrilinosWrappers::PreconditionAMG amg;
-    amg.initialize(system_matrix.block(0, 0), amg_data);
+    amg.initialize(settings.picard_velocity_preconditioner ? preconditioner_matrix.block(0, 0) :
+                                                             system_matrix.block(0, 0),
+                   amg_data);
     TrilinosWrappers::PreconditionJacobi jacobi;
     jacobi.initialize(preconditioner_matrix.block(1, 1));
 

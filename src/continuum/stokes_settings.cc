@@ -32,6 +32,11 @@ namespace granular::continuum
                       "[-] FGMRES stops at this fraction of the current nonlinear residual.");
     prm.declare_entry("Maximum linear iterations", "1000", Integer(1, 100000),
                       "[-] FGMRES iterations per linear solve.");
+    prm.declare_entry("Velocity preconditioner", "jacobian", dealii::Patterns::Selection("jacobian|picard"),
+                      "[-] What the AMG V-cycle for the velocity block is built on: jacobian, the "
+                      "system's own velocity block (with Newton, the law's derivative terms); "
+                      "picard, the frozen-viscosity operator 2 eta e(u):e(v) + rho a u.v, symmetric "
+                      "positive definite for any law (assembled beside the system: more memory).");
     prm.declare_entry("Reference viscosity", "1", Double(1e-12, 1e15),
                       "[Pa s] Viscosity of the one linear Stokes solve that gives the initial guess.");
     prm.declare_entry("Initial regularization shear rate", "0", Double(0, 1e12),
@@ -58,6 +63,7 @@ namespace granular::continuum
     max_line_search_steps             = prm.get_integer("Maximum line search steps");
     linear_tolerance                  = prm.get_double("Linear tolerance");
     max_linear_iterations             = prm.get_integer("Maximum linear iterations");
+    picard_velocity_preconditioner    = prm.get("Velocity preconditioner") == "picard";
     reference_viscosity               = prm.get_double("Reference viscosity");
     initial_regularisation_shear_rate = prm.get_double("Initial regularization shear rate");
     final_regularisation_shear_rate   = prm.get_double("Final regularization shear rate");

@@ -195,20 +195,28 @@ namespace granular::continuum
     make_constraints(zero_constraints, true);
 
     // Newton couples every block except pressure–pressure; the
-    // preconditioner matrix only holds the pressure mass matrix.
-    auto make_matrix = [&](bool pressure_block_only, TrilinosWrappers::BlockSparseMatrix &matrix) {
+    // preconditioner matrix holds the pressure mass matrix and, for a
+    // Picard velocity preconditioner, the velocity–velocity block.
+    enum class Blocks { system, pressure, preconditioner };
+    auto make_matrix = [&](Blocks blocks, TrilinosWrappers::BlockSparseMatrix &matrix) {
       Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1);
       for (unsigned int c = 0; c < dim + 1; ++c)
         for (unsigned int e = 0; e < dim + 1; ++e)
-          coupling[c][e] = ((c == dim && e == dim) == pressure_block_only) ? DoFTools::always : DoFTools::none;
+          {
+            const bool pp = c == dim && e == dim, uu = c < dim && e < dim;
+            const bool on = blocks == Blocks::system   ? !pp :
+                            blocks == Blocks::pressure ? pp :
+                                                         pp || (uu && settings.picard_velocity_preconditioner);
+            coupling[c][e] = on ? DoFTools::always : DoFTools::none;
+          }
       BlockDynamicSparsityPattern dsp(relevant_partitioning);
       DoFTools::make_sparsity_pattern(dof_handler, coupling, dsp, zero_constraints, false);
       SparsityTools::distribute_sparsity_pattern(dsp, owned, comm, locally_relevant_dofs);
       matrix.reinit(owned_partitioning, dsp, comm);
     };
-    make_matrix(false, system_matrix);
-    make_matrix(true, preconditioner_matrix);
-    make_matrix(true, schur_laplacian);
+    make_matrix(Blocks::system, system_matrix);
+    make_matrix(Blocks::preconditioner, preconditioner_matrix);
+    make_matrix(Blocks::pressure, schur_laplacian);
     schur_laplacian_assembled = false;
 
     solution.reinit(owned_partitioning, relevant_partitioning, comm);

@@ -44,11 +44,14 @@ namespace granular
     using Record = RayleighTaylorRecord;
 
     /// Entries a resumed run may set otherwise than the run that wrote the
-    /// checkpoint: how long it runs and how often it writes fields and
-    /// checkpoints, not what it computes up to the checkpoint.
+    /// checkpoint: how long it runs, how often it writes fields and
+    /// checkpoints, and how the linear systems are preconditioned (the
+    /// result changes only within the solver tolerances) — not what it
+    /// computes up to the checkpoint.
     const std::vector<std::string> resumable_entries = {
       "Time stepping/End time", "Time stepping/Resume from checkpoint", "Time stepping/Checkpoint interval",
-      "Rayleigh-Taylor/Field output interval", "Rayleigh-Taylor/Snapshots", "Output directory"};
+      "Rayleigh-Taylor/Field output interval", "Rayleigh-Taylor/Snapshots", "Output directory",
+      "Stokes solver/Velocity preconditioner"};
 
     class RayleighTaylorScene : public Scene
     {

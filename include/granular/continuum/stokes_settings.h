@@ -47,6 +47,13 @@ namespace granular::continuum
     /// FGMRES stops at ‖r‖ ≤ max(tol ‖R‖, 0.1 nonlinear_tolerance ‖R_ref‖).
     double       linear_tolerance             = 1e-8;
     unsigned int max_linear_iterations        = 1000;
+    /// The matrix the velocity block's AMG is built on: false, the system
+    /// matrix's own velocity block (the Newton Jacobian's, with the law's
+    /// derivative terms); true, the Picard operator 2η ε(v):ε(u) + ρ a u·v
+    /// (symmetric positive definite however shear-thinning the law is: the
+    /// Jacobian's block nearly loses definiteness where the stress barely
+    /// depends on the rate, as in μ(I) at small I).
+    bool         picard_velocity_preconditioner = false;
     /// η_ref [Pa s] of the one linear Stokes solve that gives the initial
     /// guess (step-57's "initial Stokes solution").
     double       reference_viscosity          = 1.0;
