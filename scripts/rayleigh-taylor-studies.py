@@ -9,6 +9,7 @@ them).
   python3 scripts/rayleigh-taylor-studies.py yield    # validation 3: a Bingham yield-stress sweep, Y_c
   python3 scripts/rayleigh-taylor-studies.py width    # validation 4: l_x = 200, 400, 600 mm
   python3 scripts/rayleigh-taylor-studies.py all
+  python3 scripts/rayleigh-taylor-studies.py --report growth   # table and plot of the runs done so far
 
 Each run writes into output/studies/<study>/<run>/; a run whose summary.json
 says "ok" is not run again (delete its folder to redo it), so an
@@ -28,6 +29,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+# --report: tables and plots from the runs that exist, none started.
+REPORT_ONLY = "--report" in sys.argv
 HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.environ.get("GRANULAR_BIN", os.path.join(HERE, "build", "bin", "granular"))
 OUT = os.path.join(HERE, "output", "studies")
@@ -45,6 +48,8 @@ def run(study, name, prm, settings):
             s = json.load(f)
         if s.get("status") == "ok":
             return s["key_figures"]
+    if REPORT_ONLY:
+        return None
     cmd = [BIN, prm, "--output", out]
     for key, value in settings.items():
         cmd += ["--set", f"{key}={value}"]
@@ -119,6 +124,8 @@ def growth_study():
                     name = f"{regime}-lambda{lam}-level{level}-{mesh}"
                     s = run("growth", name, SINGLE,
                             growth_settings(m, level, width, dt, regime == "inertia", mesh == "adaptive"))
+                    if s is None:
+                        continue
                     rows.append([regime, float(s["seeded_mode_lambda_mm"]), level, mesh, 1e3 * width, 1e3 * dt,
                                  s["dofs_max"], s["steps"], s["wall_time_s"], s["seeded_mode_n_per_s"],
                                  s["seeded_mode_n_error_per_s"], s["seeded_mode_n_theory_per_s"],
@@ -156,10 +163,17 @@ def growth_study():
 # yield and 1 for one that flows, says which side of Y_c a run is on.
 YIELD_STRESSES = [0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0]
 YIELD_EPSILONS = [1e-3, 3e-3]
+# A flat interface is in equilibrium under any yield stress: what drives the
+# deviatoric stress is the perturbation, Delta rho g a. So the threshold is
+# checked at a second seed amplitude a (4x): if it is set by a, tau_y at the
+# threshold moves 4x with it.
+YIELD_AMPLITUDE_RUNS = [(0.002, 0.1), (0.002, 0.25)]  # (a [m], tau_y [Pa])
 
 
-def yield_settings(tau, eps):
+def yield_settings(tau, eps, amplitude=0.0005):
     s = {"Time stepping/End time": 1.5, "Time stepping/Maximum time step": 0.02}
+    if amplitude != 0.0005:
+        s["Initial interface/Function"] = f"0.1 + {amplitude}*cos(6*pi*x/0.2)"
     for medium in ("Heavy medium", "Light medium"):
         s.update({f"{medium}/Rheology/Law": "bingham", f"{medium}/Rheology/Regularization": "bercovier-engelman",
                   f"{medium}/Rheology/Regularization shear rate": eps,
@@ -170,30 +184,39 @@ def yield_settings(tau, eps):
 
 def yield_study():
     rows = []
-    drive = (6000 - 2500) * 0.6 * 0.18478314 * (0.2 / 3)  # (rho_H - rho_L) phi g_eff lambda [Pa]
+    weight = (6000 - 2500) * 0.6 * 0.18478314  # (rho_H - rho_L) phi g_eff [Pa/m]
+    lam = 0.2 / 3
     newtonian = run("yield", "newtonian", SINGLE, {"Time stepping/Maximum time step": 0.02})
     n0 = newtonian["seeded_mode_n_per_s"]
-    for tau in YIELD_STRESSES:
+    cases = [(0.0005, tau) for tau in YIELD_STRESSES] + YIELD_AMPLITUDE_RUNS
+    for amplitude, tau in cases:
         n = []
         for eps in YIELD_EPSILONS:
-            s = run("yield", f"tau{tau:g}" + ("" if eps == 1e-3 else f"-eps{eps:g}"), SINGLE, yield_settings(tau, eps))
+            name = f"tau{tau:g}" + ("" if eps == 1e-3 else f"-eps{eps:g}") + \
+                ("" if amplitude == 0.0005 else f"-a{1e3 * amplitude:g}mm")
+            s = run("yield", name, SINGLE, yield_settings(tau, eps, amplitude))
             n.append(s["seeded_mode_n_per_s"])
             growth = s["interface_amplitude_final_m"] / s["interface_amplitude_initial_m"]
         ratio = n[1] / n[0] if n[0] != 0 else float("nan")
-        rows.append([tau, drive / tau, n[0], n[1], ratio, n[0] / n0, growth, s["v_rms_max"],
-                     "flows" if abs(ratio - 1) < 0.5 else "creeps"])
+        rows.append([1e3 * amplitude, tau, weight * lam / tau, tau / (weight * amplitude), n[0], n[1], ratio,
+                     n[0] / n0, growth, s["v_rms_max"], "flows" if abs(ratio - 1) < 0.5 else "creeps"])
     write_table("rayleigh-taylor-yield-sweep.csv",
-                ["yield_stress_Pa", "Y", "n_eps_1e-3_per_s", "n_eps_3e-3_per_s", "n_ratio", "n_over_newtonian",
-                 "amplitude_growth_eps_3e-3", "v_rms_max_m_per_s_eps_3e-3", "bed"], rows)
-    flows = [r[1] for r in rows if r[8] == "flows"]
-    creeps = [r[1] for r in rows if r[8] == "creeps"]
-    if flows and creeps and min(flows) > max(creeps):
-        print(f"Y_c between {max(creeps):.4g} and {min(flows):.4g}")
+                ["seed_amplitude_mm", "yield_stress_Pa", "Y", "tau_over_drho_g_a", "n_eps_1e-3_per_s",
+                 "n_eps_3e-3_per_s", "n_ratio", "n_over_newtonian", "amplitude_growth_eps_3e-3",
+                 "v_rms_max_m_per_s_eps_3e-3", "bed"], rows)
+    for a in sorted({r[0] for r in rows}):
+        flows = [r[2] for r in rows if r[0] == a and r[10] == "flows"]
+        creeps = [r[2] for r in rows if r[0] == a and r[10] == "creeps"]
+        if flows and creeps:
+            print(f"a = {a:g} mm: flows for Y >= {min(flows):.4g}, creeps for Y <= {max(creeps):.4g}")
+    base = [r for r in rows if r[0] == 0.5]
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-    axes[0].loglog([r[1] for r in rows], [max(r[5], 1e-6) for r in rows], "o-", label="eps = 1e-3 1/s")
-    axes[0].loglog([r[1] for r in rows], [max(r[3] / n0, 1e-6) for r in rows], "s--", label="eps = 3e-3 1/s")
-    axes[0].set_ylabel("n / n_Newtonian (seeded 66.7 mm mode)")
-    axes[1].semilogx([r[1] for r in rows], [r[4] for r in rows], "o-")
+    axes[0].loglog([r[2] for r in base], [max(r[7], 1e-6) for r in base], "o-", label="eps = 1e-3 1/s")
+    axes[0].loglog([r[2] for r in base], [max(r[5] / n0, 1e-6) for r in base], "s--", label="eps = 3e-3 1/s")
+    axes[0].set_ylabel("n / n_Newtonian (seeded 66.7 mm mode, a = 0.5 mm)")
+    for a, style in ((0.5, "o-"), (2.0, "s")):
+        sel = [r for r in rows if r[0] == a]
+        axes[1].semilogx([r[2] for r in sel], [r[6] for r in sel], style, label=f"seed amplitude {a:g} mm")
     axes[1].axhline(1, color="grey", ls=":")
     axes[1].axhline(3, color="grey", ls=":")
     axes[1].set_ylabel("n(eps 3e-3) / n(eps 1e-3): 1 flows, 3 creeps")
@@ -264,7 +287,7 @@ def width_study():
 STUDIES = {"growth": growth_study, "yield": yield_study, "width": width_study}
 
 if __name__ == "__main__":
-    names = sys.argv[1:] or ["all"]
+    names = [a for a in sys.argv[1:] if a != "--report"] or ["all"]
     if names == ["all"]:
         names = list(STUDIES)
     for n in names:
