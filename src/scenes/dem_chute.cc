@@ -16,10 +16,13 @@
 #include <granular/cg/output.h>
 #include <granular/cg/time_average.h>
 #include <granular/core/errors.h>
+#include <granular/core/interrupt.h>
 #include <granular/core/progress.h>
 #include <granular/core/run_context.h>
 #include <granular/core/scene.h>
+#include <granular/dem/layering.h>
 #include <granular/dem/parameters.h>
+#include <granular/dem/rough_base.h>
 #include <granular/dem/snapshot_writers.h>
 #include <granular/dem/system.h>
 #include <granular/io/csv.h>
@@ -30,6 +33,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -50,7 +54,9 @@ namespace granular
     {
       double length = 10, width = 10, depth = 16; // in d
       double inclination = 24;                    // deg
+      dem::RoughBase::Kind base = dem::RoughBase::Kind::lattice;
       double base_diameter = 2, base_roughness = 0.1; // in d
+      double base_coverage = 0.5;
       double initial_solid_fraction = 0.57;
       double output_interval = 1, minimum_time = 60, maximum_time = 1500, check_interval = 10; // in sqrt(d/g)
       double averaging_time = 50, averaging_interval = 0.5;     // in sqrt(d/g)
@@ -86,11 +92,23 @@ namespace granular
       prm.declare_entry("Inclination", "24", Patterns::Double(0, 60),
                         "[deg] Slope angle theta; gravity is |DEM/Gravity| (sin theta, 0, -cos theta). "
                         "Silbert et al. (2001) find steady flow for about 20-26 deg.");
+      prm.declare_entry("Base", "lattice", Patterns::Selection("lattice|random"),
+                        "[-] The rough base of glued spheres. lattice: a touching square lattice "
+                        "(ordered; thesis ch. 2). random: random sequential addition of spheres "
+                        "whose projected disks do not overlap, up to Base coverage (disordered, "
+                        "as in Silbert et al. 2001). Monodisperse flows over an ordered base can "
+                        "order into sliding layers and never settle; the summary's layering "
+                        "order shows it.");
       prm.declare_entry("Base particle diameter", "2", Patterns::Double(0.5, 5),
-                        "[d] Diameter d_w of the glued spheres of the rough base, on a touching "
-                        "square lattice (thesis ch. 2: d_w = 2 d).");
+                        "[d] Diameter d_w of the glued spheres of the rough base (thesis ch. 2: "
+                        "d_w = 2 d on the lattice).");
       prm.declare_entry("Base roughness", "0.1", Patterns::Double(0, 0.5),
-                        "[d_w] Random vertical offset (uniform +-) of the base spheres.");
+                        "[d_w] Random heights of the base spheres: centres uniform in [d_w/2, "
+                        "d_w/2 (1 + 2 roughness)] above the floor.");
+      prm.declare_entry("Base coverage", "0.5", Patterns::Double(0.05, 0.5),
+                        "[-] Base = random: projected area fraction N pi d_w^2/4 / (L_x L_y) of "
+                        "the base spheres (random sequential addition jams at 0.547). Not used "
+                        "by the lattice.");
       prm.declare_entry("Initial solid fraction", "0.57", Patterns::Double(0.3, 0.64),
                         "[-] Solid fraction used only to turn Depth into a number of spheres.");
       prm.declare_entry("Output interval", "1", Patterns::Double(1e-3, 1e3),
@@ -133,8 +151,10 @@ namespace granular
       c.width                  = prm.get_double("Width");
       c.depth                  = prm.get_double("Depth");
       c.inclination            = prm.get_double("Inclination");
+      c.base                   = dem::RoughBase::parse_kind(prm.get("Base"), "DEM chute/Base");
       c.base_diameter          = prm.get_double("Base particle diameter");
       c.base_roughness         = prm.get_double("Base roughness");
+      c.base_coverage          = prm.get_double("Base coverage");
       c.initial_solid_fraction = prm.get_double("Initial solid fraction");
       c.output_interval        = prm.get_double("Output interval");
       c.minimum_time           = prm.get_double("Minimum time");
@@ -214,10 +234,10 @@ namespace granular
       std::mt19937_64 rng(c.seed);
       std::uniform_real_distribution<double> unit(-1.0, 1.0);
 
-      // --- base: touching square lattice of glued spheres (holes of
-      // (√2 − 1) d_w, too small for a sphere of d for d_w ≤ 2 d), random heights;
-      // a flat wall under it so that nothing can leave the box.
-      const int nbx = std::max(1, int(std::round(Lx / d_w))), nby = std::max(1, int(std::round(Ly / d_w)));
+      // --- base: glued spheres at random heights (dem/rough_base.h), on a
+      // touching square lattice (holes of (√2 − 1) d_w, too small for a
+      // sphere of d for d_w ≤ 2 d) or placed at random; a flat wall under it
+      // so that nothing can leave the box.
       const std::size_t n_mobile = std::size_t(
         std::round(c.initial_solid_fraction * A * c.depth * d / (M_PI / 6.0 * d * d * d)));
       const double sz = 1.05 * d_max; // loose lattice spacing
@@ -236,15 +256,14 @@ namespace granular
       floor.point  = Vector3::Zero();
       floor.normal = Vector3::UnitZ();
       sys.add_wall(floor);
-      double z_base = 0; // the floor level: mean top of the base spheres
-      for (int a = 0; a < nbx; ++a)
-        for (int b = 0; b < nby; ++b)
-          {
-            const double zc = 0.5 * d_w * (1.0 + c.base_roughness * (1.0 + unit(rng)));
-            sys.add_fixed_particle(0, 0.5 * d_w, Vector3((a + 0.5) * Lx / nbx, (b + 0.5) * Ly / nby, zc));
-            z_base += (zc + 0.5 * d_w) / double(nbx * nby);
-          }
-      const std::size_t n_base = std::size_t(nbx * nby);
+      dem::RoughBase base;
+      base.kind      = c.base;
+      base.diameter  = d_w;
+      base.roughness = c.base_roughness;
+      base.coverage  = c.base_coverage;
+      const dem::RoughBaseResult base_built = dem::add_rough_base(sys, box.lo, box.hi, base, rng);
+      const double               z_base     = base_built.mean_top; // the floor level
+      const std::size_t          n_base     = base_built.count;
       std::size_t       placed = 0;
       for (int k = 0; k < nmz && placed < n_mobile; ++k)
         for (int a = 0; a < nmx && placed < n_mobile; ++a)
@@ -254,8 +273,10 @@ namespace granular
                                      z_floor0 + 0.5 * sz + 0.05 * d + k * sz),
                              0.05 * std::sqrt(g * d) * Vector3(unit(rng), unit(rng), unit(rng)));
       const double dt = sys.time_step();
-      ctx.log() << "dem_chute: " << n_mobile << " spheres over " << n_base << " glued base spheres (d_w = "
-                << c.base_diameter << " d), theta = " << c.inclination << " deg, dt = " << dt
+      ctx.log() << "dem_chute: " << n_mobile << " spheres over " << n_base << " glued base spheres ("
+                << (c.base == dem::RoughBase::Kind::random ? "random, coverage " + fmt(base_built.coverage, 3)
+                                                           : std::string("lattice"))
+                << ", d_w = " << c.base_diameter << " d), theta = " << c.inclination << " deg, dt = " << dt
                 << " s, sqrt(d/g) = " << tau << " s\n";
 
       const auto &p = sys.particles();
@@ -284,53 +305,110 @@ namespace granular
       };
       snapshot();
 
+      // Layering of the flow (dem/layering.h) within Bulk margin of the base
+      // and in the bulk above it (to the nominal Depth minus the margin),
+      // layer spacings 0.6-1.2 d: an ordered flow over an ordered base shows
+      // here while it fails to settle.
+      const double mb_layers = c.bulk_margin * d;
+      auto         layering_now = [&] {
+        return std::array<dem::Layering, 2>{
+          {dem::layering(p, 2, z_base, z_base + mb_layers, 0.6 * d, 1.2 * d, 121),
+           dem::layering(p, 2, z_base + mb_layers, z_base + c.depth * d - mb_layers, 0.6 * d, 1.2 * d, 121)}};
+      };
+      auto layering_text = [&](const std::array<dem::Layering, 2> &l) {
+        return "layering order " + fmt(l[0].order, 3) + " near the base, " + fmt(l[1].order, 3) +
+               " in the bulk (spacing " + fmt(l[1].spacing / d, 3) + " d; ~0.05 disordered, 1 in planes)";
+      };
+
       // --- run to steady state: U(t) and KE(t) every Output interval.
       const std::size_t steps_out = std::max<std::size_t>(1, std::size_t(std::round(c.output_interval * tau / dt)));
-      io::Table series_table({"time_s", "time_tau", "mean_velocity_m_per_s", "kinetic_energy_J_per_kg"});
+      io::Table series_table({"time_s", "time_tau", "mean_velocity_m_per_s", "kinetic_energy_J_per_kg",
+                              "layering_base", "layering_bulk"});
       std::vector<double> ts, Us, kes;
       calibration::SteadyState su, sk;
       double next_check = c.minimum_time, next_snapshot = c.snapshot_interval;
-      {
-        Progress progress("dem_chute to steady state", c.maximum_time, ctx.is_root());
-        for (;;)
+
+      // SIGINT/SIGTERM (core/interrupt.h): the series so far, a last snapshot,
+      // the DEM state (DemSystem::load_checkpoint reads it) and the figures
+      // reached go out before the driver marks the summary "interrupted".
+      std::string phase = "run to steady state";
+      auto        write_interrupted = [&] {
+        double U = 0, ke = 0;
+        mean_state(U, ke);
+        const auto lay = layering_now();
+        io::Json  &s   = ctx.summary();
+        s["interrupted_during"]          = phase;
+        s["time_reached_tau"]            = sys.time() / tau;
+        s["steps"]                       = double(sys.step_count());
+        s["n_spheres"]                   = double(n_mobile);
+        s["n_base_spheres"]              = double(n_base);
+        s["base_coverage"]               = base_built.coverage;
+        s["mean_velocity_last_m_per_s"]  = U;
+        s["kinetic_energy_last_J_per_kg"] = ke;
+        s["layering_order_base"]         = lay[0].order;
+        s["layering_order_bulk"]         = lay[1].order;
+        s["state_checkpoint"]            = "dem-chute-state.ckp";
+        if (ctx.is_root())
           {
-            sys.run(steps_out);
-            if (!sys.lost_particles().empty())
-              throw NumericalFailure("dem_chute: particle " + std::to_string(sys.lost_particles().front()) +
-                                     " left the box (the layer is not confined: inclination too steep?)");
-            double U, ke;
-            mean_state(U, ke);
-            const double t = sys.time() / tau;
-            ts.push_back(sys.time());
-            Us.push_back(U);
-            kes.push_back(ke);
-            series_table.add_row({sys.time(), t, U, ke});
-            progress.update(t, "U = " + fmt(U) + " m/s, KE/m = " + fmt(ke) + " m^2/s^2");
-            if (c.snapshot_interval > 0 && t >= next_snapshot)
-              {
-                snapshot();
-                next_snapshot += c.snapshot_interval;
-              }
-            if (t >= next_check)
-              {
-                next_check += c.check_interval;
-                su = calibration::detect_steady_state(ts, Us);
-                sk = calibration::detect_steady_state(ts, kes);
-                if (su.steady && sk.steady)
-                  break;
-              }
-            if (t >= c.maximum_time)
-              {
-                if (ctx.is_root())
-                  series_table.write_csv(ctx.path("dem-chute-series.csv"));
-                throw NumericalFailure("dem_chute: no steady state within the time limit (Maximum time = " +
-                                       fmt(c.maximum_time) + " sqrt(d/g) = " + fmt(c.maximum_time * tau) +
-                                       " s; an accelerating layer has none). Diagnostics:\n  mean velocity: " +
-                                       su.diagnostics + "\n  kinetic energy: " + sk.diagnostics);
-              }
+            series_table.write_csv(ctx.path("dem-chute-series.csv"));
+            sys.save_checkpoint(ctx.path("dem-chute-state.ckp"), {{"time_tau", {sys.time() / tau}}});
           }
-        progress.finish("steady: U = " + fmt(su.mean) + " +- " + fmt(su.standard_error, 2) + " m/s");
-      }
+        snapshot();
+        ctx.log() << "dem_chute: stopped at t = " << fmt(sys.time() / tau) << " sqrt(d/g), U = " << fmt(U)
+                  << " m/s, " << layering_text(lay) << "; series, snapshot and dem-chute-state.ckp written\n";
+      };
+      try
+        {
+          Progress progress("dem_chute to steady state", c.maximum_time, ctx.is_root());
+          for (;;)
+            {
+              sys.run(steps_out);
+              if (!sys.lost_particles().empty())
+                throw NumericalFailure("dem_chute: particle " + std::to_string(sys.lost_particles().front()) +
+                                       " left the box (the layer is not confined: inclination too steep?)");
+              double U, ke;
+              mean_state(U, ke);
+              const double t   = sys.time() / tau;
+              const auto   lay = layering_now();
+              ts.push_back(sys.time());
+              Us.push_back(U);
+              kes.push_back(ke);
+              series_table.add_row({sys.time(), t, U, ke, lay[0].order, lay[1].order});
+              progress.update(t, "U = " + fmt(U) + " m/s, KE/m = " + fmt(ke) + " m^2/s^2");
+              if (c.snapshot_interval > 0 && t >= next_snapshot)
+                {
+                  snapshot();
+                  next_snapshot += c.snapshot_interval;
+                }
+              if (t >= next_check)
+                {
+                  next_check += c.check_interval;
+                  su = calibration::detect_steady_state(ts, Us);
+                  sk = calibration::detect_steady_state(ts, kes);
+                  if (su.steady && sk.steady)
+                    break;
+                }
+              if (t >= c.maximum_time)
+                {
+                  if (ctx.is_root())
+                    series_table.write_csv(ctx.path("dem-chute-series.csv"));
+                  throw NumericalFailure("dem_chute: no steady state within the time limit (Maximum time = " +
+                                         fmt(c.maximum_time) + " sqrt(d/g) = " + fmt(c.maximum_time * tau) +
+                                         " s; an accelerating layer has none). Diagnostics:\n  mean velocity: " +
+                                         su.diagnostics + "\n  kinetic energy: " + sk.diagnostics + "\n  " +
+                                         layering_text(layering_now()) +
+                                         ": above ~0.3 the flow has ordered into layers that slide on one "
+                                         "another (an ordered base does that; DEM chute/Base = random "
+                                         "prevents it)");
+                }
+            }
+          progress.finish("steady: U = " + fmt(su.mean) + " +- " + fmt(su.standard_error, 2) + " m/s");
+        }
+      catch (const Interrupted &)
+        {
+          write_interrupted();
+          throw;
+        }
       const double t_steady = std::max(su.start_time, sk.start_time);
       const double t_detect = sys.time();
       ctx.log() << "  steady from t = " << fmt(t_steady / tau) << " sqrt(d/g) (detected at "
@@ -353,24 +431,35 @@ namespace granular
       std::vector<double>     t_avg, U_avg; // mean velocity over the averaging window
       const std::size_t steps_avg = std::max<std::size_t>(1, std::size_t(std::round(c.averaging_interval * tau / dt)));
       const std::size_t n_frames  = std::max<std::size_t>(2, std::size_t(std::round(c.averaging_time / c.averaging_interval)));
-      {
-        Progress progress("dem_chute averaging", double(n_frames), ctx.is_root());
-        for (std::size_t k = 0; k < n_frames; ++k)
-          {
-            sys.run(steps_avg);
-            if (!sys.lost_particles().empty())
-              throw NumericalFailure("dem_chute: particle " + std::to_string(sys.lost_particles().front()) +
-                                     " left the box while averaging");
-            avg.add(grainer.evaluate(calibration::dem_snapshot(sys)), sys.time());
-            double U, ke;
-            mean_state(U, ke);
-            series_table.add_row({sys.time(), sys.time() / tau, U, ke});
-            t_avg.push_back(sys.time());
-            U_avg.push_back(U);
-            progress.update(double(k + 1), "U = " + fmt(U) + " m/s");
-          }
-        progress.finish();
-      }
+      std::vector<double>     layering_base_avg, layering_bulk_avg;
+      phase = "averaging";
+      try
+        {
+          Progress progress("dem_chute averaging", double(n_frames), ctx.is_root());
+          for (std::size_t k = 0; k < n_frames; ++k)
+            {
+              sys.run(steps_avg);
+              if (!sys.lost_particles().empty())
+                throw NumericalFailure("dem_chute: particle " + std::to_string(sys.lost_particles().front()) +
+                                       " left the box while averaging");
+              avg.add(grainer.evaluate(calibration::dem_snapshot(sys)), sys.time());
+              double U, ke;
+              mean_state(U, ke);
+              const auto lay = layering_now();
+              series_table.add_row({sys.time(), sys.time() / tau, U, ke, lay[0].order, lay[1].order});
+              t_avg.push_back(sys.time());
+              U_avg.push_back(U);
+              layering_base_avg.push_back(lay[0].order);
+              layering_bulk_avg.push_back(lay[1].order);
+              progress.update(double(k + 1), "U = " + fmt(U) + " m/s");
+            }
+          progress.finish();
+        }
+      catch (const Interrupted &)
+        {
+          write_interrupted();
+          throw;
+        }
       snapshot();
 
       // Residual acceleration over the averaging window, two ways: the
@@ -593,6 +682,7 @@ namespace granular
       s["bagnold_slip_m_per_s"]       = u0;
       s["bagnold_amplitude_m_per_s"]  = amp;
       s["surface_velocity_dem_m_per_s"] = u_surface;
+      s["surface_velocity_over_sqrt_gd"] = u_surface / std::sqrt(g * d);
       s["bagnold_residual_rms_relative"] = res_rms / u_surface;
       s["bagnold_residual_max_relative"] = res_max / u_surface;
       s["inertial_number_bagnold_fit"] = I_fit;
@@ -605,6 +695,17 @@ namespace granular
       s["velocity_ratio_dem_to_continuum"] = u_cont_surface > 0 ? u_surface / u_cont_surface : 0.0;
       s["solid_fraction_continuum"]   = dilatancy->solid_fraction(continuum.inertial_number());
       s["snapshots"]                  = double(n_snapshots);
+      s["base"]                       = c.base == dem::RoughBase::Kind::random ? "random" : "lattice";
+      s["base_coverage"]              = base_built.coverage;
+      auto mean_of = [](const std::vector<double> &x) {
+        double m = 0;
+        for (const double v : x)
+          m += v / double(x.size());
+        return m;
+      };
+      // Over the averaging window (dem/layering.h; docs/theory/dem.md §11).
+      s["layering_order_base"]        = mean_of(layering_base_avg);
+      s["layering_order_bulk"]        = mean_of(layering_bulk_avg);
       s["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
 
       ctx.log() << "  flow depth " << fmt(H / d) << " d, bulk phi = " << fmt(phi_b) << ", tau/szz = " << fmt(mu_zz)
@@ -613,7 +714,8 @@ namespace granular
                 << fmt(100 * res_rms / u_surface, 2) << " % of u_s, I = " << fmt(I_fit) << "\n  continuum mu(I): I = "
                 << fmt(continuum.inertial_number()) << ", u_s = " << fmt(u_cont_surface) << " m/s (DEM "
                 << fmt(u_surface) << " m/s); local DEM I = " << fmt(I_loc) << ", mu - mu_cal(I) = " << fmt(mu_res)
-                << "\n";
+                << "\n  layering order " << fmt(mean_of(layering_base_avg), 3) << " near the base, "
+                << fmt(mean_of(layering_bulk_avg), 3) << " in the bulk\n";
     }
   } // namespace
 

@@ -13,9 +13,11 @@
 #include <granular/calibration/report.h>
 #include <granular/cg/coarse_grainer.h>
 #include <granular/core/errors.h>
+#include <granular/core/interrupt.h>
 #include <granular/core/progress.h>
 #include <granular/core/run_context.h>
 #include <granular/core/scene.h>
+#include <granular/dem/rough_base.h>
 #include <granular/dem/servo.h>
 #include <granular/dem/system.h>
 #include <granular/io/csv.h>
@@ -333,14 +335,8 @@ namespace granular
 
       const int nwx = std::max(1, int(std::round(c.length_x))), nwy = std::max(1, int(std::round(c.length_y)));
       auto add_wall_layer = [&](double z0) {
-        std::vector<std::size_t> members;
-        for (int a = 0; a < nwx; ++a)
-          for (int b = 0; b < nwy; ++b)
-            members.push_back(sys.add_fixed_particle(
-              0, 0.5 * d,
-              Vector3((a + 0.5) * Lx / nwx, (b + 0.5 * (1 + (a % 2) * 0.5)) * Ly / nwy,
-                      z0 + c.wall_roughness * d * unit(rng))));
-        return members;
+        return dem::add_staggered_glued_layer(sys, box.lo, box.hi, nwx, nwy, z0, 0.5 * d,
+                                              c.wall_roughness * d, 0, rng);
       };
       add_wall_layer(0.0);
       const int    nmx = std::max(1, int(std::floor(Lx / (1.05 * d_max))));
@@ -400,165 +396,208 @@ namespace granular
                 << " glued wall spheres, " << c.contact_law << ", dt = " << dt << " s, k_n/(P d) = "
                 << k_contact / (c.pressure * d) << "\n";
 
-      // --- compaction without shear: the servo presses the loose lattice down
-      // until the wall force matches P A and the gap stops changing.
-      {
-        const double      t_p     = d * std::sqrt(c.density / c.pressure); // inertial time
-        const std::size_t n_chunk = std::max<std::size_t>(1, std::size_t(std::round(t_p / dt)));
-        const std::size_t max_chunks = 20000;
-        Progress progress("dem_shear_cell compaction", 1.0, ctx.is_root());
-        double   gap_old = wall_z(first_top, n_wall) - z_bottom;
-        std::size_t chunk = 0, quiet = 0;
-        for (; chunk < max_chunks && quiet < 5; ++chunk)
-          {
-            double f_mean = 0;
-            for (std::size_t s = 0; s < n_chunk; ++s)
-              {
-                sys.step();
-                const double f = sys.group_force(top).z();
-                f_mean += f / double(n_chunk);
-                sys.set_group_velocity(top, Vector3(0, 0, servo.update(f, dt)));
-              }
-            const double gap = wall_z(first_top, n_wall) - z_bottom;
-            const bool   settled =
-              std::abs(gap - gap_old) < 1e-3 * d && std::abs(f_mean / (c.pressure * A) - 1.0) < 0.05;
-            quiet   = settled ? quiet + 1 : 0;
-            gap_old = gap;
-            progress.update(0.0, "t = " + fmt(sys.time()) + " s, gap " + fmt(gap / d) +
-                                   " d, wall force / PA " + fmt(f_mean / (c.pressure * A)));
-          }
-        if (quiet < 5)
-          throw NumericalFailure("dem_shear_cell: the packing did not settle under P within " +
-                                 fmt(double(max_chunks) * t_p) + " s (gap " + fmt(gap_old / d) + " d)");
-        progress.finish("gap " + fmt(gap_old / d) + " d after " + fmt(sys.time()) + " s");
-      }
-
       std::vector<calibration::SteadyShearSample> samples;
       double V_previous = 0; // wall speed at the end of the previous rate [m/s]
       io::Json rates = io::Json::array();
       const auto t_start = std::chrono::steady_clock::now();
-      for (std::size_t r = 0; r < c.inertial_numbers.size(); ++r)
+
+      // SIGINT/SIGTERM (core/interrupt.h): the series of the rate being run,
+      // the rates done, and the DEM state with the servo's velocity and the
+      // rate index (DemSystem::load_checkpoint reads it) go out before the
+      // driver marks the summary "interrupted".
+      // The series of the rate being run lives out here: the handler runs
+      // after the loop's locals are gone.
+      const std::vector<std::string> series_columns{"time_s", "strain", "tau_Pa", "P_Pa", "phi",
+                                                    "shear_rate_per_s", "wall_gap_m", "wall_normal_stress_Pa"};
+      io::Table   table(series_columns);
+      std::size_t current_rate = 0;
+      std::string phase        = "compaction";
+      auto             write_interrupted = [&] {
+        io::Json &summary                 = ctx.summary();
+        summary["interrupted_during"]     = phase;
+        summary["rates"]                  = rates;
+        summary["rates_done"]             = double(samples.size());
+        summary["n_mobile_spheres"]       = double(n_mobile);
+        summary["time_step_s"]            = dt;
+        summary["time_reached_s"]         = sys.time();
+        summary["steps"]                  = double(sys.step_count());
+        summary["state_checkpoint"]       = "dem-shear-cell-state.ckp";
+        if (!ctx.is_root())
+          return;
+        if (table.n_rows() > 0)
+          table.write_csv(ctx.path("shear_cell_series_" + std::to_string(current_rate) + ".csv"));
+        sys.save_checkpoint(ctx.path("dem-shear-cell-state.ckp"),
+                            {{"rate_index", {double(current_rate)}},
+                             {"servo_velocity", {servo.velocity()}},
+                             {"previous_wall_speed", {V_previous}}});
+        ctx.log() << "dem_shear_cell: stopped during " << phase << " at t = " << fmt(sys.time()) << " s after "
+                  << samples.size() << " of " << c.inertial_numbers.size()
+                  << " rates; series and dem-shear-cell-state.ckp written\n";
+      };
+      try
         {
-          const double I_target = c.inertial_numbers[r];
-          const double gamma    = I_target * shear_rate_unit;
-          const double steps_per_output_d = c.strain_per_output / (gamma * dt);
-          const std::size_t steps_per_output = std::max<std::size_t>(1, std::size_t(std::round(steps_per_output_d)));
-          const auto   rate_start = std::chrono::steady_clock::now();
-          const double t0 = sys.time();
-          calibration::ShearCellSeries series;
-          series.label = "I = " + fmt(I_target, 3);
-          io::Table table({"time_s", "strain", "tau_Pa", "P_Pa", "phi", "shear_rate_per_s",
-                           "wall_gap_m", "wall_normal_stress_Pa"});
-          Progress progress("dem_shear_cell " + series.label, c.maximum_strain, ctx.is_root());
-          double next_check = c.minimum_strain;
-          calibration::SeriesAnalysis analysis;
-          std::vector<double>         wall_stress;
-          double V = 0;
-          for (;;)
+          // --- compaction without shear: the servo presses the loose lattice down
+          // until the wall force matches P A and the gap stops changing.
+          {
+            const double      t_p     = d * std::sqrt(c.density / c.pressure); // inertial time
+            const std::size_t n_chunk = std::max<std::size_t>(1, std::size_t(std::round(t_p / dt)));
+            const std::size_t max_chunks = 20000;
+            Progress progress("dem_shear_cell compaction", 1.0, ctx.is_root());
+            double   gap_old = wall_z(first_top, n_wall) - z_bottom;
+            std::size_t chunk = 0, quiet = 0;
+            for (; chunk < max_chunks && quiet < 5; ++chunk)
+              {
+                double f_mean = 0;
+                for (std::size_t s = 0; s < n_chunk; ++s)
+                  {
+                    sys.step();
+                    const double f = sys.group_force(top).z();
+                    f_mean += f / double(n_chunk);
+                    sys.set_group_velocity(top, Vector3(0, 0, servo.update(f, dt)));
+                  }
+                const double gap = wall_z(first_top, n_wall) - z_bottom;
+                const bool   settled =
+                  std::abs(gap - gap_old) < 1e-3 * d && std::abs(f_mean / (c.pressure * A) - 1.0) < 0.05;
+                quiet   = settled ? quiet + 1 : 0;
+                gap_old = gap;
+                progress.update(0.0, "t = " + fmt(sys.time()) + " s, gap " + fmt(gap / d) +
+                                       " d, wall force / PA " + fmt(f_mean / (c.pressure * A)));
+              }
+            if (quiet < 5)
+              throw NumericalFailure("dem_shear_cell: the packing did not settle under P within " +
+                                     fmt(double(max_chunks) * t_p) + " s (gap " + fmt(gap_old / d) + " d)");
+            progress.finish("gap " + fmt(gap_old / d) + " d after " + fmt(sys.time()) + " s");
+          }
+
+          for (std::size_t r = 0; r < c.inertial_numbers.size(); ++r)
             {
-              // Wall velocity: the imposed γ̇ times the current wall gap, reached by a
-              // linear ramp from the previous rate's over Ramp strain (default 0.1; an impulsive
-              // start at I ~ 1 crushes the first layer: overlap explosion).
-              const double gap = wall_z(first_top, n_wall) - z_bottom;
-              V = gamma * gap;
-              double f_wall = 0; // mean wall force over the output interval
-              for (std::size_t s = 0; s < steps_per_output; ++s)
+              const double I_target = c.inertial_numbers[r];
+              const double gamma    = I_target * shear_rate_unit;
+              const double steps_per_output_d = c.strain_per_output / (gamma * dt);
+              const std::size_t steps_per_output = std::max<std::size_t>(1, std::size_t(std::round(steps_per_output_d)));
+              const auto   rate_start = std::chrono::steady_clock::now();
+              const double t0 = sys.time();
+              calibration::ShearCellSeries series;
+              series.label = "I = " + fmt(I_target, 3);
+              table        = io::Table(series_columns);
+              current_rate = r;
+              phase         = "rate " + std::to_string(r) + " (" + series.label + ")";
+              Progress progress("dem_shear_cell " + series.label, c.maximum_strain, ctx.is_root());
+              double next_check = c.minimum_strain;
+              calibration::SeriesAnalysis analysis;
+              std::vector<double>         wall_stress;
+              double V = 0;
+              for (;;)
                 {
-                  sys.step();
-                  const double f    = sys.group_force(top).z();
-                  const double ramp = std::min(1.0, gamma * (sys.time() - t0) / c.ramp_strain);
-                  f_wall += f / double(steps_per_output);
-                  sys.set_group_velocity(top, Vector3(V_previous + ramp * (V - V_previous), 0,
-                                                      servo.update(f, dt)));
-                }
-              wall_stress.push_back(f_wall / A);
-              const double z_t = wall_z(first_top, n_wall);
-              const BulkState b = coarse_grain_bulk(sys, z_bottom + c.wall_margin * d,
-                                                    z_t - c.wall_margin * d, c.cg_width * d);
-              const double t      = sys.time() - t0;
-              const double strain = gamma * t;
-              if (!(b.pressure > 0.0) || !std::isfinite(b.tau))
-                throw NumericalFailure("dem_shear_cell " + series.label + ": bulk pressure " +
-                                       std::to_string(b.pressure) + " Pa at strain " +
-                                       std::to_string(strain) + " (the packing lost contact)");
-              series.time.push_back(t);
-              series.shear_stress.push_back(b.tau);
-              series.pressure.push_back(b.pressure);
-              series.solid_fraction.push_back(b.phi);
-              series.shear_rate.push_back(std::max(0.0, b.shear_rate));
-              table.add_row({t, strain, b.tau, b.pressure, b.phi, b.shear_rate, z_t - z_bottom,
-                             wall_stress.back()});
-              progress.update(strain, "step " + std::to_string(sys.step_count()) + ", gap " +
-                                        fmt((z_t - z_bottom) / d) + " d, phi " + fmt(b.phi) +
-                                        ", mu " + fmt(b.tau / b.pressure));
-              if (strain >= next_check)
-                {
-                  next_check += c.check_interval;
-                  analysis = calibration::analyse_shear_cell_series(series, grains);
-                  if (analysis.steady)
+                  // Wall velocity: the imposed γ̇ times the current wall gap, reached by a
+                  // linear ramp from the previous rate's over Ramp strain (default 0.1; an impulsive
+                  // start at I ~ 1 crushes the first layer: overlap explosion).
+                  const double gap = wall_z(first_top, n_wall) - z_bottom;
+                  V = gamma * gap;
+                  double f_wall = 0; // mean wall force over the output interval
+                  for (std::size_t s = 0; s < steps_per_output; ++s)
                     {
-                      // The servo must have caught up: the mean wall stress over the
-                      // window equals P within the tolerance plus 3 batch-means SEs
-                      // (collisional flows at large I have a very noisy wall force).
-                      const std::vector<double> window(wall_stress.begin() + long(analysis.start_index),
-                                                       wall_stress.end());
-                      const std::size_t nb = 20, per = window.size() / nb;
-                      double mean = 0, var = 0;
-                      std::vector<double> batch(nb, 0.0);
-                      for (std::size_t b = 0; b < nb; ++b)
+                      sys.step();
+                      const double f    = sys.group_force(top).z();
+                      const double ramp = std::min(1.0, gamma * (sys.time() - t0) / c.ramp_strain);
+                      f_wall += f / double(steps_per_output);
+                      sys.set_group_velocity(top, Vector3(V_previous + ramp * (V - V_previous), 0,
+                                                          servo.update(f, dt)));
+                    }
+                  wall_stress.push_back(f_wall / A);
+                  const double z_t = wall_z(first_top, n_wall);
+                  const BulkState b = coarse_grain_bulk(sys, z_bottom + c.wall_margin * d,
+                                                        z_t - c.wall_margin * d, c.cg_width * d);
+                  const double t      = sys.time() - t0;
+                  const double strain = gamma * t;
+                  if (!(b.pressure > 0.0) || !std::isfinite(b.tau))
+                    throw NumericalFailure("dem_shear_cell " + series.label + ": bulk pressure " +
+                                           std::to_string(b.pressure) + " Pa at strain " +
+                                           std::to_string(strain) + " (the packing lost contact)");
+                  series.time.push_back(t);
+                  series.shear_stress.push_back(b.tau);
+                  series.pressure.push_back(b.pressure);
+                  series.solid_fraction.push_back(b.phi);
+                  series.shear_rate.push_back(std::max(0.0, b.shear_rate));
+                  table.add_row({t, strain, b.tau, b.pressure, b.phi, b.shear_rate, z_t - z_bottom,
+                                 wall_stress.back()});
+                  progress.update(strain, "step " + std::to_string(sys.step_count()) + ", gap " +
+                                            fmt((z_t - z_bottom) / d) + " d, phi " + fmt(b.phi) +
+                                            ", mu " + fmt(b.tau / b.pressure));
+                  if (strain >= next_check)
+                    {
+                      next_check += c.check_interval;
+                      analysis = calibration::analyse_shear_cell_series(series, grains);
+                      if (analysis.steady)
                         {
-                          for (std::size_t k = 0; k < per; ++k)
-                            batch[b] += window[window.size() - nb * per + b * per + k] / double(per);
-                          mean += batch[b] / double(nb);
+                          // The servo must have caught up: the mean wall stress over the
+                          // window equals P within the tolerance plus 3 batch-means SEs
+                          // (collisional flows at large I have a very noisy wall force).
+                          const std::vector<double> window(wall_stress.begin() + long(analysis.start_index),
+                                                           wall_stress.end());
+                          const std::size_t nb = 20, per = window.size() / nb;
+                          double mean = 0, var = 0;
+                          std::vector<double> batch(nb, 0.0);
+                          for (std::size_t b = 0; b < nb; ++b)
+                            {
+                              for (std::size_t k = 0; k < per; ++k)
+                                batch[b] += window[window.size() - nb * per + b * per + k] / double(per);
+                              mean += batch[b] / double(nb);
+                            }
+                          for (const double x : batch)
+                            var += (x - mean) * (x - mean) / double(nb - 1);
+                          const double se = std::sqrt(var / double(nb));
+                          if (std::abs(mean - c.pressure) <= c.pressure_tolerance * c.pressure + 3.0 * se)
+                            break;
+                          analysis.steady = false;
+                          analysis.diagnostics += "wall normal stress: mean " + fmt(mean) + " +- " +
+                                                  fmt(se, 2) + " Pa over the window, not within " +
+                                                  fmt(c.pressure_tolerance) + " P + 3 SE of P = " +
+                                                  fmt(c.pressure) + " Pa (servo still moving)\n";
                         }
-                      for (const double x : batch)
-                        var += (x - mean) * (x - mean) / double(nb - 1);
-                      const double se = std::sqrt(var / double(nb));
-                      if (std::abs(mean - c.pressure) <= c.pressure_tolerance * c.pressure + 3.0 * se)
-                        break;
-                      analysis.steady = false;
-                      analysis.diagnostics += "wall normal stress: mean " + fmt(mean) + " +- " +
-                                              fmt(se, 2) + " Pa over the window, not within " +
-                                              fmt(c.pressure_tolerance) + " P + 3 SE of P = " +
-                                              fmt(c.pressure) + " Pa (servo still moving)\n";
+                    }
+                  if (strain >= c.maximum_strain)
+                    {
+                      if (ctx.is_root())
+                        table.write_csv(ctx.path("shear_cell_series_" + std::to_string(r) + ".csv"));
+                      throw NumericalFailure(
+                        "dem_shear_cell " + series.label + ": no steady state within the time limit "
+                        "(Maximum strain = " + fmt(c.maximum_strain) + ", t = " + fmt(t) +
+                        " s). Diagnostics:\n" + analysis.diagnostics);
                     }
                 }
-              if (strain >= c.maximum_strain)
-                {
-                  if (ctx.is_root())
-                    table.write_csv(ctx.path("shear_cell_series_" + std::to_string(r) + ".csv"));
-                  throw NumericalFailure(
-                    "dem_shear_cell " + series.label + ": no steady state within the time limit "
-                    "(Maximum strain = " + fmt(c.maximum_strain) + ", t = " + fmt(t) +
-                    " s). Diagnostics:\n" + analysis.diagnostics);
-                }
+              const double seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - rate_start).count();
+              progress.finish("steady after strain " + fmt(gamma * (sys.time() - t0)));
+              if (ctx.is_root())
+                table.write_csv(ctx.path("shear_cell_series_" + std::to_string(r) + ".csv"));
+              analysis.sample.label = series.label;
+              samples.push_back(analysis.sample);
+              V_previous = V;
+              const auto &s = analysis.sample;
+              ctx.log() << "  " << series.label << ": I = " << fmt(s.inertial_number.value) << ", mu = "
+                        << fmt(s.friction.value) << " +- " << fmt(s.friction.standard_error, 2)
+                        << ", phi = " << fmt(s.solid_fraction.value) << ", P = " << fmt(s.pressure.value)
+                        << " Pa, strain " << fmt(gamma * (sys.time() - t0)) << " in "
+                        << format_duration(seconds) << "\n";
+              io::Json row = io::Json::object();
+              row["target_inertial_number"]   = I_target;
+              row["inertial_number"]          = s.inertial_number.value;
+              row["friction"]                 = s.friction.value;
+              row["friction_standard_error"]  = s.friction.standard_error;
+              row["solid_fraction"]           = s.solid_fraction.value;
+              row["pressure_Pa"]              = s.pressure.value;
+              row["wall_speed_m_per_s"]       = V;
+              row["strain_run"]               = gamma * (sys.time() - t0);
+              row["steps"]                    = double(sys.step_count());
+              row["wall_time_s"]              = seconds;
+              rates.push_back(row);
             }
-          const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - rate_start).count();
-          progress.finish("steady after strain " + fmt(gamma * (sys.time() - t0)));
-          if (ctx.is_root())
-            table.write_csv(ctx.path("shear_cell_series_" + std::to_string(r) + ".csv"));
-          analysis.sample.label = series.label;
-          samples.push_back(analysis.sample);
-          V_previous = V;
-          const auto &s = analysis.sample;
-          ctx.log() << "  " << series.label << ": I = " << fmt(s.inertial_number.value) << ", mu = "
-                    << fmt(s.friction.value) << " +- " << fmt(s.friction.standard_error, 2)
-                    << ", phi = " << fmt(s.solid_fraction.value) << ", P = " << fmt(s.pressure.value)
-                    << " Pa, strain " << fmt(gamma * (sys.time() - t0)) << " in "
-                    << format_duration(seconds) << "\n";
-          io::Json row = io::Json::object();
-          row["target_inertial_number"]   = I_target;
-          row["inertial_number"]          = s.inertial_number.value;
-          row["friction"]                 = s.friction.value;
-          row["friction_standard_error"]  = s.friction.standard_error;
-          row["solid_fraction"]           = s.solid_fraction.value;
-          row["pressure_Pa"]              = s.pressure.value;
-          row["wall_speed_m_per_s"]       = V;
-          row["strain_run"]               = gamma * (sys.time() - t0);
-          row["steps"]                    = double(sys.step_count());
-          row["wall_time_s"]              = seconds;
-          rates.push_back(row);
+        }
+      catch (const Interrupted &)
+        {
+          write_interrupted();
+          throw;
         }
 
       const calibration::CalibrationResult result = calibration::calibrate(samples, grains, source.str());

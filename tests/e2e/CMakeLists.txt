@@ -222,6 +222,26 @@ granular_e2e(dem_chute_tiny
   -- ${granular} ${params}/dem-chute-tiny.prm --output ${work}/dem_chute_tiny)
 
 # A calibration for other grains than the DEM's is bad input (exit 2).
+# SIGTERM / SIGINT in a long DEM run (a batch system's time limit, Ctrl-C):
+# exit 143 / 130, summary.json "interrupted" with the figures reached, and
+# the series, a last snapshot and the DEM state (DemSystem checkpoint) kept.
+granular_e2e(dem_chute_sigterm
+  --exit 143 --status ${work}/dem_chute_sigterm interrupted --stderr "stopped by SIGTERM"
+  --file ${work}/dem_chute_sigterm dem-chute-series.csv --file ${work}/dem_chute_sigterm dem-chute-state.ckp
+  --file ${work}/dem_chute_sigterm dem-chute.pvd
+  --above ${work}/dem_chute_sigterm time_reached_tau 0 --above ${work}/dem_chute_sigterm layering_order_bulk 0
+  -- ${GRANULAR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/probe/interrupt.py --signal TERM --after 3
+     --dir ${work}/dem_chute_sigterm
+     -- ${granular} ${params}/dem-chute-tiny.prm --set "DEM chute/Maximum time=100000"
+        --output ${work}/dem_chute_sigterm)
+granular_e2e(dem_shear_cell_sigint
+  --exit 130 --status ${work}/dem_shear_cell_sigint interrupted --stderr "stopped by SIGINT"
+  --file ${work}/dem_shear_cell_sigint dem-shear-cell-state.ckp
+  --above ${work}/dem_shear_cell_sigint time_reached_s 0
+  -- ${GRANULAR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/probe/interrupt.py --signal INT --after 3
+     --dir ${work}/dem_shear_cell_sigint
+     -- ${granular} ${params}/dem-shear-cell-tiny.prm --set "Shear cell/Maximum strain=10000"
+        --output ${work}/dem_shear_cell_sigint)
 granular_e2e(bad_dem_chute_calibration
   --exit 2 --stderr "Grain diameter" --absent ${work}/bad_dem_chute_calibration
   -- ${granular} ${params}/dem-chute-tiny.prm --set "Rheology/mu(I)/Grain diameter=0.5e-3"
