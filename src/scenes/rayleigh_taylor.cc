@@ -6,6 +6,7 @@
 // the interface analysis (analysis/): z(x), its spectrum A(k, t); at the end
 // every mode's growth rate n(k), the fastest k_c, the onset time and the
 // yield parameter Y, beside the linear theory for the same box.
+#include "fingering_report.h"
 #include "rayleigh_taylor_setup.h"
 
 #include <granular/analysis/fingering_analysis.h>
@@ -297,104 +298,36 @@ namespace granular
       s["interface_amplitude_final_m"]   = r.amplitude.back();
       const std::vector<double> vh = r.statistics.column("volume_heavy_m");
       s["volume_heavy_final_m"] = vh.empty() ? r.volume0_heavy : vh.back();
-      analysis::InterfaceHistory history;
-      for (std::size_t i = 0; i < r.times.size(); ++i)
-        history.add(r.times[i], r.spectra[i]);
-      analysis::FingeringOptions options = setup.fit;
+      FingeringReportOptions o;
+      o.fit = setup.fit;
       // Default: 8 finest cells, and no shorter than the seeded noise. Modes
       // outside the seeded band start at round-off and grow by the coupling
       // of seeded ones, at the sum of their rates: not linear growth.
-      const double lambda_min = options.minimum_wavelength > 0 ?
-                                  options.minimum_wavelength :
-                                  std::max(8 * min_cell, setup.shortest_seeded_wavelength() * (1 - 1e-9));
-      options.minimum_wavelength = lambda_min;
-      const analysis::FingeringAnalysis   fa   = analysis::analyse_fingering(history, r.amplitude, options);
-      const std::vector<analysis::GrowthFit> &fits = fa.fits;
-      const auto &k = fa.k;
-      // n(k) of every mode beside the theory's for the same box.
-      io::Table dispersion({"k_per_m", "n_simulated_per_s", "n_error_per_s", "valid", "onset_time_s",
-                            "n_theory_per_s"});
-      for (std::size_t m = 0; m < k.size(); ++m)
-        {
-          double n_theory = 0;
-          if (prediction.available)
-            for (std::size_t j = 0; j < prediction.k_per_m.size(); ++j)
-              if (std::abs(prediction.k_per_m[j] - k[m]) < 1e-9 * k[m])
-                n_theory = prediction.n_per_s[j];
-          dispersion.add_row({k[m], fits[m].growth_rate, fits[m].growth_rate_error, fits[m].valid ? 1.0 : 0.0,
-                              fits[m].onset_time, n_theory});
-        }
-      const std::size_t mode_c  = fa.mode_c;
-      const bool        growing = fa.growing;
-      s["fit_samples_window_s"]   = std::vector<double>{fa.fit_begin, fa.linear_regime_end};
-      s["linear_regime_left"]     = fa.linear_regime_cut;
-      if (!fa.why_not.empty())
-        s["fit"] = fa.why_not;
-      if (!fa.dominant_k.empty())
-        {
-          // Thesis observation (i): the dominant wavelength settles and stays.
-          const std::size_t half = fa.dominant_k.size() / 2;
-          double            lo = fa.dominant_k[half], hi = lo;
-          for (std::size_t i = half; i < fa.dominant_k.size(); ++i)
-            lo = std::min(lo, fa.dominant_k[i]), hi = std::max(hi, fa.dominant_k[i]);
-          s["dominant_lambda_mm_late_linear"] = std::vector<double>{1e3 / hi, 1e3 / lo};
-          s["dominant_lambda_mm_at_linear_end"] = 1e3 / fa.dominant_k.back();
-        }
-      s["minimum_wavelength_mm"] = 1e3 * lambda_min;
-      if (setup.seeded_wavelength > 0)
-        {
-          std::size_t ms = 0;
-          for (std::size_t m = 0; m < k.size(); ++m)
-            if (std::abs(1 / k[m] - setup.seeded_wavelength) < std::abs(1 / k[ms] - setup.seeded_wavelength))
-              ms = m;
-          s["seeded_mode_lambda_mm"]         = 1e3 / k[ms];
-          s["seeded_mode_n_per_s"]           = fits[ms].growth_rate;
-          s["seeded_mode_n_error_per_s"]     = fits[ms].growth_rate_error;
-          s["seeded_mode_fit_valid"]         = fits[ms].valid;
-          s["seeded_mode_fit_window_s"]      = std::vector<double>{fits[ms].t_begin, fits[ms].t_end};
-          const double nt                    = dispersion.at(ms, 5);
-          if (nt > 0)
-            {
-              s["seeded_mode_n_theory_per_s"]    = nt;
-              s["seeded_mode_relative_error"]    = (fits[ms].growth_rate - nt) / nt;
-            }
-        }
-      s["fingering"] = growing;
-      if (growing)
-        {
-          const analysis::GrowthFit &f = fits[mode_c];
-          s["k_c_per_mm"]        = k[mode_c] * 1e-3;
-          s["lambda_c_mm"]       = 1e3 / k[mode_c];
-          s["k_c_interpolated_per_mm"]       = fa.k_c_interpolated * 1e-3;
-          s["k_c_interpolated_error_per_mm"] = fa.k_c_interpolated_error * 1e-3;
-          s["lambda_c_interpolated_mm"]      = 1e3 / fa.k_c_interpolated;
-          s["n_c_per_s"]         = f.growth_rate;
-          s["n_c_error_per_s"]   = f.growth_rate_error;
-          s["onset_time_s"]      = f.onset_time;
-          s["fit_window_s"]      = std::vector<double>{f.t_begin, f.t_end};
-          if (prediction.available)
-            s["n_c_relative_error_to_theory"] =
-              (f.growth_rate - dispersion.at(mode_c, 5)) / dispersion.at(mode_c, 5);
-          // Y at onset: the mean contact pressure on the interface then,
-          // with the measured λ_c.
-          const auto &times = history.times();
-          std::size_t i     = 0;
-          while (i + 1 < times.size() && times[i + 1] <= f.onset_time)
-            ++i;
-          stability::YieldInput yi;
-          yi.rho_H = setup.heavy.bulk_density(), yi.rho_L = setup.light.bulk_density(), yi.phi = 1.0;
-          const double dr = yi.rho_H - yi.rho_L;
-          yi.g        = dr > 0 ? (setup.net_weight(setup.heavy, setup.support.heavy) -
+      o.fit.minimum_wavelength = o.fit.minimum_wavelength > 0 ?
+                                   o.fit.minimum_wavelength :
+                                   std::max(8 * min_cell, setup.shortest_seeded_wavelength() * (1 - 1e-9));
+      o.seeded_wavelength = setup.seeded_wavelength;
+      o.plot_prefix       = "rayleigh-taylor";
+      o.snapshots         = setup.snapshots;
+      // Y with the net weight difference the gas leaves the two media.
+      o.yield.rho_H = setup.heavy.bulk_density(), o.yield.rho_L = setup.light.bulk_density(), o.yield.phi = 1.0;
+      const double dr = o.yield.rho_H - o.yield.rho_L;
+      o.yield.g       = dr > 0 ? (setup.net_weight(setup.heavy, setup.support.heavy) -
                             setup.net_weight(setup.light, setup.support.light)) / dr :
                                  0.0;
-          yi.lambda_c = 1.0 / k[mode_c];
-          yi.mu_s     = setup.yield_mu_s;
-          yi.Y_c      = setup.yield_critical;
-          s["interface_pressure_at_onset_Pa"] = r.pressure[i];
-          s["Y_at_onset"]                     = stability::yield_parameter(yi, r.pressure[i]);
-        }
-      else
-        s["k_c_per_mm"] = 0.0;
+      o.yield.mu_s = setup.yield_mu_s;
+      o.yield.Y_c  = setup.yield_critical;
+      FingeringTheory theory;
+      theory.available = prediction.available;
+      theory.k_per_m   = prediction.k_per_m;
+      theory.n_per_s   = prediction.n_per_s;
+      const FingeringReport report =
+        write_fingering_report(ctx, {r.times, r.spectra, r.profiles, r.pressure, r.amplitude}, theory, o);
+      const analysis::FingeringAnalysis      &fa   = report.analysis;
+      const std::vector<analysis::GrowthFit> &fits = fa.fits;
+      const auto                             &k    = fa.k;
+      const std::size_t                       mode_c  = fa.mode_c;
+      const bool                              growing = fa.growing;
       ctx.log() << "rayleigh_taylor: " << r.steps << " steps, " << r.linear << " FGMRES iterations, "
                 << wall_time << " s; volume errors heavy " << r.max_volume_error_heavy << ", light "
                 << r.max_volume_error_light << "; "
@@ -407,69 +340,14 @@ namespace granular
                 << "\n";
       if (!ctx.is_root())
         return;
-      dispersion.write_csv(ctx.path("growth-rates.csv"));
-      write_plots(ctx, r, history, fa);
+      write_plots(ctx, r, report.history, fa);
     }
 
-    void RayleighTaylorScene::write_plots(RunContext &ctx, const Record &r, const analysis::InterfaceHistory &history,
-                                          const analysis::FingeringAnalysis &fa) const
+    void RayleighTaylorScene::write_plots(RunContext &ctx, const Record &r, const analysis::InterfaceHistory &,
+                                          const analysis::FingeringAnalysis &) const
     {
-      const std::vector<analysis::GrowthFit> &fits   = fa.fits;
-      const std::size_t                       mode_c = fa.mode_c;
-      // Interface snapshots, evenly spaced in time (thesis Fig. 6.3/6.4).
-      io::Plot snap("Interface z(x)", "x [mm]", "z [mm]");
-      const std::size_t n = r.profiles.size();
-      for (unsigned int j = 0; j < setup.snapshots && n > 0; ++j)
-        {
-          const std::size_t i = setup.snapshots == 1 ? n - 1 : j * (n - 1) / (setup.snapshots - 1);
-          std::vector<double> x, z;
-          for (std::size_t p = 0; p < r.profiles[i].x.size(); ++p)
-            x.push_back(1e3 * r.profiles[i].x[p]), z.push_back(1e3 * r.profiles[i].z[p]);
-          std::ostringstream label;
-          label << "t = " << r.times[i] << " s";
-          snap.add({label.str(), x, z, "-"});
-          if (setup.snapshots == 1)
-            break;
-        }
-      snap.write_png(ctx.path("rayleigh-taylor-interface.png"));
-
-      // A(k_c, t) and its fit (thesis Fig. 6.5).
-      const std::vector<double> t = history.times(), a = history.amplitude_series(mode_c);
-      const analysis::GrowthFit &f = fits[mode_c];
-      std::ostringstream         title;
-      title << "Amplitude of lambda = " << 1e3 / history.wavenumbers()[mode_c] << " mm";
-      io::Plot amp(title.str(), "t [s]", "A(k, t) [m]");
-      amp.add({"simulation", t, a, "o"});
-      if (f.points > 0)
-        {
-          std::vector<double> tf, af;
-          for (double tt = f.onset_time; tt <= f.t_end * (1 + 1e-12); tt += (f.t_end - f.onset_time) / 50 + 1e-300)
-            tf.push_back(tt), af.push_back(std::exp(f.log_amplitude0 + f.growth_rate * tt));
-          std::ostringstream l;
-          l << "fit: n = " << f.growth_rate << " 1/s, onset " << f.onset_time << " s";
-          amp.add({l.str(), tf, af, "-"});
-          amp.add({"plateau", {t.front(), f.onset_time}, {f.plateau, f.plateau}, "--"});
-        }
-      amp.log_y();
-      amp.write_png(ctx.path("rayleigh-taylor-amplitude.png"));
-
-      // n(k) against the theory for the same box (thesis Fig. 6.6).
-      io::Plot disp("Growth rate n(k)", "k [1/mm]", "n [1/s]");
-      std::vector<double> ks, ns, es;
-      for (std::size_t m = 0; m < fits.size(); ++m)
-        if (fits[m].valid)
-          ks.push_back(1e-3 * history.wavenumbers()[m]), ns.push_back(fits[m].growth_rate),
-            es.push_back(fits[m].growth_rate_error);
-      disp.add({"simulation (valid fits)", ks, ns, "o", es});
-      if (prediction.available)
-        {
-          std::vector<double> kt;
-          for (const double k : prediction.k_per_m)
-            kt.push_back(1e-3 * k);
-          disp.add({"linear theory, same box", kt, prediction.n_per_s, "s-"});
-        }
-      disp.write_png(ctx.path("rayleigh-taylor-dispersion.png"));
-
+      // The interface, amplitude and dispersion plots are the shared
+      // fingering report's; the velocity history is this scene's own.
       io::Plot vrms("Root-mean-square velocity", "t [s]", "v_rms [m/s]");
       vrms.add({"v_rms", r.statistics.column("time_s"), r.statistics.column("v_rms_m_per_s"), "-"}).log_y();
       vrms.write_png(ctx.path("rayleigh-taylor-vrms.png"));
