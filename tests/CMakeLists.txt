@@ -24,5 +24,6 @@ add_test(NAME continuum:mpi_two_ranks COMMAND mpirun --allow-run-as-root --overs
 add_test(NAME continuum:mpi_two_ranks_chute
   COMMAND mpirun --allow-run-as-root --oversubscribe -np 2 $<TARGET_FILE:test_continuum> "[mpi]")
 granular_tests(calibration DEALII LABELS slow)
+granular_tests(scenes DEALII)
 
 add_subdirectory(e2e)

@@ -1,0 +1,48 @@
+#ifndef granular_scenes_dem_fingering_sample_h
+#define granular_scenes_dem_fingering_sample_h
+
+// One sample of a particle fingering run: a species-tagged frame (our DEM
+// or a LIGGGHTS/LAMMPS dump) coarse grained on a grid in the container's
+// frame, the fraction of the upper medium per cell, the interface z(x),
+// its spectrum and the granular pressure on it. Shared by the simulating
+// and the dump-reading modes of the dem_fingering scene.
+
+#include <granular/analysis/interface.h>
+#include <granular/analysis/spectrum.h>
+#include <granular/cg/snapshot.h>
+
+#include <vector>
+
+namespace granular
+{
+  struct FingeringGrid
+  {
+    int    dimension = 2;      ///< 2: disks in x-y (up = y); 3: spheres (up = z)
+    double x_lo = 0, x_hi = 0; ///< [m] between the side walls (container frame)
+    double z_lo = 0, z_hi = 0; ///< [m] floor to above the bed (container frame)
+    double y_lo = 0, y_hi = 0; ///< [m] 3D: the slab's depth (averaged over)
+    double spacing = 0;        ///< [m] grid cell edge
+    double width   = 0;        ///< [m] CG Gaussian standard deviation
+    int    upper_type = 2;     ///< particle type of the medium that starts on top
+    /// Cells with a solid fraction below this are empty (above the bed,
+    /// voids): they take the value of the nearest cell below them.
+    double empty_solid_fraction = 0.05;
+    double disk_thickness = 0; ///< [m] 2D: CG pressures per length are divided by it
+    bool   spectrum_from_contour = false;
+    double wall_margin = 0;    ///< [m]
+  };
+
+  struct FingeringSampleResult
+  {
+    analysis::InterfaceProfile profile; ///< z in the container frame
+    analysis::Spectrum         spectrum;
+    double pressure = 0;       ///< [Pa] mean CG pressure on the interface
+    double solid_fraction = 0; ///< mean over the non-empty cells
+    double mean_height_upper = 0, mean_height_lower = 0; ///< [m] volume-weighted, container frame
+  };
+
+  /// `offset` [m]: the container's displacement along up at the frame's time.
+  FingeringSampleResult sample_fingering(const cg::Snapshot &frame, const FingeringGrid &grid, double offset);
+} // namespace granular
+
+#endif
