@@ -12,6 +12,7 @@ namespace granular
   std::unique_ptr<Scene> make_chute_ill_posedness_scene();
   std::unique_ptr<Scene> make_dem_shear_cell_scene();
   std::unique_ptr<Scene> make_dem_chute_scene();
+  std::unique_ptr<Scene> make_dem_fingering_scene();
   std::unique_ptr<Scene> make_plane_shear_scene();
   std::unique_ptr<Scene> make_bingham_poiseuille_scene();
 
@@ -47,6 +48,11 @@ namespace granular
        "DEM flow down a rough incline (Silbert et al. 2001 set-up) to steady state; CG "
        "profiles, Bagnold fit, bulk phi, comparison with the continuum mu(I) chute.",
        &make_dem_chute_scene},
+      {"dem_fingering",
+       "DEM Rayleigh-Taylor fingering of a heavy-small layer over a light-large one in a vibrated, "
+       "gas-fluidized bed (mean-field gas, thesis ch. 6), or of a LIGGGHTS/LAMMPS dump series: "
+       "species CG interface, spectrum, n(k), k_c, onset, Y.",
+       &make_dem_fingering_scene},
       {"plane_shear",
        "Simple shear of a mu(I) layer between plates at imposed normal stress (continuum "
        "Stokes solver): uniform I, checks tau/P = mu(I), the linear profile and phi(I).",

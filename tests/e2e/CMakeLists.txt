@@ -374,3 +374,4 @@ granular_e2e(bingham_poiseuille_hdf5
 include(probe_cases.cmake)
 # The two-phase Rayleigh-Taylor scene.
 include(rayleigh_taylor.cmake)
+include(dem_fingering.cmake)

@@ -1,0 +1,721 @@
+// Scene `dem_fingering`: the particle model of the granular Rayleigh–Taylor
+// instability (thesis ch. 6): a layer of heavy-small grains over light-large
+// ones in a vertically vibrated container, fluidized by an upward gas flow
+// (mean-field gas, dem/gas_mean_field.h, instead of the thesis' CFD). At
+// every output time the species are coarse grained on a grid in the
+// container's frame; the fraction of the upper medium gives the interface
+// z(x), its spectrum and the granular pressure on it (dem_fingering_sample.h),
+// and the run ends in the same fingering report as the continuum
+// rayleigh_taylor scene (fingering_report.h): k_c, n(k), onset, Y.
+// Mode `dump` reads a species-tagged LIGGGHTS/LAMMPS dump series instead
+// of simulating, so an external run enters the same analysis
+// (docs/theory/dem_fingering.md).
+#include "dem_fingering_sample.h"
+#include "fingering_fit_parameters.h"
+#include "fingering_report.h"
+
+#include <granular/analysis/interface.h>
+#include <granular/calibration/dem_snapshot.h>
+#include <granular/cg/lammps_dump.h>
+#include <granular/core/errors.h>
+#include <granular/core/interrupt.h>
+#include <granular/core/progress.h>
+#include <granular/core/run_context.h>
+#include <granular/core/scene.h>
+#include <granular/dem/bed.h>
+#include <granular/dem/gas_mean_field.h>
+#include <granular/dem/parameters.h>
+#include <granular/dem/snapshot_writers.h>
+#include <granular/dem/system.h>
+#include <granular/io/csv.h>
+#include <granular/io/json.h>
+#include <granular/io/plot.h>
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/utilities.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <random>
+#include <sstream>
+
+namespace granular
+{
+  namespace
+  {
+    using dealii::ParameterHandler;
+    namespace Patterns = dealii::Patterns;
+    using dem::Vector3;
+
+    struct FingeringSettings
+    {
+      bool   dump_mode = false;
+      double width = 0.2, depth = 0.01, light_height = 0.1, heavy_height = 0.1, fill_fraction = 0;
+      bool   heavy_on_top = true;
+      double amplitude = 1e-3, frequency = 10;
+      double superficial_velocity = 1.13, velocity_over_umf = 0, gas_cell = 5e-3, gas_update = 1e-3;
+      bool   pressure_gradient_force = true;
+      dem::GasProperties gas;
+      double settling_time = 2, end_time = 5, output_interval = 0.1, snapshot_interval = 1;
+      double cg_width = 0, grid_spacing = 0, wall_margin = 0;
+      bool   spectrum_from_contour = false;
+      unsigned snapshots = 6, seed = 1;
+      analysis::FingeringOptions fit;
+      double yield_mu_s = 0.38, yield_critical = 15.7;
+      std::vector<std::string> dump_files, contact_files;
+      double dump_timestep = 0;
+      int    dump_upper_type = 2;
+    };
+
+    /// What the run collects at the output times.
+    struct Record
+    {
+      io::Table statistics{{"time_s", "step", "container_offset_m", "interface_mean_m", "interface_amplitude_m",
+                            "interface_amplitude_smoothed_m", "mean_height_upper_m", "mean_height_lower_m", "solid_fraction", "kinetic_energy_J",
+                            "gas_pressure_drop_Pa", "bed_weight_per_area_Pa", "interface_pressure_Pa",
+                            "yield_parameter_dominant", "lost_particles", "wall_time_s"}};
+      io::Table interface{{"time_s", "x_m", "z_m"}};
+      io::Table spectrum{{"time_s", "k_per_m", "amplitude_m"}};
+      std::vector<double>                     times, pressure;
+      std::vector<double>                     amplitude;     ///< [m] peak-to-peak of the smoothed interface
+      std::vector<double>                     raw_amplitude; ///< [m] peak-to-peak of z(x)
+      std::vector<analysis::Spectrum>         spectra;
+      std::vector<analysis::InterfaceProfile> profiles;
+      double                                  solid_fraction0 = 0;
+    };
+
+    std::string fmt(double x, int precision = 4)
+    {
+      std::ostringstream s;
+      s << std::setprecision(precision) << x;
+      return s.str();
+    }
+
+    class DemFingeringScene : public Scene
+    {
+    public:
+      void declare_parameters(ParameterHandler &prm) const override;
+      void parse_parameters(ParameterHandler &prm) override;
+      void run(RunContext &ctx) override;
+
+    private:
+      FingeringSettings  c;
+      dem::DemParameters dem_prm;
+
+      int    up() const { return dem_prm.settings.dimension == 2 ? 1 : 2; }
+      double light_diameter() const { return dem_prm.sizes[0].diameter; }
+      double largest_diameter() const
+      {
+        return std::max(dem_prm.sizes[0].largest(), dem_prm.sizes[1].largest());
+      }
+      /// [m] Minimum wavelength, or 8 diameters of the larger medium (the
+      /// resolution of the particle interface).
+      double minimum_wavelength() const
+      {
+        return c.fit.minimum_wavelength > 0 ? c.fit.minimum_wavelength : 8 * largest_diameter();
+      }
+      FingeringGrid grid(double x_lo, double x_hi, double z_lo, double z_hi, int upper_type) const;
+      void          simulate(RunContext &ctx, Record &r);
+      void          analyse_dumps(RunContext &ctx, Record &r);
+      void          add_sample(Record &r, const cg::Snapshot &frame, const FingeringGrid &g, double t, double offset,
+                               std::uint64_t step, double kinetic, double pressure_drop, double weight, std::size_t lost,
+                               double wall) const;
+      void          write_all(RunContext &ctx, const Record &r) const;
+    };
+
+    void DemFingeringScene::declare_parameters(ParameterHandler &prm) const
+    {
+      using Patterns::Bool;
+      using Patterns::Double;
+      using Patterns::Integer;
+      using Patterns::Selection;
+      prm.enter_subsection("DEM fingering");
+      prm.declare_entry("Mode", "simulate", Selection("simulate|dump"),
+                        "[-] simulate: run our DEM; dump: analyse a species-tagged LIGGGHTS/LAMMPS atom dump series "
+                        "(Dump files) with the same analysis instead.");
+      prm.declare_entry("Width", "0.2", Double(1e-4, 100),
+                        "[m] Container width l_x between the side walls (thesis: 200 mm).");
+      prm.declare_entry("Depth", "0.01", Double(1e-5, 100),
+                        "[m] With DEM/Dimension = 3: the slab's thickness l_y between front and back walls (thesis: "
+                        "10 mm). 2D disks take DEM/Disk thickness instead.");
+      prm.declare_entry("Light layer height", "0.1", Double(1e-4, 100),
+                        "[m] Settled thickness of the light-large layer (DEM/Species 1); the particle count is Fill "
+                        "solid fraction x area x height / mean particle volume (thesis: 100 mm each).");
+      prm.declare_entry("Heavy layer height", "0.1", Double(1e-4, 100),
+                        "[m] Settled thickness of the heavy-small layer (DEM/Species 2).");
+      prm.declare_entry("Layering", "heavy over light", Selection("heavy over light|light over heavy"),
+                        "[-] Which medium is inserted on top (light over heavy is the stable control).");
+      prm.declare_entry("Fill solid fraction", "0", Double(0, 0.95),
+                        "[-] Solid fraction that turns the layer heights into particle counts; 0: 0.82 for disks, "
+                        "0.6 for spheres.");
+      prm.declare_entry("Vibration amplitude", "1e-3", Double(0, 1),
+                        "[m] A of the container's vertical vibration A sin(2 pi f t) (thesis: 1 mm).");
+      prm.declare_entry("Vibration frequency", "10", Double(0, 1e4), "[Hz] f (thesis: 10 Hz).");
+      prm.declare_entry("Superficial velocity", "1.13", Double(0, 100),
+                        "[m/s] Upward gas flux per area U through the floor (thesis: 1.13 m/s; 0: no gas).");
+      prm.declare_entry("Superficial velocity over U_mf", "0", Double(0, 100),
+                        "[-] > 0: U is this times the heavy medium's minimum fluidization velocity U_mf of the gas "
+                        "model at the settled bed's bulk solid fraction, instead of Superficial velocity (a 2D bed "
+                        "of disks packs denser than the thesis' 3D bed: its U_mf is lower; the thesis' U = 1.13 "
+                        "m/s is 0.95 U_mf of its heavy medium at phi = 0.6).");
+      prm.declare_entry("Gas density", "1.2", Double(1e-6, 1e4), "[kg/m^3] rho_f (air).");
+      prm.declare_entry("Gas viscosity", "1.8e-5", Double(1e-9, 1e3), "[Pa s] eta_f (air).");
+      prm.declare_entry("Gas cell size", "5e-3", Double(1e-5, 10),
+                        "[m] Edge of the mean-field gas cells (thesis' CFD cells: 5 mm).");
+      prm.declare_entry("Gas update interval", "1e-3", Double(1e-7, 10),
+                        "[s] The void fractions and pressures of the gas cells are recomputed this often.");
+      prm.declare_entry("Pressure gradient force", "true", Bool(),
+                        "[-] The gas force on a particle is its Koch-Hill drag plus -V grad p (thesis Eq. 6.6); "
+                        "false: drag only.");
+      prm.declare_entry("Settling time", "2", Double(0.01, 1e4),
+                        "[s] Longest settling of the inserted layers (damped, no gas, no vibration).");
+      prm.declare_entry("End time", "5", Double(1e-6, 1e6), "[s] Agitated time simulated after settling.");
+      prm.declare_entry("Output interval", "0.1", Double(1e-6, 1e6),
+                        "[s] The interface, spectrum and pressure are sampled every this long; a multiple of the "
+                        "vibration period samples every time at the same phase.");
+      prm.declare_entry("Snapshot interval", "1", Double(0, 1e6),
+                        "[s] VTU particle snapshots (dem-fingering.pvd) and species-coloured PNGs every this long "
+                        "(0: first and last only).");
+      prm.declare_entry("CG width", "0", Double(0, 1),
+                        "[m] Standard deviation of the Gaussian CG kernel; 0: half the light diameter.");
+      prm.declare_entry("Grid spacing", "0", Double(0, 1),
+                        "[m] Cell edge of the CG grid of the heavy-fraction field; 0: the light diameter.");
+      prm.declare_entry("Spectrum from", "equivalent height", Selection("equivalent height|contour"),
+                        "[-] What the spectrum transforms: the equivalent height z_top - integral of c dz of every "
+                        "column (robust to a smeared, noisy interface), or the 0.5 contour.");
+      prm.declare_entry("Wall margin", "0", Double(0, 100),
+                        "[m] Columns closer than this to a side wall are left out of the interface analysis.");
+      prm.declare_entry("Snapshots", "6", Integer(1, 100),
+                        "[-] Interface snapshots in dem-fingering-interface.png.");
+      declare_fingering_fit_parameters(prm);
+      prm.declare_entry("Seed", "1", Integer(0, 1 << 30), "[-] Random seed of the insertion.");
+      prm.declare_entry("Dump files", "", Patterns::Anything(),
+                        "[-] Mode dump: comma-separated LIGGGHTS/LAMMPS atom dumps (dump custom with id type x y z "
+                        "radius and mass; any number of frames each), in time order.");
+      prm.declare_entry("Contact dump files", "", Patterns::Anything(),
+                        "[-] Mode dump: optional local contact dumps (id1 id2 fx fy fz ...) of the same steps; "
+                        "without them the interface pressure is the kinetic part only.");
+      prm.declare_entry("Dump timestep", "0", Double(0, 1),
+                        "[s] Mode dump: time per step for dumps without ITEM: TIME.");
+      prm.declare_entry("Dump upper type", "2", Integer(1, 1000),
+                        "[-] Mode dump: the particle type of the medium that starts on top (its fraction is the "
+                        "field whose 0.5 contour is the interface).");
+      prm.leave_subsection();
+      prm.enter_subsection("Yield criterion");
+      prm.declare_entry("Static friction", "0.38", Double(0, 10),
+                        "[-] mu_s of tau_y = mu_s P in Y = phi (rho_H - rho_L) g lambda_c / tau_y (thesis: 0.38).");
+      prm.declare_entry("Critical value", "15.7", Double(0, 1e12), "[-] Y_c (thesis: 15.7 +- 1.98).");
+      prm.leave_subsection();
+      dem::DemParameters::declare_parameters(prm);
+    }
+
+    std::vector<std::string> file_list(const std::string &s)
+    {
+      std::vector<std::string> out;
+      for (const std::string &f : dealii::Utilities::split_string_list(s))
+        if (!f.empty())
+          out.push_back(f);
+      return out;
+    }
+
+    void DemFingeringScene::parse_parameters(ParameterHandler &prm)
+    {
+      prm.enter_subsection("DEM fingering");
+      c.dump_mode               = prm.get("Mode") == "dump";
+      c.width                   = prm.get_double("Width");
+      c.depth                   = prm.get_double("Depth");
+      c.light_height            = prm.get_double("Light layer height");
+      c.heavy_height            = prm.get_double("Heavy layer height");
+      c.heavy_on_top            = prm.get("Layering") == "heavy over light";
+      c.fill_fraction           = prm.get_double("Fill solid fraction");
+      c.amplitude               = prm.get_double("Vibration amplitude");
+      c.frequency               = prm.get_double("Vibration frequency");
+      c.superficial_velocity    = prm.get_double("Superficial velocity");
+      c.velocity_over_umf       = prm.get_double("Superficial velocity over U_mf");
+      c.gas.density             = prm.get_double("Gas density");
+      c.gas.viscosity           = prm.get_double("Gas viscosity");
+      c.gas_cell                = prm.get_double("Gas cell size");
+      c.gas_update              = prm.get_double("Gas update interval");
+      c.pressure_gradient_force = prm.get_bool("Pressure gradient force");
+      c.settling_time           = prm.get_double("Settling time");
+      c.end_time                = prm.get_double("End time");
+      c.output_interval         = prm.get_double("Output interval");
+      c.snapshot_interval       = prm.get_double("Snapshot interval");
+      c.cg_width                = prm.get_double("CG width");
+      c.grid_spacing            = prm.get_double("Grid spacing");
+      c.spectrum_from_contour   = prm.get("Spectrum from") == "contour";
+      c.wall_margin             = prm.get_double("Wall margin");
+      c.snapshots               = unsigned(prm.get_integer("Snapshots"));
+      c.fit                     = parse_fingering_fit_parameters(prm);
+      c.seed                    = unsigned(prm.get_integer("Seed"));
+      c.dump_files              = file_list(prm.get("Dump files"));
+      c.contact_files           = file_list(prm.get("Contact dump files"));
+      c.dump_timestep           = prm.get_double("Dump timestep");
+      c.dump_upper_type         = prm.get_integer("Dump upper type");
+      prm.leave_subsection();
+      prm.enter_subsection("Yield criterion");
+      c.yield_mu_s     = prm.get_double("Static friction");
+      c.yield_critical = prm.get_double("Critical value");
+      prm.leave_subsection();
+      dem_prm.parse_parameters(prm);
+
+      if (dem_prm.species.size() != 2)
+        throw InputError("DEM/Number of species: dem_fingering takes 2 (Species 1 the light-large medium, "
+                         "Species 2 the heavy-small one), got " + std::to_string(dem_prm.species.size()));
+      const int    dim = dem_prm.settings.dimension;
+      const Vector3 gv = dem_prm.settings.gravity;
+      if (!(gv[up()] < 0) || std::abs(gv[up()]) < 0.999 * gv.norm())
+        throw InputError(std::string("DEM/Gravity: dem_fingering needs gravity along -") + (dim == 2 ? "y" : "z") +
+                         " (the up axis of a " + std::to_string(dim) + "D run)");
+      if (dim == 2 && !dem_prm.settings.disks)
+        throw InputError("DEM/Two-dimensional particles: dem_fingering's 2D runs take disks (the gas cell volumes "
+                         "use their thickness)");
+      if (c.output_interval > c.end_time)
+        throw InputError("DEM fingering/Output interval (" + fmt(c.output_interval) + " s) must not exceed End time (" +
+                         fmt(c.end_time) + " s)");
+      if (2 * c.wall_margin >= c.width)
+        throw InputError("DEM fingering/Wall margin: must be < Width/2 (" + fmt(c.width / 2) + " m)");
+      if (c.dump_mode)
+        {
+          if (c.dump_files.empty())
+            throw InputError("DEM fingering/Dump files: Mode = dump needs at least one atom dump");
+          for (const auto *list : {&c.dump_files, &c.contact_files})
+            for (const std::string &f : *list)
+              if (!std::filesystem::is_regular_file(f))
+                throw InputError("DEM fingering/" + std::string(list == &c.dump_files ? "Dump files" : "Contact dump files") +
+                                 ": no such file '" + f + "'");
+        }
+    }
+
+    FingeringGrid DemFingeringScene::grid(double x_lo, double x_hi, double z_lo, double z_hi, int upper_type) const
+    {
+      FingeringGrid g;
+      g.dimension             = dem_prm.settings.dimension;
+      g.x_lo                  = x_lo, g.x_hi = x_hi, g.z_lo = z_lo, g.z_hi = z_hi;
+      g.y_lo                  = 0, g.y_hi = c.depth;
+      g.spacing               = c.grid_spacing > 0 ? c.grid_spacing : light_diameter();
+      g.width                 = c.cg_width > 0 ? c.cg_width : 0.5 * light_diameter();
+      g.upper_type            = upper_type;
+      g.disk_thickness        = dem_prm.settings.disk_thickness;
+      g.spectrum_from_contour = c.spectrum_from_contour;
+      g.wall_margin           = c.wall_margin;
+      return g;
+    }
+
+    void DemFingeringScene::add_sample(Record &r, const cg::Snapshot &frame, const FingeringGrid &g, double t,
+                                       double offset, std::uint64_t step, double kinetic, double pressure_drop,
+                                       double weight, std::size_t lost, double wall) const
+    {
+      const FingeringSampleResult s = sample_fingering(frame, g, offset);
+      if (r.times.empty())
+        r.solid_fraction0 = s.solid_fraction;
+      const double amplitude = analysis::interface_amplitude(s.profile);
+      // The linear-regime cut of the analysis compares the peak-to-peak
+      // height with the dominant wavelength; a particle interface's raw
+      // peak-to-peak is grain-scale noise (about a diameter at rest), so
+      // the cut sees the interface averaged over half the shortest
+      // wavelength the analysis resolves.
+      const double        half = 0.25 * minimum_wavelength();
+      std::vector<double> smooth(s.profile.z.size());
+      for (std::size_t i = 0; i < smooth.size(); ++i)
+        {
+          double sum = 0;
+          int    n   = 0;
+          for (std::size_t j = 0; j < smooth.size(); ++j)
+            if (std::abs(s.profile.x[j] - s.profile.x[i]) <= half)
+              sum += s.profile.z[j], ++n;
+          smooth[i] = sum / n;
+        }
+      const auto [lo, hi] = std::minmax_element(smooth.begin(), smooth.end());
+      const double smoothed = *hi - *lo;
+      double       mean      = 0;
+      for (const double z : s.profile.z)
+        mean += z;
+      mean /= double(s.profile.z.size());
+      // Y now, with the wavelength of the largest mode now.
+      std::size_t dominant = 0;
+      for (std::size_t m = 0; m < s.spectrum.k.size(); ++m)
+        if (s.spectrum.amplitude[m] > s.spectrum.amplitude[dominant])
+          dominant = m;
+      stability::YieldInput yi;
+      yi.rho_H = dem_prm.species[1].density, yi.rho_L = dem_prm.species[0].density;
+      yi.phi = s.solid_fraction, yi.g = dem_prm.settings.gravity.norm(), yi.mu_s = c.yield_mu_s;
+      yi.Y_c      = c.yield_critical;
+      yi.lambda_c = s.spectrum.k.empty() ? 0.0 : 1.0 / s.spectrum.k[dominant];
+      const double Y = stability::yield_parameter(yi, s.pressure);
+      r.times.push_back(t);
+      r.spectra.push_back(s.spectrum);
+      r.profiles.push_back(s.profile);
+      r.pressure.push_back(s.pressure);
+      r.amplitude.push_back(smoothed);
+      r.raw_amplitude.push_back(amplitude);
+      r.statistics.add_row({t, double(step), offset, mean, amplitude, smoothed, s.mean_height_upper, s.mean_height_lower,
+                            s.solid_fraction, kinetic, pressure_drop, weight, s.pressure, std::isfinite(Y) ? Y : -1.0,
+                            double(lost), wall});
+      for (std::size_t i = 0; i < s.profile.x.size(); ++i)
+        r.interface.add_row({t, s.profile.x[i], s.profile.z[i]});
+      for (std::size_t m = 0; m < s.spectrum.k.size(); ++m)
+        r.spectrum.add_row({t, s.spectrum.k[m], s.spectrum.amplitude[m]});
+    }
+
+    void DemFingeringScene::write_all(RunContext &ctx, const Record &r) const
+    {
+      io::Json &s = ctx.summary();
+      if (ctx.is_root())
+        {
+          r.statistics.write_csv(ctx.path("statistics.csv"));
+          r.interface.write_csv(ctx.path("interface.csv"));
+          r.spectrum.write_csv(ctx.path("spectrum.csv"));
+        }
+      s["samples"] = r.times.size();
+      if (r.times.empty())
+        return;
+      s["interface_amplitude_initial_m"] = r.raw_amplitude.front();
+      s["interface_amplitude_final_m"]   = r.raw_amplitude.back();
+      s["interface_amplitude_smoothed_initial_m"] = r.amplitude.front();
+      s["interface_amplitude_smoothed_final_m"]   = r.amplitude.back();
+      s["bulk_solid_fraction"]           = r.solid_fraction0;
+      const std::vector<double> hu = r.statistics.column("mean_height_upper_m"),
+                                hl = r.statistics.column("mean_height_lower_m");
+      s["mean_height_difference_initial_m"] = hu.front() - hl.front();
+      s["mean_height_difference_final_m"]   = hu.back() - hl.back();
+      if (r.times.size() < 2)
+        {
+          s["fit"] = "one sample: nothing to fit";
+          return;
+        }
+      FingeringReportOptions o;
+      o.fit = c.fit;
+      // Default: 8 particle diameters (of the larger medium), the
+      // resolution of the particle interface.
+      o.fit.minimum_wavelength = minimum_wavelength();
+      o.plot_prefix            = "dem-fingering";
+      o.snapshots              = c.snapshots;
+      o.yield.rho_H            = dem_prm.species[1].density;
+      o.yield.rho_L            = dem_prm.species[0].density;
+      o.yield.phi              = r.solid_fraction0;
+      o.yield.g                = dem_prm.settings.gravity.norm();
+      o.yield.mu_s             = c.yield_mu_s;
+      o.yield.Y_c              = c.yield_critical;
+      const FingeringReport rep =
+        write_fingering_report(ctx, {r.times, r.spectra, r.profiles, r.pressure, r.amplitude}, FingeringTheory{}, o);
+      const auto &fa = rep.analysis;
+      ctx.log() << "dem_fingering: " << r.times.size() << " samples; interface peak-to-peak "
+                << fmt(1e3 * r.raw_amplitude.front()) << " -> " << fmt(1e3 * r.raw_amplitude.back()) << " mm ("
+                << fmt(1e3 * r.amplitude.front()) << " -> " << fmt(1e3 * r.amplitude.back()) << " mm smoothed); "
+                << (fa.growing ? "fastest growing lambda = " + fmt(1e3 / fa.k[fa.mode_c]) + " mm, n = " +
+                                   fmt(fa.fits[fa.mode_c].growth_rate) + " 1/s, onset " +
+                                   fmt(fa.fits[fa.mode_c].onset_time) + " s" :
+                                 std::string("no growing mode") + (fa.why_not.empty() ? "" : " (" + fa.why_not + ")"))
+                << "\n";
+    }
+
+    /// Particles coloured by species (heavy dark, light pale), container frame.
+    void particle_png(const std::filesystem::path &file, const cg::Snapshot &frame, int heavy_type, int up,
+                      double offset, double t)
+    {
+      std::vector<double> xh, zh, xl, zl;
+      for (const cg::Particle &q : frame.particles)
+        {
+          const double x = 1e3 * q.position[0], z = 1e3 * (q.position[up] - offset);
+          if (q.type == heavy_type)
+            xh.push_back(x), zh.push_back(z);
+          else
+            xl.push_back(x), zl.push_back(z);
+        }
+      std::ostringstream title;
+      title << "Particles at t = " << t << " s";
+      io::Plot p(title.str(), "x [mm]", "z [mm]");
+      p.add({"heavy", xh, zh, "k."});
+      p.add({"light", xl, zl, "y."});
+      p.write_png(file);
+    }
+
+    void DemFingeringScene::simulate(RunContext &ctx, Record &r)
+    {
+      const auto   start = std::chrono::steady_clock::now();
+      const auto   wall  = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+      const int    dim = dem_prm.settings.dimension, ua = up();
+      const double d_max = largest_diameter();
+      const double bed   = c.light_height + c.heavy_height;
+      // Domain: the container [0, W] x [0, top] (x [0, depth] in 3D) plus
+      // a margin below for the vibration; open at the top.
+      const double top = 4 * bed + 20 * d_max;
+      dem::Domain  box;
+      box.lo     = Vector3::Zero();
+      box.hi     = Vector3::Zero();
+      box.hi[0]  = c.width;
+      box.lo[ua] = -c.amplitude - 2 * d_max;
+      box.hi[ua] = top;
+      if (dim == 3)
+        box.hi[1] = c.depth;
+      else
+        box.lo[2] = -0.01, box.hi[2] = 0.01;
+      dem::DemSystem sys(box, dem_prm.species, dem_prm.springs, dem_prm.model, dem_prm.settings);
+      Vector3        lo = Vector3::Zero(), hi = box.hi;
+      lo[ua]            = 0;
+      if (dim == 2)
+        lo[2] = box.lo[2], hi[2] = box.hi[2];
+      dem::add_box_walls(sys, lo, hi, 0);
+      const double phi_fill = c.fill_fraction > 0 ? c.fill_fraction : dim == 2 ? 0.82 : 0.6;
+      const double extent   = dim == 2 ? c.width : c.width * c.depth;
+      dem::LayeredBed layered;
+      layered.lo = lo, layered.hi = hi;
+      layered.speed = 0.01;
+      const dem::BedLayer light{0, dem_prm.sizes[0], dem::layer_count(phi_fill, extent, c.light_height, dem_prm.sizes[0], dim)};
+      const dem::BedLayer heavy{1, dem_prm.sizes[1], dem::layer_count(phi_fill, extent, c.heavy_height, dem_prm.sizes[1], dim)};
+      layered.layers = c.heavy_on_top ? std::vector<dem::BedLayer>{light, heavy} : std::vector<dem::BedLayer>{heavy, light};
+      std::mt19937_64 rng(c.seed);
+      dem::insert_layered_bed(sys, layered, rng);
+      const double dt = sys.time_step();
+      io::Json    &s  = ctx.summary();
+      s["dimension"]         = dim;
+      s["particles_light"]   = light.count;
+      s["particles_heavy"]   = heavy.count;
+      s["layering"]          = c.heavy_on_top ? "heavy over light" : "light over heavy";
+      s["time_step_s"]       = dt;
+      s["friction_light"]    = dem_prm.species[0].friction;
+      s["friction_heavy"]    = dem_prm.species[1].friction;
+      s["peak_acceleration_Gamma"] = c.amplitude * std::pow(2 * M_PI * c.frequency, 2) / dem_prm.settings.gravity.norm();
+      ctx.log() << "dem_fingering: " << dim << "D, " << light.count << " light + " << heavy.count << " heavy "
+                << (dim == 2 ? "disks" : "spheres") << ", dt = " << fmt(dt) << " s; settling\n";
+
+      dem::SettleOptions so;
+      so.maximum_time            = c.settling_time;
+      so.minimum_time            = std::min(0.1, 0.5 * c.settling_time);
+      so.kinetic_threshold       = 1e-8;
+      const dem::SettleResult sr = dem::settle(sys, so);
+      s["settled"]               = sr.settled;
+      s["settling_time_s"]       = sr.time;
+      // Start the vibration at a zero of its offset (WallMotion uses the
+      // system's time): wait for the next period, the bed at rest.
+      const double period = c.frequency > 0 ? 1 / c.frequency : 0;
+      if (period > 0)
+        {
+          const double t_start = std::ceil(sys.time() / period) * period;
+          sys.run(std::size_t(std::max(0.0, std::ceil((t_start - sys.time()) / dt))));
+        }
+      const double t0 = sys.time();
+      if (c.amplitude > 0 && c.frequency > 0)
+        sys.set_wall_motion(dem::WallMotion::sinusoidal(c.amplitude, c.frequency, Vector3::Unit(ua)));
+      dem::GasMeanFieldSettings gs;
+      gs.gas                     = c.gas;
+      gs.cell_size               = c.gas_cell;
+      gs.lo                      = lo;
+      gs.hi                      = hi;
+      gs.hi[ua]                  = std::min(top, 2 * bed + 20 * d_max);
+      gs.pressure_gradient_force = c.pressure_gradient_force;
+      if (dim == 2)
+        gs.lo[2] = 0, gs.hi[2] = 0;
+      // The settled bulk solid fraction of the gas model (3D-equivalent for
+      // disks): the cells whose top lies below 80 % of the bed's height.
+      double phi_bulk = 0;
+      {
+        dem::GasMeanField probe(sys, gs);
+        probe.update(sys);
+        double      top_bed = 0;
+        for (std::size_t i = 0; i < sys.particles().size(); ++i)
+          top_bed = std::max(top_bed, sys.particles().x[i][ua]);
+        const double dz = (gs.hi[ua] - gs.lo[ua]) / double(probe.nz());
+        std::size_t  n  = 0;
+        for (std::size_t k = 0; double(k + 1) * dz < 0.8 * top_bed; ++k)
+          for (std::size_t j = 0; j < probe.ny(); ++j)
+            for (std::size_t i = 0; i < probe.nx(); ++i)
+              phi_bulk += probe.solid_fraction(i, j, k), ++n;
+        phi_bulk = n > 0 ? phi_bulk / double(n) : 0.6;
+      }
+      const double gn   = dem_prm.settings.gravity.norm();
+      const double grav = c.pressure_gradient_force ? gn * (1 - phi_bulk) : gn;
+      const double U_mf_light =
+        dem::minimum_fluidization_velocity(light_diameter(), dem_prm.species[0].density, phi_bulk, grav, c.gas);
+      const double U_mf_heavy =
+        dem::minimum_fluidization_velocity(dem_prm.sizes[1].diameter, dem_prm.species[1].density, phi_bulk, grav, c.gas);
+      gs.superficial_velocity = c.velocity_over_umf > 0 ? c.velocity_over_umf * U_mf_heavy : c.superficial_velocity;
+      s["gas_solid_fraction"]           = phi_bulk;
+      s["U_mf_light_m_per_s"]           = U_mf_light;
+      s["U_mf_heavy_m_per_s"]           = U_mf_heavy;
+      s["superficial_velocity_m_per_s"] = gs.superficial_velocity;
+      s["U_over_U_mf_light"]            = gs.superficial_velocity / U_mf_light;
+      s["U_over_U_mf_heavy"]            = gs.superficial_velocity / U_mf_heavy;
+      dem::GasMeanField gas(sys, gs);
+      gas.update(sys);
+      if (gs.superficial_velocity > 0)
+        sys.set_external_force(gas.external_force());
+
+      // Both media's U_mf of this gas model at the settled bulk solid fraction.
+      const cg::Snapshot first = calibration::dem_snapshot(sys);
+      const int          upper_type = c.heavy_on_top ? 2 : 1;
+      const FingeringGrid g = grid(0, c.width, 0, bed * 1.6 + 10 * d_max, upper_type);
+
+      // Samples land on multiples of the output interval: dt is shortened to fit.
+      const std::size_t per_sample = std::max<std::size_t>(1, std::size_t(std::ceil(c.output_interval / dt)));
+      sys.set_time_step(c.output_interval / double(per_sample));
+      const double      h          = sys.time_step();
+      const std::size_t per_gas    = std::max<std::size_t>(1, std::size_t(std::lround(c.gas_update / h)));
+      const auto        n_samples  = std::size_t(std::llround(c.end_time / c.output_interval));
+      const auto        kinetic    = [&] {
+        double e = 0;
+        for (std::size_t i = 0; i < sys.particles().size(); ++i)
+          if (sys.particles().moving(i))
+            e += 0.5 * sys.particles().mass[i] * sys.particles().v[i].squaredNorm();
+        return e;
+      };
+      std::filesystem::create_directories(ctx.path("snapshots"));
+      dem::PvdCollection pvd(ctx.path("dem-fingering.pvd"));
+      int                n_snap = 0;
+      const auto         snapshot = [&](const cg::Snapshot &frame, double t) {
+        if (!ctx.is_root())
+          return;
+        const std::string name = "snapshots/particles_" + std::to_string(n_snap) + ".vtu";
+        dem::write_vtu(ctx.path(name), sys.particles());
+        pvd.add(t, name);
+        particle_png(ctx.path("dem-fingering-particles-" + std::to_string(n_snap) + ".png"), frame, 2, ua,
+                     sys.wall_motion().offset(sys.time())[ua], t);
+        ++n_snap;
+      };
+      const auto record = [&](const cg::Snapshot &frame) {
+        const double t = sys.time() - t0;
+        add_sample(r, frame, g, t, sys.wall_motion().offset(sys.time())[ua], sys.step_count(), kinetic(),
+                   gas.pressure_drop(), gas.weight_per_area(), sys.lost_particles().size(), wall());
+      };
+      record(first);
+      snapshot(first, 0.0);
+      ctx.log() << "  settled in " << fmt(sr.time) << " s (" << (sr.settled ? "at rest" : "time limit")
+                << "), bulk solid fraction " << fmt(phi_bulk, 3) << (dim == 2 ? " (3D-equivalent)" : "")
+                << "; U = " << fmt(gs.superficial_velocity, 3) << " m/s, U_mf light " << fmt(U_mf_light, 3)
+                << ", heavy " << fmt(U_mf_heavy, 3) << " m/s\n";
+      Progress progress("dem_fingering", c.end_time, ctx.is_root());
+      double   next_snapshot = c.snapshot_interval;
+      try
+        {
+          for (std::size_t k = 1; k <= n_samples; ++k)
+            {
+              for (std::size_t done = 0; done < per_sample;)
+                {
+                  const std::size_t n = std::min(per_gas, per_sample - done);
+                  gas.update(sys);
+                  sys.run(n);
+                  done += n;
+                  std::ostringstream detail;
+                  detail << "t = " << fmt(sys.time() - t0) << " s, " << sys.step_count() << " steps, dP/weight "
+                         << fmt(gas.pressure_drop() / gas.weight_per_area(), 3);
+                  progress.update(sys.time() - t0, detail.str());
+                }
+              const cg::Snapshot frame = calibration::dem_snapshot(sys);
+              record(frame);
+              const double t = sys.time() - t0;
+              if ((c.snapshot_interval > 0 && t >= next_snapshot * (1 - 1e-9)) || k == n_samples)
+                {
+                  snapshot(frame, t);
+                  while (next_snapshot <= t * (1 + 1e-9) && c.snapshot_interval > 0)
+                    next_snapshot += c.snapshot_interval;
+                }
+            }
+        }
+      catch (const NumericalFailure &)
+        {
+          s["steps"] = sys.step_count();
+          s["wall_time_s"] = wall();
+          write_all(ctx, r);
+          throw;
+        }
+      catch (const Interrupted &)
+        {
+          s["steps"] = sys.step_count();
+          s["wall_time_s"] = wall();
+          write_all(ctx, r);
+          throw;
+        }
+      progress.finish();
+      s["steps"]          = sys.step_count();
+      s["wall_time_s"]    = wall();
+      s["lost_particles"] = sys.lost_particles().size();
+      write_all(ctx, r);
+    }
+
+    void DemFingeringScene::analyse_dumps(RunContext &ctx, Record &r)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      const int  dim = dem_prm.settings.dimension, ua = up();
+      cg::AtomDumpOptions o;
+      o.dimension        = dim;
+      o.timestep         = c.dump_timestep;
+      o.particle_density = dem_prm.species[1].density;
+      std::vector<cg::Snapshot> frames;
+      for (const std::string &f : c.dump_files)
+        for (cg::Snapshot &s : cg::read_atom_dump(f, o))
+          frames.push_back(std::move(s));
+      if (!c.contact_files.empty())
+        {
+          std::vector<cg::ContactFrame> contacts;
+          for (const std::string &f : c.contact_files)
+            for (cg::ContactFrame &cf : cg::read_contact_dump(f))
+              contacts.push_back(std::move(cf));
+          cg::attach_contacts(frames, contacts);
+        }
+      if (frames.empty())
+        throw InputError("DEM fingering/Dump files: no frame in " + c.dump_files.front());
+      const cg::Box &b   = frames.front().box;
+      double         top = b.lo[ua];
+      for (const cg::Particle &q : frames.front().particles)
+        top = std::max(top, q.position[ua] + q.radius);
+      FingeringGrid g = grid(b.lo[0], b.hi[0], b.lo[ua], b.lo[ua] + 1.3 * (top - b.lo[ua]), c.dump_upper_type);
+      if (dim == 3)
+        g.y_lo = b.lo[1], g.y_hi = b.hi[1];
+      io::Json &s         = ctx.summary();
+      s["dimension"]      = dim;
+      s["dump_frames"]    = frames.size();
+      s["particles"]      = frames.front().particles.size();
+      ctx.log() << "dem_fingering: " << frames.size() << " dump frames of " << frames.front().particles.size()
+                << " particles\n";
+      Progress progress("dem_fingering", double(frames.size()), ctx.is_root());
+      const double t0 = frames.front().time;
+      try
+        {
+          for (std::size_t k = 0; k < frames.size(); ++k)
+            {
+              const cg::Snapshot &f = frames[k];
+              if (k > 0 && !(f.time > frames[k - 1].time))
+                throw InputError("DEM fingering/Dump files: frame times must increase (step " + std::to_string(f.step) +
+                                 " at t = " + fmt(f.time) + " s follows t = " + fmt(frames[k - 1].time) +
+                                 " s; set Dump timestep for dumps without ITEM: TIME)");
+              double e = 0;
+              for (const cg::Particle &q : f.particles)
+                e += 0.5 * q.mass * q.velocity.squaredNorm();
+              add_sample(r, f, g, f.time - t0, 0.0, std::uint64_t(f.step), e, 0.0, 0.0, 0,
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+              if (ctx.is_root() && (k == 0 || k + 1 == frames.size()))
+                particle_png(ctx.path("dem-fingering-particles-" + std::string(k == 0 ? "first" : "last") + ".png"), f,
+                             c.dump_upper_type, ua, 0.0, f.time - t0);
+              progress.update(double(k + 1));
+            }
+        }
+      catch (const Interrupted &)
+        {
+          write_all(ctx, r);
+          throw;
+        }
+      progress.finish();
+      s["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      write_all(ctx, r);
+    }
+
+    void DemFingeringScene::run(RunContext &ctx)
+    {
+      Record r;
+      ctx.summary()["mode"] = c.dump_mode ? "dump" : "simulate";
+      if (c.dump_mode)
+        analyse_dumps(ctx, r);
+      else
+        simulate(ctx, r);
+    }
+  } // namespace
+
+  std::unique_ptr<Scene> make_dem_fingering_scene()
+  {
+    return std::make_unique<DemFingeringScene>();
+  }
+} // namespace granular

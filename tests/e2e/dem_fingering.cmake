@@ -1,0 +1,66 @@
+# End-to-end tests of the dem_fingering scene (docs/theory/dem_fingering.md).
+# Included from CMakeLists.txt, which defines granular_e2e() and the paths.
+set(df ${CMAKE_CURRENT_SOURCE_DIR}/dem_fingering)
+
+# Heavy over light in the CI box (tests/e2e/dem_fingering/ci.prm): within
+# 1 s the light layer rises through the heavy one. Measured: the mean
+# height of the upper (heavy) medium minus that of the lower goes from
+# 15.1 mm to 2.7 mm (ratio 0.18), the interface's peak-to-peak height from
+# 2.0 mm (grain noise) to 62 mm (a finger through the whole bed). Bounds:
+# ratio below 0.5, final peak-to-peak above 20 mm (10 times the start).
+# Light over heavy, the same box: measured ratio 1.00 (15.2 -> 15.3 mm),
+# peak-to-peak 1.4 -> 4.5 mm (the fluidized light layer roughens the
+# interface by a few grains). Bounds: ratio in [0.85, 1.15], final
+# peak-to-peak below 15 mm. Each bound sits between the two cases.
+granular_e2e(dem_fingering_heavy_over_light
+  --exit 0
+  --ratio ${work}/dem_fingering_heavy_over_light mean_height_difference_final_m mean_height_difference_initial_m -1 0.5
+  --above ${work}/dem_fingering_heavy_over_light interface_amplitude_final_m 0.02
+  --above ${work}/dem_fingering_heavy_over_light U_over_U_mf_light 1
+  --below ${work}/dem_fingering_heavy_over_light U_over_U_mf_heavy 1
+  --file ${work}/dem_fingering_heavy_over_light statistics.csv
+  --file ${work}/dem_fingering_heavy_over_light interface.csv
+  --file ${work}/dem_fingering_heavy_over_light spectrum.csv
+  --file ${work}/dem_fingering_heavy_over_light growth-rates.csv
+  --file ${work}/dem_fingering_heavy_over_light dem-fingering.pvd
+  -- ${granular} ${df}/ci.prm --output ${work}/dem_fingering_heavy_over_light)
+granular_e2e(dem_fingering_light_over_heavy
+  --exit 0
+  --ratio ${work}/dem_fingering_light_over_heavy mean_height_difference_final_m mean_height_difference_initial_m 0.85 1.15
+  --below ${work}/dem_fingering_light_over_heavy interface_amplitude_final_m 0.015
+  -- ${granular} ${df}/ci.prm --set "DEM fingering/Layering=light over heavy"
+     --output ${work}/dem_fingering_light_over_heavy)
+
+# Dump mode: a manufactured LAMMPS dump series (make_dump.py: modes of
+# k = 5, 7.5, 12.5 1/m growing at 1.2, 1.8, 1.0 1/s from onsets 0.3, 0.4,
+# 0.2 s, disks of 2 mm) through the same analysis. Measured: k_c = 7.5
+# 1/m exactly, n = 1.778 +- 0.036 1/s, onset 0.359 s. Bounds: n within
+# 6 % (3 of its standard errors), the onset within two sample intervals
+# (0.1 s) of 0.4 s.
+granular_e2e(dem_fingering_dump
+  --exit 0
+  --figure ${work}/dem_fingering_dump k_c_per_mm 0.0075 1e-9
+  --figure ${work}/dem_fingering_dump n_c_per_s 1.8 0.06
+  --above ${work}/dem_fingering_dump onset_time_s 0.3
+  --below ${work}/dem_fingering_dump onset_time_s 0.5
+  --file ${work}/dem_fingering_dump dem-fingering-particles-last.png
+  -- sh -c "mkdir -p '${work}/dem_fingering_dump_input' && '${GRANULAR_PYTHON}' '${df}/make_dump.py' '${work}/dem_fingering_dump_input/fingering.dump' && '${granular}' '${df}/dump.prm' --set 'DEM fingering/Dump files=${work}/dem_fingering_dump_input/fingering.dump' --set 'DEM fingering/Dump timestep=1e-5' --output '${work}/dem_fingering_dump'")
+
+# Bad input: exit 2 naming the entry, nothing written.
+granular_e2e(dem_fingering_one_species
+  --exit 2 --stderr "Number of species" --absent ${work}/dem_fingering_one_species
+  -- ${granular} ${df}/ci.prm --set "DEM/Number of species=1" --output ${work}/dem_fingering_one_species)
+granular_e2e(dem_fingering_missing_dump
+  --exit 2 --stderr "Dump files" --absent ${work}/dem_fingering_missing_dump
+  -- ${granular} ${df}/dump.prm --set "DEM fingering/Dump files=no-such.dump"
+     --output ${work}/dem_fingering_missing_dump)
+
+# SIGTERM mid-run: exit 143, summary.json "interrupted", the series and
+# particle snapshots recorded so far written.
+granular_e2e(dem_fingering_sigterm
+  --exit 143 --status ${work}/dem_fingering_sigterm interrupted --stderr "stopped by SIGTERM"
+  --file ${work}/dem_fingering_sigterm statistics.csv --file ${work}/dem_fingering_sigterm interface.csv
+  --file ${work}/dem_fingering_sigterm dem-fingering.pvd
+  -- ${GRANULAR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/probe/interrupt.py --signal TERM --after 8
+     --dir ${work}/dem_fingering_sigterm
+     -- ${granular} ${df}/ci.prm --set "DEM fingering/End time=60" --output ${work}/dem_fingering_sigterm)
