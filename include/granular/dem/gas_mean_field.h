@@ -9,9 +9,10 @@
  * cells over the container (the thesis' CFD–DEM uses 5 mm cells) every
  * update() shares each particle's volume among the cells around its centre
  * (cloud in cell: linear weights between the nearest cell centres; binning
- * by centre alone scatters φ by ±0.1 in cells of 10–20 grains, and the drag
- * per volume, ∝ φ/ε² at low Re, turns that scatter into a mean excess of
- * ~80 %) into a solid fraction φ per cell and a mean vertical velocity
+ * by centre alone scatters φ strongly in cells of 10–20 grains, and the
+ * drag per volume, ∝ φ/ε² at low Re, turns that scatter into excess drag:
+ * a settled disk bed at 0.5 U_mf had 0.76 of its weight carried by binned
+ * cells, 0.34 with these weights) into a solid fraction φ per cell and a mean vertical velocity
  * ū_p. Per cell:
  *
  *   gas velocity   u_f = (U + V_box − φ ū_p) / ε  along up, 0 across
