@@ -36,7 +36,7 @@ endif()
 granular_module(cg          DEPENDS core io LIBS Eigen3::Eigen)
 granular_module(continuum   DEALII DEPENDS core io rheology fluidization
                             LIBS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
-granular_module(calibration DEALII DEPENDS core io dem cg rheology)
+granular_module(calibration DEALII DEPENDS core io dem cg rheology analysis)
 granular_module(scenes      DEALII DEPENDS core io)
 # Scenes use whichever modules exist.
 foreach(mod ${GRANULAR_MODULES})

@@ -1,3 +1,4 @@
+#include <granular/analysis/linear_fit.h>
 #include <granular/calibration/steady_state.h>
 #include <granular/core/errors.h>
 
@@ -132,25 +133,14 @@ namespace granular::calibration
     // their scatter about the line, which is valid because batch means of
     // long batches are nearly independent (lag-1 correlation reported).
     std::vector<double> tc(b.n_batches);
-    double              tm = 0.0;
     for (std::size_t k = 0; k < b.n_batches; ++k)
       {
         const std::size_t i0 = b.first_index + k * b.batch_size, i1 = i0 + b.batch_size - 1;
         tc[k] = 0.5 * (t[i0] + t[i1]);
-        tm += tc[k];
       }
-    tm /= b.n_batches;
-    double stt = 0.0, sty = 0.0;
-    for (std::size_t k = 0; k < b.n_batches; ++k)
-      stt += (tc[k] - tm) * (tc[k] - tm), sty += (tc[k] - tm) * (b.batch_values[k] - b.mean);
-    const double slope = sty / stt;
-    double       rss   = 0.0;
-    for (std::size_t k = 0; k < b.n_batches; ++k)
-      {
-        const double r = b.batch_values[k] - b.mean - slope * (tc[k] - tm);
-        rss += r * r;
-      }
-    const double slope_se = std::sqrt(rss / (b.n_batches - 2) / stt);
+    const analysis::LineFit trend    = analysis::fit_line(tc, b.batch_values);
+    const double            slope    = trend.slope;
+    const double            slope_se = trend.slope_error;
     const double duration = t.back() - t[b.first_index];
     s.drift                = slope * duration;
     s.drift_standard_error = slope_se * duration;
@@ -199,5 +189,23 @@ namespace granular::calibration
     if (start != mser)
       s.diagnostics += " (start advanced from the MSER truncation at index " + std::to_string(mser) + ")";
     return s;
+  }
+
+  bool run_until_steady(const std::function<double()> &advance, const std::function<bool()> &is_steady,
+                        const SteadyRunSchedule &schedule)
+  {
+    double next_check = schedule.minimum;
+    for (;;)
+      {
+        const double x = advance();
+        if (x >= next_check)
+          {
+            next_check += schedule.check_interval;
+            if (is_steady())
+              return true;
+          }
+        if (x >= schedule.maximum)
+          return false;
+      }
   }
 } // namespace granular::calibration

@@ -94,7 +94,7 @@ namespace granular::dem
       prm.declare_entry("Density", "2500", Double(1e-6, 1e6),
                         "[kg/m^3] Particle density. Default: glass, thesis Table 5.1.");
       prm.declare_entry("Young's modulus", "5e7", Double(1, 1e13),
-                        "[Pa] E. Default: LIGGGHTS reference case (bench/liggghts-reference).");
+                        "[Pa] E. Default: the LIGGGHTS reference case (bench/liggghts/deck, docs/bench/liggghts.md).");
       prm.declare_entry("Poisson's ratio", "0.3", Double(-0.99, 0.4999),
                         "[-] nu. Default: LIGGGHTS reference case.");
       prm.declare_entry("Restitution", "0.88", Double(1e-3, 1),

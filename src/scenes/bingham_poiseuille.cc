@@ -13,6 +13,7 @@
 // against wall time, and summary.json the observed rate in ε on the
 // finest mesh (last pair) and the mesh order at the smallest ε.
 // τ_y ≥ G H (no flow, Bingham number ≥ 3) is bad input: exit 2.
+#include <granular/analysis/convergence.h>
 #include <granular/continuum/boundary_conditions.h>
 #include <granular/continuum/box_geometry.h>
 #include <granular/continuum/stokes_problem.h>
@@ -217,13 +218,28 @@ namespace granular
       io::Table table({"epsilon_per_s", "cells_across", "h_m", "n_dofs", "error_l2_relative", "error_max_relative",
                        "epsilon_rate_max", "mesh_order_max", "wall_time_s", "nonlinear_iterations",
                        "linear_iterations"});
+      // Result i is mesh m = i / ne at epsilon k = i % ne: orders in epsilon
+      // along each mesh, in h along each epsilon.
+      std::vector<double> eps_rates(results.size(), 0.0), mesh_orders(results.size(), 0.0);
+      auto orders_along = [&](std::size_t n, std::size_t stride, std::size_t first, double Result::*resolution,
+                              std::vector<double> &into) {
+        std::vector<double> x, err;
+        for (std::size_t j = 0; j < n; ++j)
+          x.push_back(results[first + j * stride].*resolution), err.push_back(results[first + j * stride].max);
+        const std::vector<double> p = analysis::observed_orders(x, err);
+        for (std::size_t j = 0; j < n; ++j)
+          into[first + j * stride] = p[j];
+      };
+      for (std::size_t m = 0; m < n_meshes; ++m)
+        orders_along(ne, 1, m * ne, &Result::eps, eps_rates);
+      for (std::size_t k = 0; k < ne; ++k)
+        orders_along(n_meshes, ne, k, &Result::h, mesh_orders);
       double eps_rate = 0, mesh_order = 0;
       for (std::size_t i = 0; i < results.size(); ++i)
         {
           const Result &r = results[i];
           const std::size_t k = i % ne, m = i / ne;
-          const double er = k > 0 ? std::log(results[i - 1].max / r.max) / std::log(results[i - 1].eps / r.eps) : 0.0;
-          const double mo = m > 0 ? std::log2(results[i - ne].max / r.max) : 0.0;
+          const double er = eps_rates[i], mo = mesh_orders[i];
           if (m + 1 == n_meshes && k + 1 == ne)
             {
               eps_rate   = er;

@@ -10,6 +10,7 @@
 // doubles from mesh to mesh and chute-convergence.csv/.png give h, DoFs,
 // errors, observed orders, wall time and iteration counts. tanθ ≥ μ_2 has
 // no steady solution: NumericalFailure before any solve (exit 3).
+#include <granular/analysis/convergence.h>
 #include <granular/continuum/chute_problem.h>
 #include <granular/core/errors.h>
 #include <granular/core/run_context.h>
@@ -209,18 +210,21 @@ namespace granular
     {
       io::Table table({"h_m", "n_dofs", "error_l2_relative", "error_max_relative", "order_l2", "order_max",
                        "wall_time_s", "nonlinear_iterations", "linear_iterations"});
-      std::vector<double> wall, l2, mx;
+      std::vector<double> h, wall, l2, mx;
+      for (const MeshResult &r : results)
+        {
+          h.push_back(r.h);
+          l2.push_back(r.l2);
+          mx.push_back(r.max);
+        }
+      const std::vector<double> orders_l2 = analysis::observed_orders(h, l2), orders_mx = analysis::observed_orders(h, mx);
       for (std::size_t k = 0; k < results.size(); ++k)
         {
-          const MeshResult &r  = results[k];
-          const bool        ok = k > 0 && r.l2 > 0 && results[k - 1].l2 > 0;
-          const double o_l2 = ok ? std::log2(results[k - 1].l2 / r.l2) : 0.0;
-          const double o_mx = ok ? std::log2(results[k - 1].max / r.max) : 0.0;
+          const MeshResult &r    = results[k];
+          const double      o_l2 = orders_l2[k], o_mx = orders_mx[k];
           table.add_row({r.h, double(r.dofs), r.l2, r.max, o_l2, o_mx, r.wall,
                          double(r.report.nonlinear_iterations), double(r.report.linear_iterations)});
           wall.push_back(r.wall);
-          l2.push_back(r.l2);
-          mx.push_back(r.max);
           if (k + 1 == results.size())
             {
               ctx.summary()["observed_order_l2"]  = o_l2;

@@ -17,6 +17,7 @@
 // against the law's own Bagnold profile u_B, its growth rate (least-squares
 // slope of ln A over the second half), and the difference of the final
 // velocity to the next finer mesh on a fixed set of points.
+#include <granular/analysis/linear_fit.h>
 #include <granular/continuum/chute_problem.h>
 #include <granular/continuum/time_stepper.h>
 #include <granular/core/errors.h>
@@ -255,16 +256,15 @@ namespace granular
       r.final_amplitude = r.amplitude.back();
 
       // Growth rate: least-squares slope of ln A over the second half of the run.
-      double sx = 0, sy = 0, sxx = 0, sxy = 0;
-      unsigned int m = 0;
+      std::vector<double> t_fit, ln_a;
       for (std::size_t i = 0; i < r.times.size(); ++i)
         if (r.times[i] >= 0.5 * r.final_time && r.amplitude[i] > 0 && std::isfinite(r.amplitude[i]))
           {
-            const double y = std::log(r.amplitude[i]);
-            sx += r.times[i], sy += y, sxx += r.times[i] * r.times[i], sxy += r.times[i] * y, ++m;
+            t_fit.push_back(r.times[i]);
+            ln_a.push_back(std::log(r.amplitude[i]));
           }
-      if (m >= 2 && m * sxx - sx * sx > 0)
-        r.growth_rate = (m * sxy - sx * sy) / (m * sxx - sx * sx);
+      if (t_fit.size() >= 2 && t_fit.front() != t_fit.back())
+        r.growth_rate = analysis::fit_line(t_fit, ln_a).slope;
 
       // u_x along the surface and the mid-depth line, for the mesh-to-mesh differences.
       for (const double y : {h, 0.5 * h})

@@ -10,6 +10,7 @@
 // writes the time-accuracy table: error against the reference and the
 // difference between successive step sizes (self-convergence), whose ratio
 // gives the observed order in Δt, against Δt and against wall time.
+#include <granular/analysis/convergence.h>
 #include <granular/continuum/chute_problem.h>
 #include <granular/continuum/chute_startup_reference.h>
 #include <granular/continuum/time_stepper.h>
@@ -625,15 +626,19 @@ namespace granular
           for (std::size_t i = 0; i < runs[k].profiles[j].size(); ++i)
             differences[k] =
               std::max(differences[k], std::abs(runs[k].profiles[j][i] - runs[k + 1].profiles[j][i]) / scale);
+      // The last run has no successor to differ from: its order stays 0.
+      std::vector<double> steps_with_next;
+      for (std::size_t k = 0; k + 1 < runs.size(); ++k)
+        steps_with_next.push_back(runs[k].time_step);
+      std::vector<double> orders = analysis::observed_orders(
+        steps_with_next, std::vector<double>(differences.begin(), differences.begin() + long(steps_with_next.size())));
+      orders.resize(runs.size(), 0.0);
       for (std::size_t k = 0; k < runs.size(); ++k)
         {
           const RunResult &r     = runs[k];
           const double     e     = *std::max_element(r.surface_error.begin(), r.surface_error.end());
           const double     l2    = *std::max_element(r.l2_error.begin(), r.l2_error.end());
-          const double     order = (k > 0 && k + 1 < runs.size() && differences[k] > 0) ?
-                                     std::log(differences[k - 1] / differences[k]) /
-                                       std::log(runs[k - 1].time_step / runs[k].time_step) :
-                                     0.0;
+          const double     order = orders[k];
           if (order != 0.0)
             last_order = order;
           table.add_row({r.time_step, double(r.steps), e, l2, differences[k], order, r.wall_time,

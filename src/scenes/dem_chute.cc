@@ -9,8 +9,9 @@
 // local μ(I), and the continuum μ(I) chute (continuum::BagnoldProfile, the
 // exact solution the chute_flow scene reproduces) with the constants of the
 // included calibration.prm (docs/theory/dem.md §11).
+#include <granular/analysis/linear_fit.h>
+#include <granular/calibration/bagnold_fit.h>
 #include <granular/calibration/dem_snapshot.h>
-#include <granular/calibration/levenberg_marquardt.h>
 #include <granular/calibration/steady_state.h>
 #include <granular/cg/coarse_grainer.h>
 #include <granular/cg/output.h>
@@ -20,6 +21,7 @@
 #include <granular/core/progress.h>
 #include <granular/core/run_context.h>
 #include <granular/core/scene.h>
+#include <granular/dem/bed.h>
 #include <granular/dem/layering.h>
 #include <granular/dem/parameters.h>
 #include <granular/dem/rough_base.h>
@@ -264,14 +266,13 @@ namespace granular
       const dem::RoughBaseResult base_built = dem::add_rough_base(sys, box.lo, box.hi, base, rng);
       const double               z_base     = base_built.mean_top; // the floor level
       const std::size_t          n_base     = base_built.count;
-      std::size_t       placed = 0;
-      for (int k = 0; k < nmz && placed < n_mobile; ++k)
-        for (int a = 0; a < nmx && placed < n_mobile; ++a)
-          for (int b = 0; b < nmy && placed < n_mobile; ++b, ++placed)
-            sys.add_particle(0, 0.5 * dem_prm.sizes[0].sample_diameter(rng),
-                             Vector3((a + 0.5) * Lx / nmx, (b + 0.5) * Ly / nmy,
-                                     z_floor0 + 0.5 * sz + 0.05 * d + k * sz),
-                             0.05 * std::sqrt(g * d) * Vector3(unit(rng), unit(rng), unit(rng)));
+      dem::LooseLattice lattice; // dem/bed.h: nmx x nmy sites per layer, sz apart
+      lattice.lo      = Vector3(0, 0, z_floor0 + 0.5 * sz + 0.05 * d);
+      lattice.hi      = Vector3(Lx, Ly, 0);
+      lattice.spacing = sz;
+      for (const Vector3 &site : lattice.sites(n_mobile))
+        sys.add_particle(0, 0.5 * dem_prm.sizes[0].sample_diameter(rng), site,
+                         0.05 * std::sqrt(g * d) * Vector3(unit(rng), unit(rng), unit(rng)));
       const double dt = sys.time_step();
       ctx.log() << "dem_chute: " << n_mobile << " spheres over " << n_base << " glued base spheres ("
                 << (c.base == dem::RoughBase::Kind::random ? "random, coverage " + fmt(base_built.coverage, 3)
@@ -317,7 +318,7 @@ namespace granular
       };
       auto layering_text = [&](const std::array<dem::Layering, 2> &l) {
         return "layering order " + fmt(l[0].order, 3) + " near the base, " + fmt(l[1].order, 3) +
-               " in the bulk (spacing " + fmt(l[1].spacing / d, 3) + " d; ~0.05 disordered, 1 in planes)";
+               " in the bulk (spacing " + fmt(l[1].spacing / d, 3) + " d; 1 for spheres in planes)";
       };
 
       // --- run to steady state: U(t) and KE(t) every Output interval.
@@ -326,7 +327,7 @@ namespace granular
                               "layering_base", "layering_bulk"});
       std::vector<double> ts, Us, kes;
       calibration::SteadyState su, sk;
-      double next_check = c.minimum_time, next_snapshot = c.snapshot_interval;
+      double next_snapshot = c.snapshot_interval;
 
       // SIGINT/SIGTERM (core/interrupt.h): the series so far, a last snapshot,
       // the DEM state (DemSystem::load_checkpoint reads it) and the figures
@@ -360,8 +361,8 @@ namespace granular
       try
         {
           Progress progress("dem_chute to steady state", c.maximum_time, ctx.is_root());
-          for (;;)
-            {
+          const bool steady = calibration::run_until_steady(
+            [&] {
               sys.run(steps_out);
               if (!sys.lost_particles().empty())
                 throw NumericalFailure("dem_chute: particle " + std::to_string(sys.lost_particles().front()) +
@@ -380,27 +381,26 @@ namespace granular
                   snapshot();
                   next_snapshot += c.snapshot_interval;
                 }
-              if (t >= next_check)
-                {
-                  next_check += c.check_interval;
-                  su = calibration::detect_steady_state(ts, Us);
-                  sk = calibration::detect_steady_state(ts, kes);
-                  if (su.steady && sk.steady)
-                    break;
-                }
-              if (t >= c.maximum_time)
-                {
-                  if (ctx.is_root())
-                    series_table.write_csv(ctx.path("dem-chute-series.csv"));
-                  throw NumericalFailure("dem_chute: no steady state within the time limit (Maximum time = " +
-                                         fmt(c.maximum_time) + " sqrt(d/g) = " + fmt(c.maximum_time * tau) +
-                                         " s; an accelerating layer has none). Diagnostics:\n  mean velocity: " +
-                                         su.diagnostics + "\n  kinetic energy: " + sk.diagnostics + "\n  " +
-                                         layering_text(layering_now()) +
-                                         ": above ~0.3 the flow has ordered into layers that slide on one "
-                                         "another (an ordered base does that; DEM chute/Base = random "
-                                         "prevents it)");
-                }
+              return t;
+            },
+            [&] {
+              su = calibration::detect_steady_state(ts, Us);
+              sk = calibration::detect_steady_state(ts, kes);
+              return su.steady && sk.steady;
+            },
+            {c.minimum_time, c.check_interval, c.maximum_time});
+          if (!steady)
+            {
+              if (ctx.is_root())
+                series_table.write_csv(ctx.path("dem-chute-series.csv"));
+              throw NumericalFailure("dem_chute: no steady state within the time limit (Maximum time = " +
+                                     fmt(c.maximum_time) + " sqrt(d/g) = " + fmt(c.maximum_time * tau) +
+                                     " s; an accelerating layer has none). Diagnostics:\n  mean velocity: " +
+                                     su.diagnostics + "\n  kinetic energy: " + sk.diagnostics + "\n  " +
+                                     layering_text(layering_now()) +
+                                     ": a bulk order that grows over the series (dem-chute-series.csv, "
+                                     "layering_bulk) means the flow is ordering into layers that slide on "
+                                     "one another, which an ordered base favours (DEM chute/Base = random)");
             }
           progress.finish("steady: U = " + fmt(su.mean) + " +- " + fmt(su.standard_error, 2) + " m/s");
         }
@@ -465,21 +465,7 @@ namespace granular
       // Residual acceleration over the averaging window, two ways: the
       // least-squares slope of U(t), and the momentum balance of the profiles,
       // dU/dt = g cosθ (tanθ − τ/σ_zz) (zero in steady uniform flow).
-      double acceleration = 0;
-      {
-        double tm = 0, um = 0, stt = 0, stu = 0;
-        for (std::size_t k = 0; k < t_avg.size(); ++k)
-          {
-            tm += t_avg[k] / double(t_avg.size());
-            um += U_avg[k] / double(t_avg.size());
-          }
-        for (std::size_t k = 0; k < t_avg.size(); ++k)
-          {
-            stt += (t_avg[k] - tm) * (t_avg[k] - tm);
-            stu += (t_avg[k] - tm) * (U_avg[k] - um);
-          }
-        acceleration = stu / stt;
-      }
+      const double acceleration = analysis::fit_line(t_avg, U_avg).slope;
 
       // --- analysis of the averaged profiles
       const auto  &pts = grainer.evaluation_set().points;
@@ -544,39 +530,17 @@ namespace granular
       mu_res /= nb;
 
       // Bagnold fit u = u_0 + A [1 − (1 − ζ)^{3/2}], ζ = (z − z_base)/H, over
-      // [z_base + fit margin, h − fit margin], by the shared LM solver.
-      std::vector<double> zf, uf;
-      for (std::size_t k = 0; k < z.size(); ++k)
-        if (z[k] >= z_base + c.fit_margin * d && z[k] <= h - c.fit_margin * d)
-          {
-            zf.push_back(z[k]);
-            uf.push_back(ux[k]);
-          }
-      if (zf.size() < 4)
+      // [z_base + fit margin, h − fit margin] (calibration/bagnold_fit.h).
+      const calibration::BagnoldFit fit =
+        calibration::fit_bagnold_profile(z, ux, z_base, H, z_base + c.fit_margin * d, h - c.fit_margin * d);
+      if (fit.n_points < 4)
         throw NumericalFailure("dem_chute: fewer than 4 profile points for the Bagnold fit");
-      auto shape = [&](double zz) { return 1.0 - std::pow(std::max(0.0, 1.0 - (zz - z_base) / H), 1.5); };
-      const calibration::LevenbergMarquardtResult fit = calibration::levenberg_marquardt(
-        [&](const Eigen::VectorXd &q, Eigen::VectorXd &r, Eigen::MatrixXd &J) {
-          r.resize(long(zf.size()));
-          J.resize(long(zf.size()), 2);
-          for (std::size_t k = 0; k < zf.size(); ++k)
-            {
-              const double s = shape(zf[k]);
-              r[long(k)]     = q[0] + q[1] * s - uf[k];
-              J(long(k), 0)  = 1.0;
-              J(long(k), 1)  = s;
-            }
-        },
-        Eigen::Vector2d(0.0, *std::max_element(uf.begin(), uf.end())));
       if (!fit.converged)
         throw NumericalFailure("dem_chute: the Bagnold fit did not converge (" + fit.reason + ")");
-      const double u0 = fit.parameters[0], amp = fit.parameters[1], u_surface = u0 + amp;
-      double       res_max = 0;
-      for (std::size_t k = 0; k < zf.size(); ++k)
-        res_max = std::max(res_max, std::abs(u0 + amp * shape(zf[k]) - uf[k]));
-      const double res_rms = std::sqrt(fit.chi2 / double(zf.size()));
-      // Bagnold: A = (2/3) I sqrt(φ g cosθ) H^{3/2}/d.
-      const double I_fit = 1.5 * amp * d / (std::sqrt(phi_b * g * std::cos(theta)) * std::pow(H, 1.5));
+      const double u0 = fit.slip, amp = fit.amplitude, u_surface = fit.surface_velocity;
+      const double res_max = fit.residual_max, res_rms = fit.residual_rms;
+      auto shape = [&](double zz) { return calibration::bagnold_shape(zz, z_base, H); };
+      const double I_fit = calibration::bagnold_inertial_number(amp, d, phi_b, g, theta, H);
 
       // The continuum μ(I) chute with the calibrated constants, same H and φ_b.
       // The inputs are checked before the run; what the flow measured can

@@ -8,6 +8,7 @@
 // (away from the walls) is coarse grained at every output step. Then the
 // μ(I) and φ(I) fits, calibration.prm and the plots
 // (docs/theory/calibration.md §10).
+#include <granular/analysis/linear_fit.h>
 #include <granular/calibration/calibration.h>
 #include <granular/calibration/dem_snapshot.h>
 #include <granular/calibration/report.h>
@@ -17,6 +18,8 @@
 #include <granular/core/progress.h>
 #include <granular/core/run_context.h>
 #include <granular/core/scene.h>
+#include <granular/dem/bed.h>
+#include <granular/dem/parameters.h>
 #include <granular/dem/rough_base.h>
 #include <granular/dem/servo.h>
 #include <granular/dem/system.h>
@@ -29,6 +32,7 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -54,15 +58,7 @@ namespace granular
       double              ramp_strain = 0.1;
       double              pressure_tolerance = 0.05;
       unsigned            seed = 1;
-      // material
-      double density = 2500, diameter = 5e-3, polydispersity = 0.1;
-      double k_n = 6.41e4, k_t_ratio = 2.0 / 7.0, restitution = 0.88, friction = 0.5;
-      std::string contact_law = "lsd";          // or "hertz": material data (E, ν)
-      double youngs_modulus = 5e6, poisson_ratio = 0.2; // Hertz only
-      double characteristic_velocity = 1.0;     // m/s, Hertz contact time for dt
-      double time_step_fraction = 0.05;
       double reference_shear_rate = 0, reference_pressure = 0; // 0: no reference state
-      unsigned threads = 1;
     };
 
     /// The bulk fields of one output step.
@@ -79,7 +75,33 @@ namespace granular
       void run(RunContext &ctx) override;
 
     private:
-      CellSettings c;
+      CellSettings       c;
+      dem::DemParameters dem_prm; // the grains, contact law and integration (subsection DEM)
+    };
+
+    // The entries of the scene's own material subsection before it read the
+    // shared `subsection DEM`: still declared, so that a file that sets one
+    // is told where it went (exit 2) instead of running with other grains.
+    struct RemovedEntry
+    {
+      const char *section, *name, *replacement;
+    };
+    const RemovedEntry removed_entries[] = {
+      {"Material", "Density", "DEM/Species 1/Density"},
+      {"Material", "Diameter", "DEM/Species 1/Diameter"},
+      {"Material", "Polydispersity", "DEM/Species 1/Polydispersity (default 0; this entry's was 0.1)"},
+      {"Material", "Contact law",
+       "DEM/Normal model, Damping model, Tangential model, Friction model (lsd: hooke, restitution, "
+       "linear_history, coulomb; hertz: hertz/material, hertz/liggghts, mindlin, coulomb, the defaults)"},
+      {"Material", "Young's modulus", "DEM/Species 1/Young's modulus (default 5e7 Pa; this entry's was 5e6)"},
+      {"Material", "Poisson's ratio", "DEM/Species 1/Poisson's ratio (default 0.3; this entry's was 0.2)"},
+      {"Material", "Characteristic velocity", "DEM/Characteristic velocity"},
+      {"Material", "Normal stiffness", "DEM/Normal stiffness"},
+      {"Material", "Tangential stiffness ratio", "DEM/Tangential stiffness, in N/m (= ratio x k_n)"},
+      {"Material", "Restitution", "DEM/Species 1/Restitution"},
+      {"Material", "Friction", "DEM/Species 1/Friction"},
+      {"Material", "Time step fraction", "DEM/Time step fraction (default 0.02; this entry's was 0.05)"},
+      {"Shear cell", "Threads", "DEM/Threads"},
     };
 
     void DemShearCellScene::declare_parameters(ParameterHandler &prm) const
@@ -140,46 +162,16 @@ namespace granular
       prm.declare_entry("Reference pressure", "0", Patterns::Double(0, 1e12),
                         "[Pa] P of the reference state (0: none); tau_y = mu_s P is reported there.");
       prm.declare_entry("Seed", "1", Patterns::Integer(0, 1 << 30), "[-] Random seed.");
-      prm.declare_entry("Threads", "1", Patterns::Integer(1, 64), "[-] DEM threads.");
       prm.leave_subsection();
-
-      prm.enter_subsection("Material");
-      prm.declare_entry("Density", "2500", Patterns::Double(1, 1e5),
-                        "[kg/m^3] Particle density rho_p. Default: glass beads, thesis Table 5.1.");
-      prm.declare_entry("Diameter", "5e-3", Patterns::Double(1e-6, 1),
-                        "[m] Mean diameter d (also of the glued wall particles). Default: thesis "
-                        "Table 2.1/5.1, 5 mm.");
-      prm.declare_entry("Polydispersity", "0.1", Patterns::Double(0, 0.5),
-                        "[-] Diameters uniform in d(1 +- p). Default: thesis, +-0.1 d.");
-      prm.declare_entry("Contact law", "lsd", Patterns::Selection("lsd|hertz"),
-                        "[-] lsd: linear spring-dashpot from Normal stiffness (hooke, restitution, "
-                        "linear_history, coulomb; thesis Eq. 2.3-2.4, 2.12, 2.14). hertz: material "
-                        "data as LIGGGHTS takes them (hertz/material, hertz/liggghts, mindlin, "
-                        "coulomb; Eq. 2.6, 2.13) from Young's modulus and Poisson's ratio.");
-      prm.declare_entry("Young's modulus", "5e6", Patterns::Double(1, 1e13),
-                        "[Pa] E of the particles (hertz only). Default: the fingering bed, thesis "
-                        "ch. 6, 5 MPa.");
-      prm.declare_entry("Poisson's ratio", "0.2", Patterns::Double(0, 0.5),
-                        "[-] nu of the particles (hertz only). Default: thesis ch. 6.");
-      prm.declare_entry("Characteristic velocity", "1", Patterns::Double(1e-6, 1e3),
-                        "[m/s] Impact speed of the Hertz contact time 2.87 (m*^2/(R* Y*^2 v))^(1/5) "
-                        "that sets dt (hertz only; t_c grows as v^(-1/5), so a v above the "
-                        "real relative speeds is conservative).");
-      prm.declare_entry("Normal stiffness", "6.41e4", Patterns::Double(1, 1e12),
-                        "[N/m] k_n of the linear spring-dashpot (LSD, thesis Eq. 2.3). Default: "
-                        "Table 2.1.");
-      prm.declare_entry("Tangential stiffness ratio", "0.285714285714", Patterns::Double(0, 10),
-                        "[-] k_t / k_n of the tangential spring (Eq. 2.12). Default: 2/7 (Table "
-                        "2.1, Silbert et al. 2001).");
-      prm.declare_entry("Restitution", "0.88", Patterns::Double(0.01, 1),
-                        "[-] Normal coefficient of restitution e (damping from Eq. 2.4). Default: "
-                        "thesis Table 2.1, glass beads.");
-      prm.declare_entry("Friction", "0.5", Patterns::Double(0, 10),
-                        "[-] Particle sliding friction mu_p (Eq. 2.14). Default: Table 2.1.");
-      prm.declare_entry("Time step fraction", "0.05", Patterns::Double(1e-4, 0.2),
-                        "[-] dt = fraction x contact time: LSD pi sqrt(m*/k_n), Hertz at the "
-                        "Characteristic velocity (thesis bound for LSD: 0.2).");
-      prm.leave_subsection();
+      for (const RemovedEntry &e : removed_entries)
+        {
+          prm.enter_subsection(e.section);
+          prm.declare_entry(e.name, "", Patterns::Anything(),
+                            std::string("[removed] The grains come from subsection DEM: use ") + e.replacement +
+                              ". Setting this entry is an error.");
+          prm.leave_subsection();
+        }
+      dem::DemParameters::declare_parameters(prm);
     }
 
     void DemShearCellScene::parse_parameters(ParameterHandler &prm)
@@ -205,22 +197,34 @@ namespace granular
       c.reference_shear_rate = prm.get_double("Reference shear rate");
       c.reference_pressure   = prm.get_double("Reference pressure");
       c.seed              = unsigned(prm.get_integer("Seed"));
-      c.threads           = unsigned(prm.get_integer("Threads"));
       prm.leave_subsection();
-      prm.enter_subsection("Material");
-      c.density            = prm.get_double("Density");
-      c.diameter           = prm.get_double("Diameter");
-      c.polydispersity     = prm.get_double("Polydispersity");
-      c.contact_law        = prm.get("Contact law");
-      c.youngs_modulus     = prm.get_double("Young's modulus");
-      c.poisson_ratio      = prm.get_double("Poisson's ratio");
-      c.characteristic_velocity = prm.get_double("Characteristic velocity");
-      c.k_n                = prm.get_double("Normal stiffness");
-      c.k_t_ratio          = prm.get_double("Tangential stiffness ratio");
-      c.restitution        = prm.get_double("Restitution");
-      c.friction           = prm.get_double("Friction");
-      c.time_step_fraction = prm.get_double("Time step fraction");
-      prm.leave_subsection();
+      std::string moved;
+      for (const RemovedEntry &e : removed_entries)
+        {
+          prm.enter_subsection(e.section);
+          if (!prm.get(e.name).empty())
+            moved += std::string("\n  ") + e.section + "/" + e.name + " -> " + e.replacement;
+          prm.leave_subsection();
+        }
+      if (!moved.empty())
+        throw InputError("dem_shear_cell reads its grains, contact law and time step from subsection DEM "
+                         "(dem::DemParameters, as dem_chute does); move these entries (defaults differ, "
+                         "docs/parameters/dem_shear_cell.md):" + moved);
+      dem_prm.parse_parameters(prm);
+      const dem::DemSettings &set = dem_prm.settings;
+      if (dem_prm.species.size() != 1)
+        throw InputError("DEM/Number of species: dem_shear_cell takes one species (the walls are made of it)");
+      if (set.dimension != 3)
+        throw InputError("DEM/Dimension: dem_shear_cell is a 3D scene (got " + std::to_string(set.dimension) + ")");
+      if (set.lees_edwards)
+        throw InputError("DEM/Lees-Edwards: dem_shear_cell shears between rough walls; set it false");
+      if (set.gravity.norm() != 0.0)
+        throw InputError("DEM/Gravity: the shear cell runs without gravity (the calibration needs a uniform "
+                         "pressure); set DEM/Gravity = 0, 0, 0");
+      const dem::ContactModelKeywords &m = dem_prm.model;
+      if (m.normal != "hooke" && m.normal != "hertz" && m.normal != "hertz/material")
+        throw InputError("DEM/Normal model = " + m.normal + ": dem_shear_cell needs hooke, hertz or hertz/material "
+                         "(the servo's stiffness estimate)");
 
       std::vector<double> sorted = c.inertial_numbers;
       std::sort(sorted.begin(), sorted.end(), std::greater<double>());
@@ -258,29 +262,24 @@ namespace granular
       const auto              fields = grainer.evaluate(calibration::dem_snapshot(sys));
       const auto             &z      = grainer.evaluation_set().points;
       BulkState               b;
-      double                  zm = 0, um = 0;
+      std::vector<double>     zs, us;
       for (std::size_t k = 0; k < fields.size(); ++k)
         {
           const Eigen::Matrix3d s = fields[k].stress();
           b.tau += -0.5 * (s(0, 2) + s(2, 0));
           b.pressure += fields[k].pressure(3);
           b.phi += fields[k].solid_fraction;
-          zm += z[k].z();
-          um += fields[k].velocity.x();
+          zs.push_back(z[k].z());
+          us.push_back(fields[k].velocity.x());
         }
       const double m = double(fields.size());
       b.tau /= m;
       b.pressure /= m;
       b.phi /= m;
-      zm /= m;
-      um /= m;
-      double szz = 0, szu = 0;
-      for (std::size_t k = 0; k < fields.size(); ++k)
-        {
-          szz += (z[k].z() - zm) * (z[k].z() - zm);
-          szu += (z[k].z() - zm) * (fields[k].velocity.x() - um);
-        }
-      b.shear_rate = szu / szz;
+      // A non-finite velocity is left to the caller's check of tau and P.
+      b.shear_rate = std::all_of(us.begin(), us.end(), [](double u) { return std::isfinite(u); })
+                       ? analysis::fit_line(zs, us).slope
+                       : std::numeric_limits<double>::quiet_NaN();
       return b;
     }
 
@@ -293,8 +292,13 @@ namespace granular
 
     void DemShearCellScene::run(RunContext &ctx)
     {
-      const double d = c.diameter, Lx = c.length_x * d, Ly = c.length_y * d, A = Lx * Ly;
-      const double d_max = d * (1.0 + c.polydispersity);
+      const dem::Material            &material = dem_prm.species[0];
+      const dem::SpringCoefficients  &springs  = dem_prm.springs;
+      const dem::ContactModelKeywords &law     = dem_prm.model;
+      const double d = dem_prm.sizes[0].diameter, polydispersity = dem_prm.sizes[0].polydispersity;
+      const double rho_p = material.density;
+      const double Lx = c.length_x * d, Ly = c.length_y * d, A = Lx * Ly;
+      const double d_max = d * (1.0 + polydispersity);
       std::mt19937_64 rng(c.seed);
       std::uniform_real_distribution<double> unit(-1.0, 1.0);
 
@@ -303,35 +307,23 @@ namespace granular
       box.lo       = Vector3(0, 0, -2.0 * d);
       box.hi       = Vector3(Lx, Ly, 3.0 * c.height * d + 4.0 * d);
       box.periodic = {{true, true, false}};
-      const bool hertz = c.contact_law == "hertz";
-      // LSD reads only the springs (E, ν unused); Hertz–Mindlin only E, ν (springs unused).
-      const dem::Material material = hertz ? dem::Material{c.density, c.youngs_modulus, c.poisson_ratio,
-                                                           c.restitution, c.friction}
-                                           : dem::Material{c.density, 5e7, 0.3, c.restitution, c.friction};
-      dem::SpringCoefficients springs;
-      springs.k_n = c.k_n;
-      springs.k_t = c.k_t_ratio * c.k_n;
-      const dem::ContactModelKeywords law =
-        hertz ? dem::ContactModelKeywords{"hertz/material", "hertz/liggghts", "mindlin", "coulomb"}
-              : dem::ContactModelKeywords{"hooke", "restitution", "linear_history", "coulomb"};
+      const bool        lsd         = law.normal == "hooke";
+      const std::string contact_law = lsd ? "lsd" : "hertz";
       // Normal stiffness of a typical contact: k_n for LSD; for Hertz the tangent
-      // stiffness 2 Y* sqrt(R* δ) at the overlap that carries F = P d², with
-      // Y* = E/(2(1 − ν²)) and R* = d/4 for two spheres of the mean size.
-      double k_contact = c.k_n;
-      if (hertz)
+      // stiffness dF/dδ at the overlap that carries F = P d²: 2 Y* sqrt(R* δ) with
+      // Y* = E/(2(1 − ν²)) and R* = d/4 for two spheres of the mean size
+      // (hertz/material), 3/2 K_n sqrt(δ) for the tabulated constant (hertz).
+      double k_contact = springs.k_n;
+      if (law.normal == "hertz/material")
         {
-          const double Y = c.youngs_modulus / (2.0 * (1.0 - c.poisson_ratio * c.poisson_ratio));
+          const double Y = material.youngs_modulus / (2.0 * (1.0 - material.poisson_ratio * material.poisson_ratio));
           const double R = 0.25 * d, F = c.pressure * d * d;
           const double delta = std::pow(3.0 * F / (4.0 * Y * std::sqrt(R)), 2.0 / 3.0);
           k_contact = 2.0 * Y * std::sqrt(R * delta);
         }
-      dem::DemSettings settings;
-      settings.gravity            = Vector3::Zero();
-      settings.time_step_fraction = c.time_step_fraction;
-      settings.characteristic_velocity = c.characteristic_velocity;
-      settings.skin               = 0.2 * d;
-      settings.threads            = c.threads;
-      dem::DemSystem sys(box, {material}, springs, law, settings);
+      else if (law.normal == "hertz")
+        k_contact = 1.5 * springs.K_n * std::sqrt(std::pow(c.pressure * d * d / springs.K_n, 2.0 / 3.0));
+      dem::DemSystem sys(box, dem_prm.species, springs, law, dem_prm.settings);
 
       const int nwx = std::max(1, int(std::round(c.length_x))), nwy = std::max(1, int(std::round(c.length_y)));
       auto add_wall_layer = [&](double z0) {
@@ -344,15 +336,16 @@ namespace granular
       const double sz  = 1.05 * d_max;
       const int    nmz = std::max(2, int(std::round(c.height * d / sz)));
       const double z_first = (0.5 + c.wall_roughness) * d + 0.5 * d_max + 0.05 * d;
-      for (int k = 0; k < nmz; ++k)
-        for (int a = 0; a < nmx; ++a)
-          for (int b = 0; b < nmy; ++b)
-            {
-              const double r = 0.5 * d * (1.0 + c.polydispersity * unit(rng));
-              const Vector3 v = 0.01 * std::sqrt(c.pressure / c.density) *
-                                Vector3(unit(rng), unit(rng), unit(rng));
-              sys.add_particle(0, r, Vector3((a + 0.5) * Lx / nmx, (b + 0.5) * Ly / nmy, z_first + k * sz), v);
-            }
+      dem::LooseLattice lattice; // dem/bed.h: nmx x nmy sites per layer, sz apart
+      lattice.lo      = Vector3(0, 0, z_first);
+      lattice.hi      = Vector3(Lx, Ly, 0);
+      lattice.spacing = sz;
+      for (const Vector3 &site : lattice.sites(std::size_t(nmx * nmy * nmz)))
+        {
+          const double  r = 0.5 * d * (1.0 + polydispersity * unit(rng));
+          const Vector3 v = 0.01 * std::sqrt(c.pressure / rho_p) * Vector3(unit(rng), unit(rng), unit(rng));
+          sys.add_particle(0, r, site, v);
+        }
       const double z_top0 = z_first + (nmz - 1) * sz + 0.5 * d_max + (0.5 + c.wall_roughness) * d + 0.05 * d;
       const auto   top_members = add_wall_layer(z_top0);
       const std::size_t top      = sys.add_glued_group(top_members);
@@ -376,24 +369,28 @@ namespace granular
       dem::LoadServo servo({c.pressure * A, M, dem::servo_damping(K, M, c.damping_ratio)});
       const double dt = sys.time_step();
 
-      const calibration::GrainProperties grains{d, c.density}; // mean diameter of d(1 ± p)
-      const double shear_rate_unit = std::sqrt(c.pressure / c.density) / d;
+      const calibration::GrainProperties grains{d, rho_p}; // mean diameter of d(1 ± p)
+      const double shear_rate_unit = std::sqrt(c.pressure / rho_p) / d;
       std::ostringstream source;
-      if (hertz)
-        source << "dem_shear_cell: Hertz-Mindlin (hertz/material/hertz/liggghts/mindlin/coulomb), E = "
-               << c.youngs_modulus << " Pa, nu = " << c.poisson_ratio << ", e = " << c.restitution
-               << ", mu_p = " << c.friction << ", d = ";
+      const std::string  keywords = law.normal + "/" + law.damping + "/" + law.tangential + "/" + law.friction;
+      if (lsd)
+        source << "dem_shear_cell: LSD (" << keywords << "), e = " << material.restitution
+               << ", mu_p = " << material.friction << ", k_n = " << springs.k_n
+               << " N/m, k_t/k_n = " << fmt(springs.k_t / springs.k_n) << ", d = ";
+      else if (law.normal == "hertz/material")
+        source << "dem_shear_cell: " << (law.tangential == "mindlin" ? "Hertz-Mindlin" : "Hertz") << " ("
+               << keywords << "), E = " << material.youngs_modulus << " Pa, nu = " << material.poisson_ratio
+               << ", e = " << material.restitution << ", mu_p = " << material.friction << ", d = ";
       else
-        source << "dem_shear_cell: LSD (hooke/restitution/linear_history/coulomb), e = " << c.restitution
-               << ", mu_p = " << c.friction << ", k_n = " << c.k_n << " N/m, k_t/k_n = " << fmt(c.k_t_ratio)
-               << ", d = ";
-      source << d << " m +- " << c.polydispersity << " d, rho_p = " << c.density
+        source << "dem_shear_cell: Hertz (" << keywords << "), K_n = " << springs.K_n
+               << " N/m^1.5, e = " << material.restitution << ", mu_p = " << material.friction << ", d = ";
+      source << d << " m +- " << polydispersity << " d, rho_p = " << rho_p
              << " kg/m^3, P = " << c.pressure << " Pa, cell " << c.length_x << " x " << c.length_y
              << " d, " << n_mobile << " spheres between rough walls, Gaussian CG z-profile w = "
              << c.cg_width << " d over the bulk " << c.wall_margin << " d from the walls";
 
       ctx.log() << "dem_shear_cell: " << n_mobile << " mobile spheres, 2 x " << n_wall
-                << " glued wall spheres, " << c.contact_law << ", dt = " << dt << " s, k_n/(P d) = "
+                << " glued wall spheres, " << contact_law << ", dt = " << dt << " s, k_n/(P d) = "
                 << k_contact / (c.pressure * d) << "\n";
 
       std::vector<calibration::SteadyShearSample> samples;
@@ -439,7 +436,7 @@ namespace granular
           // --- compaction without shear: the servo presses the loose lattice down
           // until the wall force matches P A and the gap stops changing.
           {
-            const double      t_p     = d * std::sqrt(c.density / c.pressure); // inertial time
+            const double      t_p     = d * std::sqrt(rho_p / c.pressure); // inertial time
             const std::size_t n_chunk = std::max<std::size_t>(1, std::size_t(std::round(t_p / dt)));
             const std::size_t max_chunks = 20000;
             Progress progress("dem_shear_cell compaction", 1.0, ctx.is_root());
@@ -483,12 +480,11 @@ namespace granular
               current_rate = r;
               phase         = "rate " + std::to_string(r) + " (" + series.label + ")";
               Progress progress("dem_shear_cell " + series.label, c.maximum_strain, ctx.is_root());
-              double next_check = c.minimum_strain;
               calibration::SeriesAnalysis analysis;
               std::vector<double>         wall_stress;
               double V = 0;
-              for (;;)
-                {
+              const bool steady = calibration::run_until_steady(
+                [&] {
                   // Wall velocity: the imposed γ̇ times the current wall gap, reached by a
                   // linear ramp from the previous rate's over Ramp strain (default 0.1; an impulsive
                   // start at I ~ 1 crushes the first layer: overlap explosion).
@@ -524,47 +520,37 @@ namespace granular
                   progress.update(strain, "step " + std::to_string(sys.step_count()) + ", gap " +
                                             fmt((z_t - z_bottom) / d) + " d, phi " + fmt(b.phi) +
                                             ", mu " + fmt(b.tau / b.pressure));
-                  if (strain >= next_check)
+                  return strain;
+                },
+                [&] {
+                  analysis = calibration::analyse_shear_cell_series(series, grains);
+                  if (analysis.steady)
                     {
-                      next_check += c.check_interval;
-                      analysis = calibration::analyse_shear_cell_series(series, grains);
-                      if (analysis.steady)
-                        {
-                          // The servo must have caught up: the mean wall stress over the
-                          // window equals P within the tolerance plus 3 batch-means SEs
-                          // (collisional flows at large I have a very noisy wall force).
-                          const std::vector<double> window(wall_stress.begin() + long(analysis.start_index),
-                                                           wall_stress.end());
-                          const std::size_t nb = 20, per = window.size() / nb;
-                          double mean = 0, var = 0;
-                          std::vector<double> batch(nb, 0.0);
-                          for (std::size_t b = 0; b < nb; ++b)
-                            {
-                              for (std::size_t k = 0; k < per; ++k)
-                                batch[b] += window[window.size() - nb * per + b * per + k] / double(per);
-                              mean += batch[b] / double(nb);
-                            }
-                          for (const double x : batch)
-                            var += (x - mean) * (x - mean) / double(nb - 1);
-                          const double se = std::sqrt(var / double(nb));
-                          if (std::abs(mean - c.pressure) <= c.pressure_tolerance * c.pressure + 3.0 * se)
-                            break;
-                          analysis.steady = false;
-                          analysis.diagnostics += "wall normal stress: mean " + fmt(mean) + " +- " +
-                                                  fmt(se, 2) + " Pa over the window, not within " +
-                                                  fmt(c.pressure_tolerance) + " P + 3 SE of P = " +
-                                                  fmt(c.pressure) + " Pa (servo still moving)\n";
-                        }
+                      // The servo must have caught up: the mean wall stress over the
+                      // window equals P within the tolerance plus 3 batch-means SEs
+                      // (collisional flows at large I have a very noisy wall force).
+                      const calibration::BatchMeans wall = calibration::batch_means(
+                        wall_stress, analysis.start_index, wall_stress.size(), 20);
+                      const double mean = wall.mean, se = wall.standard_error;
+                      if (std::abs(mean - c.pressure) <= c.pressure_tolerance * c.pressure + 3.0 * se)
+                        return true;
+                      analysis.steady = false;
+                      analysis.diagnostics += "wall normal stress: mean " + fmt(mean) + " +- " +
+                                              fmt(se, 2) + " Pa over the window, not within " +
+                                              fmt(c.pressure_tolerance) + " P + 3 SE of P = " +
+                                              fmt(c.pressure) + " Pa (servo still moving)\n";
                     }
-                  if (strain >= c.maximum_strain)
-                    {
-                      if (ctx.is_root())
-                        table.write_csv(ctx.path("shear_cell_series_" + std::to_string(r) + ".csv"));
-                      throw NumericalFailure(
-                        "dem_shear_cell " + series.label + ": no steady state within the time limit "
-                        "(Maximum strain = " + fmt(c.maximum_strain) + ", t = " + fmt(t) +
-                        " s). Diagnostics:\n" + analysis.diagnostics);
-                    }
+                  return false;
+                },
+                {c.minimum_strain, c.check_interval, c.maximum_strain});
+              if (!steady)
+                {
+                  if (ctx.is_root())
+                    table.write_csv(ctx.path("shear_cell_series_" + std::to_string(r) + ".csv"));
+                  throw NumericalFailure(
+                    "dem_shear_cell " + series.label + ": no steady state within the time limit "
+                    "(Maximum strain = " + fmt(c.maximum_strain) + ", t = " + fmt(sys.time() - t0) +
+                    " s). Diagnostics:\n" + analysis.diagnostics);
                 }
               const double seconds =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - rate_start).count();
@@ -612,7 +598,7 @@ namespace granular
       summary["n_mobile_spheres"] = double(n_mobile);
       summary["time_step_s"]      = dt;
       summary["stiffness_number"] = k_contact / (c.pressure * d); // Hertz: tangent k at F = P d²
-      summary["contact_law"]      = c.contact_law;
+      summary["contact_law"]      = contact_law;
       summary["imposed_pressure_Pa"] = c.pressure;
       summary["dem_wall_time_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

@@ -195,3 +195,26 @@ TEST_CASE("a shear-cell run reduces to one sample on the common steady window", 
   s.pressure[10] = -1.0;
   CHECK_THROWS_AS(analyse_shear_cell_series(s, g), InputError);
 }
+
+TEST_CASE("run_until_steady: checks from the minimum, every interval, up to the maximum",
+          "[calibration][steady_state]")
+{
+  using granular::calibration::run_until_steady;
+  std::vector<double> checked;
+  double              x = 0;
+  auto                advance = [&] { return x += 1.0; };
+  // Never steady: checks at 3, 5, 7, 9, then the maximum (10) ends the run.
+  CHECK(!run_until_steady(advance, [&] { checked.push_back(x); return false; }, {3, 2, 10}));
+  CHECK(checked == std::vector<double>{3, 5, 7, 9});
+  CHECK(x == 10);
+  // Steady at the third check.
+  checked.clear();
+  x = 0;
+  CHECK(run_until_steady(advance, [&] { checked.push_back(x); return checked.size() == 3; }, {3, 2, 10}));
+  CHECK(x == 7);
+  // A check that falls on the maximum is made before the run gives up.
+  checked.clear();
+  x = 0;
+  CHECK(run_until_steady(advance, [&] { checked.push_back(x); return x == 4; }, {2, 2, 4}));
+  CHECK(checked == std::vector<double>{2, 4});
+}

@@ -151,7 +151,7 @@ TEST_CASE("A sphere bouncing off a glued sphere sees an infinite-mass partner", 
 
 TEST_CASE("Contact and Rayleigh times equal the values in params.txt", "[dem][timestep]")
 {
-  // bench/liggghts-reference/params.txt: Hertz t_c at v = 0.5 m/s for a pair
+  // The reference case's params.txt (docs/bench/liggghts.md): Hertz t_c at v = 0.5 m/s for a pair
   // (3.078037e-4 s) and a sphere on the wall (3.535737e-4 s); Rayleigh time
   // 9.675447e-5 s. params.txt uses the rounded constant 2.87, ours the exact
   // 2.8683 (0.059 % lower): rescaled, they agree to the 7 printed digits.

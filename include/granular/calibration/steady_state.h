@@ -22,6 +22,7 @@
 
 #include <cstddef>
 #include <string>
+#include <functional>
 #include <vector>
 
 namespace granular::calibration
@@ -96,6 +97,28 @@ namespace granular::calibration
    */
   SteadyState steady_window(const std::vector<double> &t, const std::vector<double> &y,
                             std::size_t start, const SteadyStateOptions &options = {});
+
+  /// When a run that grows its series asks whether it is steady: from
+  /// `minimum` on, then every `check_interval`, until `maximum` (all in the
+  /// run's own measure of progress: a time, a strain).
+  struct SteadyRunSchedule
+  {
+    double minimum        = 0.0;
+    double check_interval = 1.0;
+    double maximum        = 1.0;
+  };
+
+  /**
+   * The run-to-steady-state loop of the DEM scenes: calls advance() (one
+   * output interval: run, record the series; returns the progress reached)
+   * and, whenever the progress has passed the next check (the first at
+   * `minimum`), is_steady(); true as soon as that says steady. False once
+   * the progress reaches `maximum` without (checked after the test, so a
+   * run steady at its last check is steady): the caller reports the time
+   * limit with its diagnostics.
+   */
+  bool run_until_steady(const std::function<double()> &advance, const std::function<bool()> &is_steady,
+                        const SteadyRunSchedule &schedule);
 } // namespace granular::calibration
 
 #endif
