@@ -5,6 +5,7 @@
 //
 //   bench_dem_throughput DATA_FILE [N_STEPS=2000] [LIGGGHTS_DECK_DIR]
 //   bench_dem_throughput --scaling DATA_FILE [PARTICLE_STEPS=4e6]
+//   bench_dem_throughput --make-bed OUT_FILE [N=8000] [SEED=12345] [STEPS=60000]
 //
 // The first form prints particle-timesteps per second on 1 and 2 threads.
 // With a deck directory (lig_bench.in, lig_common.in) and `liggghts` on PATH
@@ -17,9 +18,18 @@
 // a static hexagonal bed of 2D disks (same material, d = 5 mm, periodic in x
 // and y, overlap 1e-5 m, no gravity) of about the same sizes. Each point runs
 // about PARTICLE_STEPS particle-steps after its neighbour list is built.
+//
+// --make-bed writes the settled bed of the reference case (the data file the
+// other two forms read; bench/liggghts/lig_settle.in is the same settling in
+// LIGGGHTS): N spheres on a jittered lattice in a 0.1 m x 0.1 m x 0.3 m box
+// (lattice spacings L/floor(L/1.1 d) in x and y, 1.12 d in z, jitter
+// 0.45 (min spacing - d), so no two spheres touch; first layer 0.5 mm above
+// d/2; velocities uniform in +-0.1 m/s, no spin), then STEPS steps of the
+// reference model under gravity over the wall at z = 0 (0.6 s for 60000).
 #include <filesystem>
 #include <granular/dem/lammps_data.h>
 #include <granular/dem/system.h>
+#include <granular/dem/wall.h>
 
 #include <algorithm>
 #include <chrono>
@@ -29,6 +39,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <random>
+#include <stdexcept>
 #include <sstream>
 #include <string>
 #include <sys/resource.h>
@@ -107,6 +119,50 @@ namespace
                 e.rotational, sys.contacts().size(), sys.lost_particles().size());
     const double work = double(data.atoms.size()) * double(n_steps);
     return {work / time.wall, work / time.cpu};
+  }
+
+  int make_bed(const std::string &out, std::size_t n, unsigned seed, std::size_t steps)
+  {
+    const double    d = 5e-3, L = 0.1, H = 0.3;
+    const int       nx = int(L / (1.1 * d)), ny = int(L / (1.1 * d));
+    const double    ax = L / nx, ay = L / ny, az = 1.12 * d;
+    const double    jitter = 0.45 * (std::min({ax, ay, az}) - d);
+    const double    z0     = 0.5 * d + jitter + 5e-4;
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    Domain box;
+    box.lo       = Vector3::Zero();
+    box.hi       = Vector3(L, L, H);
+    box.periodic = {{true, true, false}};
+    DemSystem sys = reference_system(box, reference_settings(1));
+    sys.add_wall(PlaneWall{});
+    for (int k = 0; sys.particles().size() < n; ++k)
+      for (int i = 0; i < nx && sys.particles().size() < n; ++i)
+        for (int j = 0; j < ny && sys.particles().size() < n; ++j)
+          {
+            const Vector3 x((i + 0.5) * ax + jitter * unit(rng), (j + 0.5) * ay + jitter * unit(rng),
+                            z0 + k * az + jitter * unit(rng));
+            if (x.z() + 0.5 * d >= H)
+              throw std::runtime_error("--make-bed: the lattice of " + std::to_string(n) +
+                                       " spheres does not fit below z = 0.3 m");
+            sys.add_particle(0, 0.5 * d, x, 0.1 * Vector3(unit(rng), unit(rng), unit(rng)));
+          }
+    const auto start = std::chrono::steady_clock::now();
+    sys.run(steps);
+    const Energy e = sys.energy();
+    double z_max = 0, z_mean = 0;
+    for (std::size_t i = 0; i < sys.particles().size(); ++i)
+      {
+        z_max = std::max(z_max, sys.particles().x[i].z());
+        z_mean += sys.particles().x[i].z() / double(n);
+      }
+    write_lammps_data(out, sys);
+    std::printf("wrote %s: %zu spheres (%d x %d per layer), %zu steps in %.1f s wall, KE %.4e J, rotational "
+                "KE %.4e J, mean centre height %.4f m, highest %.4f m, %zu lost (load average %s)\n",
+                out.c_str(), n, nx, ny, steps,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), e.kinetic,
+                e.rotational, z_mean, z_max, sys.lost_particles().size(), load_average().c_str());
+    return 0;
   }
 
   /// The bed tiled nx x ny times in x and y (the box is periodic there).
@@ -234,14 +290,19 @@ namespace
 int main(int argc, char **argv)
 {
   const bool scale = argc > 1 && std::string(argv[1]) == "--scaling";
-  if (argc < 2 + int(scale))
+  const bool bed   = argc > 1 && std::string(argv[1]) == "--make-bed";
+  if (argc < 2 + int(scale || bed))
     {
       std::cerr << "usage: " << argv[0] << " DATA_FILE [N_STEPS] [LIGGGHTS_DECK_DIR]\n"
-                << "       " << argv[0] << " --scaling DATA_FILE [PARTICLE_STEPS]\n";
+                << "       " << argv[0] << " --scaling DATA_FILE [PARTICLE_STEPS]\n"
+                << "       " << argv[0] << " --make-bed OUT_FILE [N=8000] [SEED=12345] [STEPS=60000]\n";
       return 2;
     }
   try
     {
+      if (bed)
+        return make_bed(argv[2], argc > 3 ? std::stoul(argv[3]) : 8000, argc > 4 ? unsigned(std::stoul(argv[4])) : 12345u,
+                        argc > 5 ? std::stoul(argv[5]) : 60000);
       const LammpsData data = read_lammps_data(argv[1 + int(scale)]);
       if (scale)
         {

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# DEM throughput: granular's DEM against LIGGGHTS on the shared reference case
-# (8000 Hertz spheres, periodic x, y over a frictional wall; see REF_DIR/README.md).
+# DEM throughput: granular's DEM against LIGGGHTS on the reference case
+# (8000 Hertz spheres, periodic x, y over a frictional wall; docs/bench/liggghts.md).
 #
 #   bench/dem_vs_liggghts.sh [REF_DIR] [N_STEPS] [ROUNDS]
 #
-#   REF_DIR  folder with lig_bench.in, lig_common.in, settled_8000.data
-#            (no default: give it, or set GRANULAR_LIGGGHTS_REFERENCE)
+#   REF_DIR  folder with lig_bench.in, lig_common.in, settled_8000.data; default (or "-"):
+#            the repository's deck (bench/liggghts/deck) and a bed settled here by
+#            `bench_dem_throughput --make-bed` (a few minutes; BED=FILE reuses a data file).
+#            GRANULAR_LIGGGHTS_REFERENCE sets it too.
 #   N_STEPS  time steps per run (default 2000: a quick run; the reference README uses 20000)
 #   ROUNDS   number of alternated rounds LIGGGHTS, ours, LIGGGHTS, ours, ... (default 3)
 #
@@ -30,11 +32,7 @@
 # Without it installed the script says so and prints our figures alone.
 set -euo pipefail
 
-REF_DIR=${1:-${GRANULAR_LIGGGHTS_REFERENCE:-}}
-if [ -z "$REF_DIR" ]; then
-  echo "usage: $0 REF_DIR [N_STEPS] [ROUNDS]  (REF_DIR: the reference case folder, or GRANULAR_LIGGGHTS_REFERENCE)" >&2
-  exit 2
-fi
+REF_DIR=${1:-${GRANULAR_LIGGGHTS_REFERENCE:--}}
 N_STEPS=${2:-2000}
 ROUNDS=${3:-3}
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -47,9 +45,11 @@ die() { echo "dem_vs_liggghts: $*" >&2; exit 1; }
 
 [[ $N_STEPS =~ ^[0-9]+$ && $N_STEPS -gt 0 ]] || die "N_STEPS must be a positive integer"
 [[ $ROUNDS =~ ^[0-9]+$ && $ROUNDS -gt 0 ]] || die "ROUNDS must be a positive integer"
-for f in lig_bench.in lig_common.in settled_8000.data; do
-  [[ -f $REF_DIR/$f ]] || die "missing $REF_DIR/$f"
-done
+if [[ $REF_DIR != - ]]; then
+  for f in lig_bench.in lig_common.in settled_8000.data; do
+    [[ -f $REF_DIR/$f ]] || die "missing $REF_DIR/$f"
+  done
+fi
 have_lig=1
 command -v "$LIGGGHTS" > /dev/null 2>&1 || have_lig=0
 
@@ -59,7 +59,19 @@ if [[ ${KEEP:-0} == 1 ]]; then
 else
   trap 'rm -rf "$WORK"' EXIT
 fi
-cp "$REF_DIR/lig_bench.in" "$REF_DIR/lig_common.in" "$REF_DIR/settled_8000.data" "$WORK/"
+if [[ $REF_DIR == - ]]; then
+  cp "$HERE/liggghts/deck/lig_bench.in" "$HERE/liggghts/deck/lig_common.in" "$WORK/"
+  if [[ -n ${BED:-} ]]; then
+    cp "$BED" "$WORK/settled_8000.data"
+  else
+    [[ -x $BENCH_DEM ]] || die "$BENCH_DEM not found: build bench_dem_throughput (it settles the bed), or give REF_DIR or BED"
+    echo "settling the reference bed with $BENCH_DEM --make-bed ..."
+    "$BENCH_DEM" --make-bed "$WORK/settled_8000.data" || die "--make-bed failed"
+  fi
+  REF_DIR="bench/liggghts/deck + bed settled by bench_dem_throughput --make-bed${BED:+ ($BED)}"
+else
+  cp "$REF_DIR/lig_bench.in" "$REF_DIR/lig_common.in" "$REF_DIR/settled_8000.data" "$WORK/"
+fi
 DATA=$WORK/settled_8000.data
 NATOMS=$(awk '$2 == "atoms" { print $1; exit }' "$DATA")
 [[ -n $NATOMS ]] || die "cannot read the number of atoms from $DATA"
