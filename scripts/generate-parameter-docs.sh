@@ -14,6 +14,6 @@ index="$here/docs/parameters/README.md"
   echo
 } > "$index"
 "$granular" --list-scenes | while IFS=$'\t' read -r scene description; do
-  "$granular" --print-parameters "$scene" --format markdown > "$here/docs/parameters/$scene.md"
+  "$granular" --print-parameters "$scene" --format markdown < /dev/null > "$here/docs/parameters/$scene.md"
   echo "- [$scene]($scene.md): $description" >> "$index"
 done

@@ -119,7 +119,9 @@ def growth_study():
     for regime in ("stokes", "inertia"):
         for lam, m in WAVELENGTH_MODES.items():
             for level, width, dt in LADDER:
-                meshes = ["adaptive"] + (["uniform"] if level < 4 and lam == "66.7" else [])
+                # uniform beside adaptive: the Stokes 66.7 mm mode at levels 2, 3
+                uniform = level < 4 and lam == "66.7" and regime == "stokes"
+                meshes = ["adaptive"] + (["uniform"] if uniform else [])
                 for mesh in meshes:
                     name = f"{regime}-lambda{lam}-level{level}-{mesh}"
                     s = run("growth", name, SINGLE,
@@ -187,6 +189,8 @@ def yield_study():
     weight = (6000 - 2500) * 0.6 * 0.18478314  # (rho_H - rho_L) phi g_eff [Pa/m]
     lam = 0.2 / 3
     newtonian = run("yield", "newtonian", SINGLE, {"Time stepping/Maximum time step": 0.02})
+    if newtonian is None:
+        return
     n0 = newtonian["seeded_mode_n_per_s"]
     cases = [(0.0005, tau) for tau in YIELD_STRESSES] + YIELD_AMPLITUDE_RUNS
     for amplitude, tau in cases:
@@ -195,8 +199,12 @@ def yield_study():
             name = f"tau{tau:g}" + ("" if eps == 1e-3 else f"-eps{eps:g}") + \
                 ("" if amplitude == 0.0005 else f"-a{1e3 * amplitude:g}mm")
             s = run("yield", name, SINGLE, yield_settings(tau, eps, amplitude))
+            if s is None:
+                break
             n.append(s["seeded_mode_n_per_s"])
             growth = s["interface_amplitude_final_m"] / s["interface_amplitude_initial_m"]
+        if len(n) < len(YIELD_EPSILONS):
+            continue
         ratio = n[1] / n[0] if n[0] != 0 else float("nan")
         rows.append([1e3 * amplitude, tau, weight * lam / tau, tau / (weight * amplitude), n[0], n[1], ratio,
                      n[0] / n0, growth, s["v_rms_max"], "flows" if abs(ratio - 1) < 0.5 else "creeps"])
@@ -257,6 +265,8 @@ def width_study():
         for width in (200, 400, 600):
             name = f"width{width}" + ("" if calibration == "narrow" else f"-{calibration}")
             s = run("width", name, MULTI, width_settings(width, calibration))
+            if s is None:
+                continue
             rows.append([calibration, width, s.get("lambda_c_mm", 0.0), s.get("lambda_c_interpolated_mm", 0.0),
                          s.get("theory_lambda_c_mm", 0.0), s.get("n_c_per_s", 0.0), s.get("n_c_error_per_s", 0.0),
                          s.get("theory_n_c_per_s", 0.0), s.get("n_c_relative_error_to_theory", 0.0),
