@@ -68,8 +68,14 @@ namespace granular::fluidization
       throw InputError("gas support: superficial gas velocity must be >= 0 [m/s], got " + std::to_string(U));
     if (!(rho_p > gas.density) || !(g > 0))
       throw InputError("gas support: particle density must exceed the gas density, g > 0");
-    // Carried: the gas' buoyancy ρ_f g plus the drag, per particle volume.
-    const double carried = gas.density * g + koch_hill_drag_per_volume(d, phi, U / (1 - phi), gas);
+    // Carried, per particle volume: the gas' hydrostatic buoyancy ρ_f g, the
+    // drag f/V, and the share of the gas' driving pressure gradient that the
+    // grains feel as well (−V ∇p). The gas' momentum balance in the pores,
+    // ε ∇p = φ f/V, makes that share φ/ε f/V, so the grains get f/(ε V) in
+    // all, the same force the DEM's mean-field gas puts on each grain (and
+    // the pressure drop of Carman–Kozeny for a packed bed).
+    const double eps     = 1 - phi;
+    const double carried = gas.density * g + koch_hill_drag_per_volume(d, phi, U / eps, gas) / eps;
     return std::min(1.0, carried / (rho_p * g));
   }
 } // namespace granular::fluidization

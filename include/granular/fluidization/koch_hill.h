@@ -57,10 +57,14 @@ namespace granular::fluidization
 
   /**
    * The share s ∈ [0, 1] of a resting bed's weight that an upward gas flow
-   * of superficial velocity U carries: drag / weight per particle volume,
-   * (ρ_f g + f(U/ε))/(ρ_p g), capped at 1: the gas' own buoyancy plus
-   * the drag. At U = U_mf the drag balances (ρ_p − ρ_f) g, so s = 1
-   * exactly there, and the bed beyond U_mf is fluidized (all carried).
+   * of superficial velocity U carries, per particle volume
+   * (ρ_f g + f(U/ε)/ε)/(ρ_p g), capped at 1: the gas' own buoyancy, the drag
+   * f, and the part of the gas' pressure gradient that the grains feel too
+   * (ε ∇p = φ f in the pores, so the two together are f/ε). This is the
+   * force the DEM's mean-field gas (dem/gas_mean_field.h) puts on a grain
+   * at rest, and a packed bed's pressure drop is Carman–Kozeny's. s = 1 at
+   * U = minimum_fluidization_velocity(d, ρ_p, φ, g ε): the bed beyond it is
+   * fluidized (all carried).
    */
   double gas_support_fraction(double diameter, double particle_density, double solid_fraction, double gravity,
                               double superficial_velocity, const GasProperties &gas);
