@@ -13,26 +13,17 @@ them).
 
 Each run writes into output/studies/<study>/<run>/; a run whose summary.json
 says "ok" is not run again (delete its folder to redo it), so an
-interrupted study resumes. The binary is build/bin/granular (scripts/setup.sh
-builds it); GRANULAR_BIN overrides it. Needs numpy and matplotlib.
+interrupted study resumes (scripts/study_runs.py). The binary is
+build/bin/granular; GRANULAR_BIN overrides it. Needs numpy and matplotlib.
 """
-import csv
-import json
-import math
 import os
-import subprocess
 import sys
-import time
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from study_runs import plt, run_scene, save_figure, write_table as write_csv, ROOT
 
 # --report: tables and plots from the runs that exist, none started.
 REPORT_ONLY = "--report" in sys.argv
-HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-BIN = os.environ.get("GRANULAR_BIN", os.path.join(HERE, "build", "bin", "granular"))
+HERE = ROOT
 OUT = os.path.join(HERE, "output", "studies")
 DOCS = os.path.join(HERE, "docs", "validation")
 SINGLE = os.path.join(HERE, "tests", "e2e", "rayleigh_taylor", "single-mode.prm")
@@ -41,47 +32,15 @@ MULTI = os.path.join(HERE, "params", "rayleigh-taylor-newtonian.prm")
 
 def run(study, name, prm, settings):
     """Runs one configuration (or reuses a completed run); returns its summary."""
-    out = os.path.join(OUT, study, name)
-    summary = os.path.join(out, "summary.json")
-    if os.path.exists(summary):
-        with open(summary) as f:
-            s = json.load(f)
-        if s.get("status") == "ok":
-            return s["key_figures"]
-    if REPORT_ONLY:
-        return None
-    cmd = [BIN, prm, "--output", out]
-    for key, value in settings.items():
-        cmd += ["--set", f"{key}={value}"]
-    os.makedirs(os.path.dirname(out), exist_ok=True)
-    print(f"== {study}/{name}", flush=True)
-    t0 = time.time()
-    with open(out + ".log", "w") as log:
-        rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
-    print(f"   exit {rc}, {time.time() - t0:.1f} s (load average {os.getloadavg()[0]:.2f})", flush=True)
-    if rc != 0:
-        sys.exit(f"{study}/{name} failed (exit {rc}), see {out}.log")
-    with open(summary) as f:
-        return json.load(f)["key_figures"]
+    return run_scene(os.path.join(OUT, study, name), prm, settings, REPORT_ONLY, f"{study}/{name}")
 
 
 def write_table(name, header, rows):
-    os.makedirs(DOCS, exist_ok=True)
-    path = os.path.join(DOCS, name)
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(header)
-        w.writerows(rows)
-    print(f"table: {path}")
-    for r in rows:
-        print("  " + ", ".join(f"{v:.6g}" if isinstance(v, float) else str(v) for v in r))
+    write_csv(DOCS, name, header, rows)
 
 
 def save(fig, name):
-    path = os.path.join(DOCS, name)
-    fig.savefig(path, dpi=120, bbox_inches="tight")
-    plt.close(fig)
-    print(f"plot:  {path}")
+    save_figure(fig, DOCS, name)
 
 
 # ---------------------------------------------------------------------------
