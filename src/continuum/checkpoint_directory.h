@@ -27,6 +27,8 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <granular/continuum/checkpoint_location.h>
+
 #include <string>
 #include <vector>
 
@@ -34,9 +36,6 @@ namespace granular::continuum::checkpoint
 {
   /// InputError "Resume from checkpoint: <file>: <why> (damaged ...)".
   [[noreturn]] void refuse(const std::filesystem::path &file, const std::string &why);
-
-  /// The newest complete checkpoint directory of dir, or empty.
-  std::filesystem::path complete(const std::filesystem::path &dir);
 
   /// Writes dir/checkpoint atomically. Collective: `save_mesh(fresh)` runs
   /// on every rank and must write the p4est files into `fresh` (the owner

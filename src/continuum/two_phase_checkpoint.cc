@@ -44,6 +44,18 @@ namespace granular::continuum
       for (const char *key : {"n_flow_dofs", "n_phase_dofs"})
         require(key, checkpoint::whole(s, key, 1, 1e15), "the whole numbers >= 1");
     }
+
+    /// The checked state and files of dir's newest complete checkpoint
+    /// (where), which must be a two-phase flow's: it lists the field frames.
+    std::map<std::string, double> read_two_phase(const fs::path &dir, std::map<std::string, std::string> &all,
+                                                 fs::path &where)
+    {
+      std::map<std::string, double> state = checkpoint::read(dir, state_keys, check_state, &all);
+      where                               = checkpoint::complete(dir);
+      if (all.count(frames_file) == 0)
+        checkpoint::refuse(where / frames_file, "missing: not a checkpoint of a two-phase flow");
+      return state;
+    }
   } // namespace
 
   template <int dim>
@@ -51,10 +63,8 @@ namespace granular::continuum
                                                                    std::map<std::string, std::string> *files)
   {
     std::map<std::string, std::string> all;
-    std::map<std::string, double>      state = checkpoint::read(dir, state_keys, check_state, &all);
-    const fs::path                     where = checkpoint::complete(dir);
-    if (all.count(frames_file) == 0)
-      checkpoint::refuse(where / frames_file, "missing: not a checkpoint of a two-phase flow");
+    fs::path                           where;
+    std::map<std::string, double>      state = read_two_phase(dir, all, where);
     if (files)
       {
         all.erase(frames_file);
@@ -115,8 +125,8 @@ namespace granular::continuum
     using BlockVector = typename StokesProblem<dim>::Data::BlockVector;
     using Vector      = typename PhaseField<dim>::Vector;
     std::map<std::string, std::string> all;
-    std::map<std::string, double>      state = checkpoint::read(dir, state_keys, check_state, &all);
-    const fs::path                     from  = checkpoint::complete(dir);
+    fs::path                           from;
+    std::map<std::string, double>      state = read_two_phase(dir, all, from);
     if ((state.at("inertia") != 0) != bool(d->stepper))
       throw InputError("Resume from checkpoint: " + (from / "state").string() + " was written with Inertia = " +
                        (state.at("inertia") != 0 ? "true" : "false") + ", this run has the other");

@@ -13,6 +13,7 @@
 #include "scene_checkpoint.h"
 
 #include <granular/analysis/convergence.h>
+#include <granular/continuum/checkpoint_location.h>
 #include <granular/continuum/chute_problem.h>
 #include <granular/continuum/chute_startup_reference.h>
 #include <granular/continuum/time_stepper.h>
@@ -188,9 +189,7 @@ namespace granular
       namespace fs = std::filesystem;
       std::map<std::string, std::string> files;
       const auto     state = continuum::TimeStepper<2>::read_checkpoint(ctx.output_dir(), &files);
-      const fs::path where = fs::exists(ctx.output_dir() / "checkpoint" / "manifest") ?
-                               ctx.output_dir() / "checkpoint" :
-                               ctx.output_dir() / "checkpoint.old";
+      const fs::path where = continuum::checkpoint::complete(ctx.output_dir());
       for (const char *name : {"parameters.txt", "chute-startup-series.csv"})
         if (files.count(name) == 0)
           throw InputError("Resume from checkpoint: " + (where / name).string() +

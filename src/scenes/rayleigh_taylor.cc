@@ -17,6 +17,7 @@
 #include <granular/analysis/interface.h>
 #include <granular/analysis/interface_history.h>
 #include <granular/analysis/spectrum.h>
+#include <granular/continuum/checkpoint_location.h>
 #include <granular/continuum/two_phase_flow.h>
 #include <granular/core/errors.h>
 #include <granular/core/interrupt.h>
@@ -139,7 +140,7 @@ namespace granular
           // series and the running figures (check_checkpoint() has vetted it).
           std::map<std::string, std::string> files;
           const auto numbers = flow.load_checkpoint(ctx.output_dir(), &files);
-          r.restore(numbers, files, ctx.output_dir() / "checkpoint");
+          r.restore(numbers, files, continuum::checkpoint::complete(ctx.output_dir()));
           field_cycle = static_cast<unsigned int>(numbers.at("run_field_cycle"));
           next_field  = numbers.at("run_next_field");
           next_output = static_cast<unsigned long>(numbers.at("run_next_output"));
@@ -290,9 +291,7 @@ namespace granular
       const auto     state = setup.dimension == 2 ?
                                continuum::TwoPhaseFlow<2>::read_checkpoint(ctx.output_dir(), &files) :
                                continuum::TwoPhaseFlow<3>::read_checkpoint(ctx.output_dir(), &files);
-      const fs::path where = fs::exists(ctx.output_dir() / "checkpoint" / "manifest") ?
-                               ctx.output_dir() / "checkpoint" :
-                               ctx.output_dir() / "checkpoint.old";
+      const fs::path where = continuum::checkpoint::complete(ctx.output_dir());
       if (files.count("parameters.txt") == 0)
         throw InputError("Resume from checkpoint: " + (where / "parameters.txt").string() +
                          " is missing: not a checkpoint of rayleigh_taylor");
