@@ -53,7 +53,7 @@ namespace granular
     const std::vector<std::string> resumable_entries = {
       "Time stepping/End time", "Time stepping/Resume from checkpoint", "Time stepping/Checkpoint interval",
       "Rayleigh-Taylor/Field output interval", "Rayleigh-Taylor/Snapshots", "Output directory",
-      "Stokes solver/Velocity preconditioner"};
+      "Stokes solver/Velocity preconditioner", "Stokes solver/Linear tolerance"};
 
     class RayleighTaylorScene : public Scene
     {

@@ -7,6 +7,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <sstream>
@@ -112,8 +113,13 @@ namespace granular::scene_checkpoint
       if (then_entries.count(entry) == 0 || !same(then_entries.at(entry), value))
         changed += "\n  " + entry + " = " + value + " (checkpoint: " +
                    (then_entries.count(entry) ? then_entries.at(entry) : std::string("not set")) + ")";
+    // An entry a resume may change is skipped even when the checkpoint lists
+    // it (written before the entry became one that may change).
+    const auto may_change = [&](const std::string &entry) {
+      return std::find(resumable.begin(), resumable.end(), entry) != resumable.end();
+    };
     for (const auto &[entry, value] : then_entries)
-      if (now.count(entry) == 0)
+      if (now.count(entry) == 0 && !may_change(entry))
         changed += "\n  " + entry + " (checkpoint: " + value + ") is not an entry of this run";
     if (!changed.empty())
       {
