@@ -119,6 +119,27 @@ namespace granular
           lo = std::min(lo, fa.dominant_k[i]), hi = std::max(hi, fa.dominant_k[i]);
         s["dominant_lambda_mm_late_linear"]   = std::vector<double>{1e3 / hi, 1e3 / lo};
         s["dominant_lambda_mm_at_linear_end"] = 1e3 / fa.dominant_k.back();
+        // Y over the linear regime, sample by sample with that sample's
+        // dominant wavelength: where no mode grows it says how far the bed
+        // was from yielding; the median is robust to a vibrated bed's
+        // breathing pressure. dominant_k starts at the fit start time.
+        std::size_t first = 0;
+        while (first < n && r.times[first] < o.fit.fit_start_time * (1 - 1e-12))
+          ++first;
+        std::vector<double> Y;
+        for (std::size_t j = 0; j < fa.dominant_k.size() && first + j < n; ++j)
+          {
+            stability::YieldInput yi = o.yield;
+            yi.lambda_c              = 1.0 / fa.dominant_k[j];
+            const double y           = stability::yield_parameter(yi, r.pressure[first + j]);
+            if (std::isfinite(y)) // no contact pressure: nothing holds the interface
+              Y.push_back(y);
+          }
+        if (!Y.empty())
+          {
+            std::nth_element(Y.begin(), Y.begin() + Y.size() / 2, Y.end());
+            s["Y_linear_regime_median"] = Y[Y.size() / 2];
+          }
       }
     s["minimum_wavelength_mm"] = 1e3 * o.fit.minimum_wavelength;
     if (o.seeded_wavelength > 0)
