@@ -8,29 +8,34 @@
 
 namespace granular::dem
 {
+  double NeighborList::displacement_limit2(const Domain &d) const
+  {
+    if (!d.shear.active)
+      return 0.25 * skin * skin;
+    // The images across the gradient faces have slid by s = |Δ − Δ_build|
+    // (shortest way round L_s) relative to the particles. A particle that
+    // crossed the faces since the build was shifted by Δ of its crossing,
+    // but its displacement is measured with today's Δ: it may be off by up
+    // to s. A pair's separation has then changed by at most
+    // 2 (max displacement + s) + s, which must stay below the skin.
+    const double Ls    = d.hi[d.shear.flow] - d.lo[d.shear.flow];
+    double       slide = std::abs(d.shear.offset - shear_offset_at_build);
+    slide              = std::min(slide, Ls - slide);
+    if (3.0 * slide >= skin)
+      return -1.0;
+    return 0.25 * (skin - 3.0 * slide) * (skin - 3.0 * slide);
+  }
+
   bool NeighborList::needs_rebuild(const ParticleSet &p, const Domain &d, ThreadPool *pool) const
   {
-    if (x_at_build.size() != p.size())
+    if (!built_for(p.size()))
       return true;
-    double limit2 = 0.25 * skin * skin;
-    if (d.shear.active)
-      {
-        // The images across the gradient faces have slid by s = |Δ − Δ_build|
-        // (shortest way round L_s) relative to the particles. A particle that
-        // crossed the faces since the build was shifted by Δ of its crossing,
-        // but its displacement below is measured with today's Δ: it may be
-        // off by up to s. A pair's separation has then changed by at most
-        // 2 (max displacement + s) + s, which must stay below the skin.
-        const double Ls    = d.hi[d.shear.flow] - d.lo[d.shear.flow];
-        double       slide = std::abs(d.shear.offset - shear_offset_at_build);
-        slide              = std::min(slide, Ls - slide);
-        if (3.0 * slide >= skin)
-          return true;
-        limit2 = 0.25 * (skin - 3.0 * slide) * (skin - 3.0 * slide);
-      }
+    const double limit2 = displacement_limit2(d);
+    if (limit2 < 0.0)
+      return true;
     auto moved = [&](std::size_t b, std::size_t e) {
       for (std::size_t i = b; i < e; ++i)
-        if (p.active[i] && d.minimum_image(p.x[i] - x_at_build[i]).squaredNorm() > limit2)
+        if (moved_beyond(p, d, i, limit2))
           return true;
       return false;
     };

@@ -262,29 +262,15 @@ namespace granular::dem
     return dt_cached;
   }
 
-  // kick + speed check, and drift + lost-particle scan, are one pass each
-  // over the particles (a particle's check needs only its own state, so the
-  // results are those of separate passes).
-  void DemSystem::kick(double half_dt, double dt)
+  bool DemSystem::report_too_fast(std::size_t i, std::vector<std::string> &offenders) const
   {
-    const bool   rotation = config.rotation;
-    const double limit    = config.max_speed > 0.0 ? config.max_speed : 0.2 * r_min / dt;
-    std::vector<std::vector<std::string>> offenders(pool->size());
-    pool->parallel_for(p.size(), [&](std::size_t b, std::size_t e, unsigned thread) {
-      for (std::size_t i = b; i < e; ++i)
-        {
-          if (p.moving(i))
-            {
-              p.v[i] += half_dt / p.mass[i] * p.force[i];
-              if (rotation)
-                p.omega[i] += half_dt / p.inertia(i) * p.torque[i];
-            }
-          const double s = p.v[i].squaredNorm();
-          if (p.active[i] && !(s <= limit * limit)) // also catches NaN
-            offenders[thread].push_back(describe(i) + " has speed " +
-                                        std::to_string(std::sqrt(s)) + " m/s");
-        }
-    });
+    offenders.push_back(describe(i) + " has speed " + std::to_string(p.v[i].norm()) + " m/s");
+    return false;
+  }
+
+  void DemSystem::throw_if_too_fast(const std::vector<std::vector<std::string>> &offenders,
+                                    double limit) const
+  {
     std::ostringstream m;
     m << "DEM: particle too fast at step " << steps << " (t = " << t << " s): limit " << limit
       << " m/s (0.2 r_min/dt unless `Maximum speed` is set):";
@@ -297,8 +283,13 @@ namespace granular::dem
       throw NumericalFailure(m.str());
   }
 
-  void DemSystem::drift(double dt)
+  // Kick, speed check, drift, lost-particle scan and the neighbour list's
+  // displacement check are one pass over the particles: each particle's
+  // part needs only its own state, so the results are those of separate
+  // passes, with one synchronisation of the threads instead of three.
+  void DemSystem::kick_drift(double half_dt, double dt)
   {
+    const double limit = speed_limit(dt);
     if (box.shear.active) // the images move first: Δ(t + dt) for the wrap and the forces
       {
         const double Ls = box.hi[box.shear.flow] - box.lo[box.shear.flow];
@@ -308,22 +299,36 @@ namespace granular::dem
         else if (box.shear.offset < 0.0)
           box.shear.offset += Ls;
       }
-    std::vector<char> outside(pool->size(), 0);
+    const bool   built  = neighbors.built_for(p.size());
+    const double limit2 = neighbors.displacement_limit2(box);
+    const unsigned T = pool->size();
+    std::vector<std::vector<std::string>> offenders(T);
+    std::vector<char> outside(T, 0), moved(T, 0);
     pool->parallel_for(p.size(), [&](std::size_t b, std::size_t e, unsigned thread) {
       for (std::size_t i = b; i < e; ++i)
-        if (p.active[i]) // glued particles move with their (group) velocity, 0 unless set
-          {
-            p.x[i] += dt * p.v[i];
-            if (p.fixed[i])
-              box.wrap(p.x[i]); // a prescribed velocity is not remapped
-            else
-              box.wrap(p.x[i], p.v[i]);
-            if (!box.inside(p.x[i]))
-              outside[thread] = 1;
-          }
+        {
+          if (!kick_one(i, half_dt, limit, offenders[thread]))
+            continue; // not moved: the step ends with the failure
+          if (!p.active[i]) // glued particles move with their (group) velocity, 0 unless set
+            continue;
+          p.x[i] += dt * p.v[i];
+          if (!box.needs_wrap(p.x[i])) // wrap() would change nothing
+            ;
+          else if (p.fixed[i])
+            box.wrap(p.x[i]); // a prescribed velocity is not remapped
+          else
+            box.wrap(p.x[i], p.v[i]);
+          if (!box.inside(p.x[i]))
+            outside[thread] = 1;
+          if (built && neighbors.moved_beyond(p, box, i, limit2))
+            moved[thread] = 1;
+        }
     });
+    throw_if_too_fast(offenders, limit);
+    list_checked = true;
+    list_stale   = !built || limit2 < 0.0 || std::find(moved.begin(), moved.end(), 1) != moved.end();
     if (std::find(outside.begin(), outside.end(), 1) != outside.end())
-      freeze_lost();
+      freeze_lost(); // rebuilds the list
   }
 
   void DemSystem::freeze_lost()
@@ -337,6 +342,7 @@ namespace granular::dem
           lost.push_back(p.id[i]);
         }
     neighbors.build(p, box); // drop the lost particles' pairs at once
+    list_stale = false;
   }
 
   std::string DemSystem::describe(std::size_t i) const
@@ -355,12 +361,10 @@ namespace granular::dem
     // The speed check before moving: an exploding contact must not carry
     // particles out of the box (where they would count as lost) or far past
     // each other.
-    kick(0.5 * dt, dt);
-    drift(dt);
+    kick_drift(0.5 * dt, dt);
     t += dt;
     ++steps;
-    compute_forces(dt);
-    kick(0.5 * dt, dt);
+    compute_forces(dt, 0.5 * dt); // with the closing half kick
   }
 
   void DemSystem::run(std::size_t n_steps)

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -33,7 +34,28 @@ namespace granular::dem
     std::vector<NeighborPair> &pairs;
     const bool                walls = !s.wall_list.empty();
 
-    std::array<double, 3> length{}, half{}; ///< periodic length and half of it; 0: not periodic
+    const bool                sheared = s.box.shear.active;
+
+    /// The plain periodic box: Domain::minimum_image without Lees–Edwards,
+    /// written out on plain numbers to be inlined (one shift at most, as
+    /// there). A loop copies it into a local so that the compiler keeps it
+    /// in registers and turns the shifts into selects.
+    struct PeriodicBox
+    {
+      /// Periodic length and half of it; not periodic: 0 and +inf (no shift ever).
+      std::array<double, 3> length{}, half{{infinite, infinite, infinite}};
+
+      void separation(const double *xi, const double *xj, double *d) const
+      {
+        for (int k = 0; k < 3; ++k)
+          {
+            d[k] = xi[k] - xj[k];
+            d[k] -= d[k] > half[k] ? length[k] : 0.0;
+            d[k] += d[k] < -half[k] ? length[k] : 0.0;
+          }
+      }
+    };
+    PeriodicBox periodic;
 
     ForceLoop(DemSystem &system, const Law &l)
       : s(system), law(l), p(system.p), pairs(system.neighbors.pairs)
@@ -41,31 +63,29 @@ namespace granular::dem
       for (int k = 0; k < 3; ++k)
         if (s.box.periodic[k])
           {
-            length[k] = s.box.hi[k] - s.box.lo[k];
-            half[k]   = 0.5 * length[k];
+            periodic.length[k] = s.box.hi[k] - s.box.lo[k];
+            periodic.half[k]   = 0.5 * periodic.length[k];
           }
     }
 
-    /// d = x_i - x_j, minimum image: Domain::minimum_image, whose plain
-    /// periodic part is written out here on plain numbers to be inlined (one
-    /// shift at most, as there). Returns the Lees–Edwards image.
-    int separation(std::uint32_t i, std::uint32_t j, double *d) const
+    /// d = x_i - x_j, minimum image (Domain::minimum_image). Returns the
+    /// Lees–Edwards image.
+    int separation(std::uint32_t i, std::uint32_t j, double *d,
+                   const PeriodicBox &box) const
     {
-      const double *xi = p.x[i].data(), *xj = p.x[j].data();
-      if (s.box.shear.active)
+      if (sheared)
         {
           int           image;
           const Vector3 e = s.box.minimum_image(p.x[i] - p.x[j], image);
           d[0] = e.x(), d[1] = e.y(), d[2] = e.z();
           return image;
         }
-      for (int k = 0; k < 3; ++k)
-        {
-          d[k] = xi[k] - xj[k];
-          d[k] -= d[k] > half[k] && length[k] > 0.0 ? length[k] : 0.0;
-          d[k] += d[k] < -half[k] && length[k] > 0.0 ? length[k] : 0.0;
-        }
+      box.separation(p.x[i].data(), p.x[j].data(), d);
       return 0;
+    }
+    int separation(std::uint32_t i, std::uint32_t j, double *d) const
+    {
+      return separation(i, j, d, periodic);
     }
 
     /**
@@ -83,12 +103,13 @@ namespace granular::dem
       std::size_t    m   = 0;
       const bool     fresh = s.slots_generation != s.neighbors.generation;
       std::uint8_t  *flag  = s.touching_flags.data();
+      const PeriodicBox box = periodic;
       for (std::size_t c = 0; c < n; ++c)
         {
           const std::uint32_t k  = ks(c);
           NeighborPair       &np = pairs[k];
           double              d[3];
-          separation(np.i, np.j, d);
+          separation(np.i, np.j, d, box);
           const double sum      = p.radius[np.i] + p.radius[np.j];
           const bool   cross    = np.j >= hi;
           const bool   was      = flag[k]; // at the last evaluation (unless fresh)
@@ -124,7 +145,7 @@ namespace granular::dem
       double dx[capacity], dy[capacity], dz[capacity];   // x_i - x_j (minimum image)
       double reach[capacity], limit[capacity];           // r_i + r_j; overlap limit
       double overlap[capacity];                          // NaN for coincident centres
-      double r_eff[capacity], m_eff[capacity];
+      double r_eff[capacity], m_eff[capacity];           // 1/r_i + 1/r_j, 1/m_i + 1/m_j until compute()
       double vx[capacity], vy[capacity], vz[capacity];   // v_i - v_j (image velocity)
       double wx[capacity], wy[capacity], wz[capacity];   // r_i ω_i + r_j ω_j
       double hx[capacity], hy[capacity], hz[capacity];   // tangential history
@@ -152,7 +173,8 @@ namespace granular::dem
       const double r_i = p.radius[i], r_j = p.radius[j];
       const double *wi = p.omega[i].data(), *wj = p.omega[j].data();
       // make_geometry() with the particles' inverse radii and contact masses
-      // (the same arithmetic: 1/(1/r_i + 1/r_j)).
+      // (the same arithmetic: 1/(1/r_i + 1/r_j), divided in compute(), where
+      // the division is vectorised).
       b.dx[l] = d[0], b.dy[l] = d[1], b.dz[l] = d[2];
       b.vx[l] = vi[0] - v_j[0], b.vy[l] = vi[1] - v_j[1], b.vz[l] = vi[2] - v_j[2];
       b.wx[l] = r_i * wi[0] + r_j * wj[0];
@@ -160,8 +182,8 @@ namespace granular::dem
       b.wz[l] = r_i * wi[2] + r_j * wj[2];
       b.reach[l] = p.radius[i] + p.radius[j];
       b.limit[l] = s.config.max_overlap_fraction * std::min(p.radius[i], p.radius[j]);
-      b.r_eff[l] = 1.0 / (s.inverse_radius[i] + s.inverse_radius[j]);
-      b.m_eff[l] = 1.0 / (s.inverse_mass[i] + s.inverse_mass[j]);
+      b.r_eff[l] = s.inverse_radius[i] + s.inverse_radius[j];
+      b.m_eff[l] = s.inverse_mass[i] + s.inverse_mass[j];
       b.hx[l] = np.history.x(), b.hy[l] = np.history.y(), b.hz[l] = np.history.z();
       return true;
     }
@@ -182,8 +204,8 @@ namespace granular::dem
           ContactGeometry g;
           g.overlap = b.reach[l] - dist;
           b.overlap[l] = d2 > 0.0 ? g.overlap : std::numeric_limits<double>::quiet_NaN();
-          g.r_eff   = b.r_eff[l];
-          g.m_eff   = b.m_eff[l];
+          g.r_eff   = 1.0 / b.r_eff[l];
+          g.m_eff   = 1.0 / b.m_eff[l];
           const double n[3] = {b.dx[l] / dist, b.dy[l] / dist, b.dz[l] / dist};
           // v_rel = v_i - v_j - (r_i ω_i + r_j ω_j) × n
           const double v[3] = {b.vx[l] - (b.wy[l] * n[2] - b.wz[l] * n[1]),
@@ -216,7 +238,8 @@ namespace granular::dem
             << overlap / r_small << " of the smaller radius (limit " << s.config.max_overlap_fraction
             << ")";
           failures.push_back(m.str());
-          slot.touching = s.touching_flags[k] = 0;
+          s.touching_flags[k] = 0;
+          slot.touching       = false;
           return false;
         }
       double *h = pairs[k].history.data(), *f = slot.force.data(), *t = slot.n_cross_f.data();
@@ -262,23 +285,25 @@ namespace granular::dem
     }
 
     // Component by component (as Eigen's += would): no wide load of what was
-    // just stored in parts, which would stall store forwarding.
-    void add_to_i(std::uint32_t i, const PairResult &r) const
+    // just stored in parts, which would stall store forwarding. `force` and
+    // `n_cross_f` come from a slot or, for a pair computed here, straight
+    // from its batch lane (the same numbers, not read back from memory).
+    void add_to_i(std::uint32_t i, const double *force, const double *n_cross_f) const
     {
       double *f = p.force[i].data(), *t = p.torque[i].data();
       for (int k = 0; k < 3; ++k)
         {
-          f[k] += r.force[k];
-          t[k] += r.n_cross_f[k]; // torque -r_i n × F on both sides of the pair
+          f[k] += force[k];
+          t[k] += n_cross_f[k]; // torque -r_i n × F on both sides of the pair
         }
     }
-    void add_to_j(std::uint32_t j, const PairResult &r) const
+    void add_to_j(std::uint32_t j, const double *force, const double *n_cross_f) const
     {
       double *f = p.force[j].data(), *t = p.torque[j].data();
       for (int k = 0; k < 3; ++k)
         {
-          f[k] -= r.force[k]; // reaction force
-          t[k] += r.n_cross_f[k];
+          f[k] -= force[k]; // reaction force
+          t[k] += n_cross_f[k];
         }
     }
 
@@ -311,13 +336,14 @@ namespace granular::dem
       tq -= p.radius[i] * wall.normal.cross(cf.force);
     }
 
-    /// After all pairs of i: torque from Σ n × F, walls, checks.
-    void finish(std::size_t i, std::vector<std::string> &failures) const
+    /// After all pairs of i: torque from Σ n × F, walls, checks; false if
+    /// the force or torque is not finite.
+    bool finish(std::size_t i, std::vector<std::string> &failures) const
     {
       if (!p.moving(i))
         {
           p.torque[i].setZero();
-          return;
+          return true;
         }
       Vector3 f  = p.force[i];
       Vector3 tq = Vector3::Zero();
@@ -325,7 +351,11 @@ namespace granular::dem
       if (walls)
         for (std::size_t w = 0; w < s.wall_list.size(); ++w)
           wall_contact(w, i, f, tq, failures);
-      if (!f.allFinite() || !tq.allFinite())
+      // One sum for the common case: it is finite if all six terms are
+      // (an overflow to inf of finite terms is sorted out by allFinite()).
+      const double any    = f.x() + f.y() + f.z() + tq.x() + tq.y() + tq.z();
+      const bool   finite = std::isfinite(any) || (f.allFinite() && tq.allFinite());
+      if (!finite)
         {
           std::ostringstream m;
           m << s.describe(i) << " has a non-finite force (" << f.transpose() << ") N or torque ("
@@ -339,11 +369,12 @@ namespace granular::dem
         }
       p.force[i]  = f;
       p.torque[i] = tq;
+      return finite;
     }
 
     /// Everything thread t owns (see ForceSchedule), after the cross pairs.
     void own(unsigned t, std::vector<std::uint32_t> &touch, std::vector<std::string> &pair_failures,
-             std::vector<std::string> &failures) const
+             std::vector<std::string> &failures, std::vector<std::string> &too_fast) const
     {
       const ForceSchedule &sc = s.schedule;
       const std::uint32_t  lo = sc.first[t], hi = sc.first[t + 1];
@@ -353,7 +384,7 @@ namespace granular::dem
         {
           const std::uint32_t k = sc.incoming[c];
           if (s.touching_flags[k])
-            add_to_j(pairs[k].j, s.pair_results[k]);
+            add_to_j(pairs[k].j, s.pair_results[k].force.data(), s.pair_results[k].n_cross_f.data());
         }
       const std::size_t pb = sc.pair_begin[t];
       classify([pb](std::size_t c) { return std::uint32_t(pb + c); }, sc.pair_begin[t + 1] - pb, hi,
@@ -374,16 +405,28 @@ namespace granular::dem
             {
               const std::uint32_t k = touch[c] & ~cross_flag;
               if (touch[c] & cross_flag) // only i is ours
-                add_to_i(pairs[k].i, s.pair_results[k]);
-              else if (store(batch, l++, pair_failures))
                 {
-                  add_to_i(pairs[k].i, s.pair_results[k]);
-                  add_to_j(pairs[k].j, s.pair_results[k]);
+                  const PairResult &r = s.pair_results[k];
+                  add_to_i(pairs[k].i, r.force.data(), r.n_cross_f.data());
                 }
+              else if (store(batch, l, pair_failures))
+                {
+                  const double f[3] = {batch.fx[l], batch.fy[l], batch.fz[l]};
+                  const double t[3] = {batch.tx[l], batch.ty[l], batch.tz[l]};
+                  add_to_i(pairs[k].i, f, t);
+                  add_to_j(pairs[k].j, f, t);
+                  ++l;
+                }
+              else
+                ++l;
             }
         }
+      // The closing half kick of the step, while the particle is in cache.
+      // A particle whose force is not finite is not kicked (the step ends
+      // with the failure and its velocity stays finite).
       for (std::uint32_t i = lo; i < hi; ++i)
-        finish(i, failures);
+        if (finish(i, failures) && s.half_kick > 0.0)
+          s.kick_one(i, s.half_kick, s.kick_limit, too_fast);
     }
   };
 
@@ -437,16 +480,23 @@ namespace granular::dem
       sc.incoming[fill[owner[pairs[k].j]]++] = k;
   }
 
-  void DemSystem::compute_forces(double dt_springs)
+  void DemSystem::compute_forces(double dt_springs, double half_kick_dt)
   {
     spring_dt     = dt_springs;
+    half_kick     = half_kick_dt;
+    kick_limit    = half_kick_dt > 0.0 ? speed_limit(dt_springs) : 0.0;
     // Once per evaluation, not per particle and wall. The walls' offset is that
     // of the positions (t); their velocity that of the half-step velocities
     // the dashpot sees (t - dt/2, t when re-evaluating an unchanged state), as
     // in a pair, so a particle riding the container sees no spurious
     // relative velocity A ω² dt/2.
     container_now = {container.offset(t), container.velocity(t - 0.5 * dt_springs)};
-    if (neighbors.needs_rebuild(p, box, pool.get()))
+    // The displacement check of kick_drift() when it ran since the last
+    // evaluation, else a pass of its own (set-up, edited particles).
+    const bool stale = list_checked ? list_stale || !neighbors.built_for(p.size())
+                                    : neighbors.needs_rebuild(p, box, pool.get());
+    list_checked = false;
+    if (stale)
       neighbors.build(p, box);
     if (neighbors.pairs.size() >= cross_flag)
       throw NumericalFailure("DEM: more than 2^31 neighbour pairs");
@@ -466,7 +516,7 @@ namespace granular::dem
       }
 
     const unsigned                        T = pool->size();
-    std::vector<std::vector<std::string>> pair_failures(T), failures(T);
+    std::vector<std::vector<std::string>> pair_failures(T), failures(T), too_fast(T);
     touch_lists.resize(T);
     with_contact_law(model, [&](const auto &law) {
       const ForceLoop<std::decay_t<decltype(law)>> loop(*this, law);
@@ -476,13 +526,16 @@ namespace granular::dem
         });
       pool->parallel_for(T, [&](std::size_t b, std::size_t e, unsigned thread) {
         for (std::size_t t = b; t < e; ++t)
-          loop.own(unsigned(t), touch_lists[thread], pair_failures[thread], failures[thread]);
+          loop.own(unsigned(t), touch_lists[thread], pair_failures[thread], failures[thread],
+                   too_fast[thread]);
       });
     });
     slots_generation = neighbors.generation;
     throw_if_failed(pair_failures, "overlap explosion");
     throw_if_failed(failures, "contact failure");
     forces_valid = true;
+    if (half_kick > 0.0)
+      throw_if_too_fast(too_fast, kick_limit);
   }
 
   void DemSystem::throw_if_failed(const std::vector<std::vector<std::string>> &per_thread,

@@ -143,6 +143,16 @@ namespace granular::dem
       return u;
     }
 
+    /// False if x lies in [lo, hi) along every periodic direction: then
+    /// wrap() would leave x and v as they are (the common case in a step).
+    bool needs_wrap(const Vector3 &x) const
+    {
+      bool out = false;
+      for (int k = 0; k < 3; ++k)
+        out |= periodic[k] && !(x[k] >= lo[k] && x[k] < hi[k]);
+      return out;
+    }
+
     bool inside(const Vector3 &x) const
     {
       for (int k = 0; k < 3; ++k)

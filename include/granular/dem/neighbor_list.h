@@ -39,6 +39,18 @@ namespace granular::dem
     /// True if never built or some active particle moved more than skin/2
     /// (checked on the pool's threads if one is given).
     bool needs_rebuild(const ParticleSet &p, const Domain &d, ThreadPool *pool = nullptr) const;
+    /// The squared displacement since the build above which the list is
+    /// stale (skin/2, less the Lees–Edwards slide), or a negative number if
+    /// the slide alone makes it stale; what needs_rebuild() tests, for a
+    /// caller that checks the displacements in a pass of its own.
+    double displacement_limit2(const Domain &d) const;
+    /// True if particle i moved beyond displacement_limit2() = limit2 since the build.
+    bool moved_beyond(const ParticleSet &p, const Domain &d, std::size_t i, double limit2) const
+    {
+      return p.active[i] && d.minimum_image(p.x[i] - x_at_build[i]).squaredNorm() > limit2;
+    }
+    /// Whether the list was built for n particles (else it must be rebuilt).
+    bool built_for(std::size_t n) const { return x_at_build.size() == n; }
     /// Rebuilds pairs and the per-particle incidence lists, keeping histories.
     void build(const ParticleSet &p, const Domain &d);
 

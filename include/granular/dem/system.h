@@ -179,7 +179,10 @@ namespace granular::dem
   private:
     /// `spring_dt`: time by which the tangential springs advance (0 when the
     /// forces are re-evaluated at an unchanged state, as LAMMPS does at set-up).
-    void compute_forces(double spring_dt);
+    /// `half_kick` > 0: each thread ends with the closing half kick of its
+    /// particles (v += half_kick F/m) and the speed check for a step
+    /// `spring_dt`, right after their forces are summed (no pass of its own).
+    void compute_forces(double spring_dt, double half_kick = 0.0);
     /// The force loop over pairs and particles for one concrete contact law (system_forces.cc).
     template <class Law>
     struct ForceLoop;
@@ -202,10 +205,34 @@ namespace granular::dem
     {
       return container.moving() ? Vector3(wall.wall_velocity(t) + c.velocity) : wall.wall_velocity(t);
     }
-    /// v += half_dt F/m (and the spin), then the speed limit for a step dt.
-    void kick(double half_dt, double dt);
-    /// x += dt v, wrapped; freezes the particles that left the box.
-    void drift(double dt);
+    /// The speed limit [m/s] for a step dt (Maximum speed, else 0.2 r_min/dt).
+    double speed_limit(double dt) const
+    {
+      return config.max_speed > 0.0 ? config.max_speed : 0.2 * r_min / dt;
+    }
+    /// v += half_dt F/m (and the spin) of particle i; false (with a message
+    /// in `offenders`) if its speed is then above `limit` (or NaN). Inline:
+    /// it runs once per particle and half step.
+    bool kick_one(std::size_t i, double half_dt, double limit, std::vector<std::string> &offenders)
+    {
+      if (p.moving(i))
+        {
+          p.v[i] += half_dt / p.mass[i] * p.force[i];
+          if (config.rotation)
+            p.omega[i] += half_dt / p.inertia(i) * p.torque[i];
+        }
+      const double s = p.v[i].squaredNorm();
+      if (p.active[i] && !(s <= limit * limit)) // also catches NaN
+        return report_too_fast(i, offenders);
+      return true;
+    }
+    bool report_too_fast(std::size_t i, std::vector<std::string> &offenders) const;
+    void throw_if_too_fast(const std::vector<std::vector<std::string>> &offenders, double limit) const;
+    /// One pass per thread: the opening half kick with the speed check, then
+    /// x += dt v, wrapped (a particle too fast is not moved, and the step
+    /// ends with NumericalFailure after the pass), the lost-particle scan and
+    /// the neighbour list's displacement check (`list_stale`).
+    void kick_drift(double half_dt, double dt);
     void freeze_lost();
     void throw_if_failed(const std::vector<std::vector<std::string>> &per_thread,
                          const char *what) const;
@@ -277,6 +304,11 @@ namespace granular::dem
     double                    t = 0.0, dt_cached = 0.0, r_min = infinite;
     std::uint64_t             steps = 0;
     bool                      forces_valid = false;
+    /// Set by kick_drift(): the displacement check of the neighbour list is
+    /// done (`list_checked`) and its verdict; compute_forces() uses it once.
+    bool                      list_checked = false, list_stale = false;
+    double                    half_kick    = 0.0; ///< of the force evaluation in progress
+    double                    kick_limit   = 0.0; ///< its speed limit
     double                    spring_dt    = 0.0; ///< of the force evaluation in progress
   };
 } // namespace granular::dem
