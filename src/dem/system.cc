@@ -304,7 +304,14 @@ namespace granular::dem
     const unsigned T = pool->size();
     std::vector<std::vector<std::string>> offenders(T);
     std::vector<char> outside(T, 0), moved(T, 0);
-    pool->parallel_for(p.size(), [&](std::size_t b, std::size_t e, unsigned thread) {
+    // Each thread takes the particles it owns in the force pass (the
+    // schedule of the last evaluation), so that their state stays in its
+    // core's cache; an equal split if there is no schedule for T threads.
+    const bool by_owner = schedule.threads == T && schedule.first.size() == T + 1 &&
+                          schedule.first[T] == p.size();
+    pool->parallel_for(by_owner ? T : p.size(), [&](std::size_t b, std::size_t e, unsigned thread) {
+      if (by_owner)
+        b = schedule.first[b], e = schedule.first[e];
       for (std::size_t i = b; i < e; ++i)
         {
           if (!kick_one(i, half_dt, limit, offenders[thread]))
