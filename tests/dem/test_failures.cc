@@ -74,6 +74,28 @@ TEST_CASE("A particle launched too fast for the time step is reported", "[dem][f
   CHECK(all_finite(sys.particles()));
 }
 
+TEST_CASE("A particle too fast after the opening kick is not moved by the failing step", "[dem][failure]")
+{
+  // The kick, the speed check and the drift are one pass: the offender keeps
+  // its position (it must not be carried out of the box or past its
+  // neighbours), a slow particle elsewhere in the box moves on.
+  for (const unsigned threads : {1u, 2u})
+    {
+      DemSettings set = quiet_settings(0.02);
+      set.threads     = threads;
+      DemSystem sys(open_box(1.0), {Material{}}, SpringCoefficients{}, {}, set);
+      const Vector3 x_fast(-0.2, 0, 0), x_slow(0.2, 0, 0);
+      sys.add_particle(0, 2.5e-3, x_fast, Vector3(3e4, 0, 0), Vector3::Zero(), 7);
+      sys.add_particle(0, 2.5e-3, x_slow, Vector3(0.1, 0, 0), Vector3::Zero(), 8);
+      const std::string what = failure_of(sys, 1);
+      INFO(threads << " thread(s): " << what);
+      CHECK_THAT(what, Contains("too fast") && Contains("id 7") && !Contains("id 8"));
+      CHECK(sys.particles().x[0] == x_fast);
+      CHECK(sys.particles().x[1].x() > x_slow.x());
+      CHECK(all_finite(sys.particles()));
+    }
+}
+
 TEST_CASE("A particle leaving a non-periodic box is reported and frozen", "[dem][failure]")
 {
   DemSystem sys(open_box(0.02), {Material{}}, SpringCoefficients{}, {}, quiet_settings(0.02));
