@@ -16,6 +16,7 @@ binary with --set overrides of the parameter files the study file names, so
 each of them can be rerun or inspected alone (its folder holds the usual
 summary.json, CSV, PNG and ParaView output). Needs numpy and matplotlib.
 """
+import csv
 import math
 import os
 import statistics
@@ -343,8 +344,6 @@ def mode_amplitude(out, summary):
     """t and A(k, t) [mm] of a run's fitted k_c (or, where nothing was fitted,
     of the dominant mode at the end of the linear regime), from its
     spectrum.csv; and that wavelength [mm]."""
-    import csv
-
     lam = summary.get("lambda_c_mm") if summary.get("fingering") else summary.get("dominant_lambda_mm_at_linear_end")
     path = os.path.join(out, "spectrum.csv")
     if not lam or not os.path.exists(path):

@@ -76,6 +76,7 @@ namespace granular::analysis
     std::size_t first = 0;
     while (first < t.size() && t[first] < options.fit_start_time * (1 - 1e-12))
       ++first;
+    a.first_sample   = first;
     std::size_t last = first; // one past the last fitted sample
     for (; last < t.size(); ++last)
       {

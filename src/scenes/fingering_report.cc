@@ -123,9 +123,7 @@ namespace granular
         // dominant wavelength: where no mode grows it says how far the bed
         // was from yielding; the median is robust to a vibrated bed's
         // breathing pressure. dominant_k starts at the fit start time.
-        std::size_t first = 0;
-        while (first < n && r.times[first] < o.fit.fit_start_time * (1 - 1e-12))
-          ++first;
+        const std::size_t   first = fa.first_sample;
         std::vector<double> Y;
         for (std::size_t j = 0; j < fa.dominant_k.size() && first + j < n; ++j)
           {

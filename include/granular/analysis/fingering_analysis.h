@@ -47,6 +47,7 @@ namespace granular::analysis
     std::vector<double>    k;    ///< [1/m] the modes (k = 1/λ)
     std::vector<GrowthFit> fits; ///< one per mode
     double      fit_begin = 0;   ///< [s] first fitted sample
+    std::size_t first_sample = 0; ///< index of the first sample at or after the fit start time (dominant_k[0]'s)
     double      linear_regime_end = 0; ///< [s] last fitted sample
     bool        linear_regime_cut = false; ///< the interface left the linear regime in the record
     bool        growing = false; ///< some mode at λ ≥ minimum has a valid fit
