@@ -1,6 +1,7 @@
 #include <granular/core/interrupt.h>
 #include <granular/core/progress.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -25,6 +26,32 @@ namespace granular
     return buf;
   }
 
+  RecentRate::RecentRate(double span_seconds, double fraction_)
+    : span(span_seconds), fraction(fraction_)
+  {}
+
+  void RecentRate::add(double wall, double done)
+  {
+    if (samples.empty())
+      first_wall = wall;
+    samples.emplace_back(wall, done);
+    // Keep the samples of the window, and always two to measure a rate.
+    const double window = std::max(span, fraction * (wall - first_wall));
+    while (samples.size() > 2 && wall - samples[1].first >= window)
+      samples.pop_front();
+  }
+
+  double RecentRate::eta_seconds(double total) const
+  {
+    if (samples.size() < 2)
+      return -1;
+    const auto  &[w0, d0] = samples.front();
+    const auto  &[w1, d1] = samples.back();
+    if (!(d1 > d0) || !(w1 > w0))
+      return -1;
+    return std::max(0.0, total - d1) * (w1 - w0) / (d1 - d0);
+  }
+
   Progress::Progress(std::string label_, double total_work, bool enabled_, double interval_)
     : label(std::move(label_)), total(total_work), enabled(enabled_), interval(interval_),
       terminal(::isatty(STDERR_FILENO)), start(std::chrono::steady_clock::now()), last_print(start)
@@ -38,11 +65,9 @@ namespace granular
 
   double Progress::eta_seconds(double done) const
   {
-    const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (done <= 0 || total <= 0)
       return -1;
-    return elapsed * (total - done) / done;
+    return rate.eta_seconds(total);
   }
 
   void Progress::update(double done, const std::string &detail)
@@ -52,6 +77,7 @@ namespace granular
     if (!enabled)
       return;
     const auto now = std::chrono::steady_clock::now();
+    rate.add(std::chrono::duration<double>(now - start).count(), done);
     if (std::chrono::duration<double>(now - last_print).count() < interval)
       return;
     last_print = now;

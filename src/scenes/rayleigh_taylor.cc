@@ -47,13 +47,14 @@ namespace granular
 
     /// Entries a resumed run may set otherwise than the run that wrote the
     /// checkpoint: how long it runs, how often it writes fields and
-    /// checkpoints, and how the linear systems are preconditioned (the
-    /// result changes only within the solver tolerances) — not what it
-    /// computes up to the checkpoint.
+    /// checkpoints, how tightly and how the linear and nonlinear systems are
+    /// solved (the result changes only within the solver tolerances) — not
+    /// what it computes up to the checkpoint.
     const std::vector<std::string> resumable_entries = {
       "Time stepping/End time", "Time stepping/Resume from checkpoint", "Time stepping/Checkpoint interval",
       "Rayleigh-Taylor/Field output interval", "Rayleigh-Taylor/Snapshots", "Output directory",
-      "Stokes solver/Velocity preconditioner", "Stokes solver/Linear tolerance"};
+      "Stokes solver/Velocity preconditioner", "Stokes solver/Linear tolerance",
+      "Stokes solver/Nonlinear tolerance", "Stokes solver/Maximum nonlinear iterations"};
 
     class RayleighTaylorScene : public Scene
     {

@@ -10,10 +10,35 @@
  */
 
 #include <chrono>
+#include <deque>
 #include <string>
+#include <utility>
 
 namespace granular
 {
+  /**
+   * The rate of a run over its recent past: (wall time, work done) samples
+   * of the last `span` seconds (at least `fraction` of the time since the
+   * first sample). The run's average would mislead twice: a resumed run
+   * starts with work already done, and a CFL-bound run (an overturning
+   * interface, a chute speeding up) slows down as it goes, so the early
+   * steps say little about the late ones.
+   */
+  class RecentRate
+  {
+  public:
+    explicit RecentRate(double span_seconds = 30.0, double fraction = 0.25);
+    void add(double wall_seconds, double done);
+    /// Seconds to reach `total` at the window's rate; negative if unknown
+    /// (fewer than two samples, or no progress over the window).
+    double eta_seconds(double total) const;
+
+  private:
+    double                                  span, fraction;
+    double                                  first_wall = 0;
+    std::deque<std::pair<double, double>>   samples; ///< (wall, done), oldest first
+  };
+
   class Progress
   {
   public:
@@ -29,7 +54,7 @@ namespace granular
     /// Final line with the total wall time.
     void finish(const std::string &detail = "");
 
-    /// Estimated seconds left from the average rate so far (negative if unknown).
+    /// Estimated seconds left at the recent rate (RecentRate; negative if unknown).
     double eta_seconds(double done) const;
 
   private:
@@ -40,6 +65,7 @@ namespace granular
     bool                                  terminal;
     bool                                  finished = false;
     std::chrono::steady_clock::time_point start, last_print;
+    RecentRate                            rate;
   };
 
   /// "1h02m", "3m05s", "12.3s"; "?" if negative or not finite,
