@@ -66,14 +66,24 @@ namespace granular::continuum
     }
 
     // One cell's matrix, Schur mass matrix and right-hand side, with the
-    // shape-function values of the current quadrature point cached.
+    // shape-function values of the current quadrature point cached. The
+    // element is primitive: each shape function is a velocity or a
+    // pressure one, and the other component's values stay exactly zero.
+    // So the loops run over the blocks that can be nonzero only (a third
+    // of the pairs of a Q2/Q1 cell are velocity–velocity); the terms they
+    // skip are exact zeros, so the sums are the same numbers.
     template <int dim>
     struct LocalSystem
     {
-      explicit LocalSystem(unsigned int n)
-        : matrix(n, n), prec(n, n), lap(n, n), rhs(n), sym_grad_phi(n), phi_u(n), grad_phi_u(n), div_phi(n), phi_p(n)
-        , grad_phi_p(n)
-      {}
+      explicit LocalSystem(const FiniteElement<dim> &fe)
+        : matrix(fe.n_dofs_per_cell(), fe.n_dofs_per_cell()), prec(fe.n_dofs_per_cell(), fe.n_dofs_per_cell())
+        , lap(fe.n_dofs_per_cell(), fe.n_dofs_per_cell()), rhs(fe.n_dofs_per_cell())
+        , sym_grad_phi(fe.n_dofs_per_cell()), phi_u(fe.n_dofs_per_cell()), grad_phi_u(fe.n_dofs_per_cell())
+        , div_phi(fe.n_dofs_per_cell(), 0.0), phi_p(fe.n_dofs_per_cell(), 0.0), grad_phi_p(fe.n_dofs_per_cell())
+      {
+        for (unsigned int k = 0; k < fe.n_dofs_per_cell(); ++k)
+          (fe.system_to_component_index(k).first < dim ? velocity_dofs : pressure_dofs).push_back(k);
+      }
 
       void reset()
       {
@@ -87,22 +97,25 @@ namespace granular::continuum
       {
         const FEValuesExtractors::Vector velocities(0);
         const FEValuesExtractors::Scalar pressure(dim);
-        for (unsigned int k = 0; k < rhs.size(); ++k)
+        for (const unsigned int k : velocity_dofs)
           {
             sym_grad_phi[k] = fe_values[velocities].symmetric_gradient(k, q);
             phi_u[k]        = fe_values[velocities].value(k, q);
             grad_phi_u[k]   = fe_values[velocities].gradient(k, q);
             div_phi[k]      = fe_values[velocities].divergence(k, q);
-            phi_p[k]        = fe_values[pressure].value(k, q);
-            grad_phi_p[k]   = fe_values[pressure].gradient(k, q);
+          }
+        for (const unsigned int k : pressure_dofs)
+          {
+            phi_p[k]      = fe_values[pressure].value(k, q);
+            grad_phi_p[k] = fe_values[pressure].gradient(k, q);
           }
       }
 
       /// The Cahouet–Chabard Laplacian ∫ (1/ρ) ∇q·∇p + shift (1/ρ) q p at one point.
       void add_schur_laplacian(double inverse_density, double shift, double JxW)
       {
-        for (unsigned int i = 0; i < rhs.size(); ++i)
-          for (unsigned int j = 0; j < rhs.size(); ++j)
+        for (const unsigned int i : pressure_dofs)
+          for (const unsigned int j : pressure_dofs)
             lap(i, j) += inverse_density * (grad_phi_p[i] * grad_phi_p[j] + shift * phi_p[i] * phi_p[j]) * JxW;
       }
 
@@ -126,12 +139,12 @@ namespace granular::continuum
         Tensor<1, dim> force = t.rho_a * t.u - t.rho_b; // ρ(a u − b)
         if (t.inertia)
           force += t.rho * (t.grad_u * t.u);
-        for (unsigned int i = 0; i < rhs.size(); ++i)
+        for (const unsigned int i : velocity_dofs)
           {
             rhs(i) -= (force * phi_u[i]) * JxW;
             if (!with_matrix)
               continue;
-            for (unsigned int j = 0; j < rhs.size(); ++j)
+            for (const unsigned int j : velocity_dofs)
               {
                 double m = t.rho_a * (phi_u[j] * phi_u[i]);
                 if (picard_velocity)
@@ -152,21 +165,31 @@ namespace granular::continuum
                      const Coefficients &c, bool with_matrix, double JxW)
       {
         const double div_u = trace(D);
-        for (unsigned int i = 0; i < rhs.size(); ++i)
+        for (const unsigned int i : velocity_dofs)
           {
             const double D_Dv = D * sym_grad_phi[i];
-            rhs(i) -= (2.0 * c.eta * D_Dv - p * div_phi[i] - f * phi_u[i] - phi_p[i] * div_u) * JxW;
+            rhs(i) -= (2.0 * c.eta * D_Dv - p * div_phi[i] - f * phi_u[i]) * JxW;
             if (!with_matrix)
               continue;
-            for (unsigned int j = 0; j < rhs.size(); ++j)
+            for (const unsigned int j : velocity_dofs)
               {
-                matrix(i, j) += (2.0 * c.eta * (sym_grad_phi[j] * sym_grad_phi[i]) +
-                                 c.c_rate * (D * sym_grad_phi[j]) * D_Dv + c.c_p * phi_p[j] * D_Dv -
-                                 phi_p[j] * div_phi[i] - phi_p[i] * div_phi[j]) * JxW;
-                prec(i, j) += (phi_p[i] * phi_p[j] / c.eta +
-                               (picard_velocity ? 2.0 * c.eta * (sym_grad_phi[j] * sym_grad_phi[i]) : 0.0)) *
-                              JxW;
+                const double viscous = 2.0 * c.eta * (sym_grad_phi[j] * sym_grad_phi[i]);
+                matrix(i, j) += (viscous + c.c_rate * (D * sym_grad_phi[j]) * D_Dv) * JxW;
+                if (picard_velocity)
+                  prec(i, j) += viscous * JxW;
               }
+            for (const unsigned int j : pressure_dofs)
+              matrix(i, j) += (c.c_p * phi_p[j] * D_Dv - phi_p[j] * div_phi[i]) * JxW;
+          }
+        for (const unsigned int i : pressure_dofs)
+          {
+            rhs(i) -= (-phi_p[i] * div_u) * JxW;
+            if (!with_matrix)
+              continue;
+            for (const unsigned int j : velocity_dofs)
+              matrix(i, j) += (-phi_p[i] * div_phi[j]) * JxW;
+            for (const unsigned int j : pressure_dofs)
+              prec(i, j) += (phi_p[i] * phi_p[j] / c.eta) * JxW;
           }
       }
 
@@ -178,6 +201,7 @@ namespace granular::continuum
       std::vector<Tensor<2, dim>>          grad_phi_u;
       std::vector<double>                  div_phi, phi_p;
       std::vector<Tensor<1, dim>>          grad_phi_p;
+      std::vector<unsigned int>            velocity_dofs, pressure_dofs; ///< local indices by component
     };
   } // namespace
 
@@ -207,7 +231,7 @@ namespace granular::continuum
                             update_values | update_gradients | update_quadrature_points |
                               update_JxW_values);
     const unsigned int n_q = quadrature.size(), n_dofs = fe.n_dofs_per_cell();
-    LocalSystem<dim>                     local(n_dofs);
+    LocalSystem<dim>                     local(fe);
     local.picard_velocity = settings.picard_velocity_preconditioner;
     std::vector<types::global_dof_index> dof_indices(n_dofs);
     MaterialInputs<dim>                  in(n_q);
