@@ -7,6 +7,7 @@
 // its phase (setup, assembly, linear solver, output).
 
 #include <granular/continuum/stokes_problem.h>
+#include <granular/io/pvd.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/numerics/data_component_interpretation.h>
@@ -20,6 +21,7 @@
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 
 #include <functional>
+#include <map>
 
 namespace granular::continuum
 {
@@ -136,6 +138,8 @@ namespace granular::continuum
     int    pressure_reference_boundary = -1;
     double regularisation_shear_rate  = 0.0;   ///< current continuation δ
     TransientTerms<BlockVector> transient;     ///< off for a steady solve
+    /// output_results' .pvd series, by file (stokes_output.cc).
+    mutable std::map<std::string, std::vector<io::PvdFrame>> pvd_frames;
     /// The phase (composition) at a cell's points, for a two-phase flow
     /// (two_phase_flow.cc attaches it); empty for a single-phase flow.
     std::function<void(const typename dealii::Triangulation<dim>::cell_iterator &,

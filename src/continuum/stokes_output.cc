@@ -4,6 +4,7 @@
 #include "stokes_data.h"
 
 #include <granular/core/errors.h>
+#include <granular/io/pvd.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -91,7 +92,8 @@ namespace granular::continuum
   template <int dim>
   void StokesProblem<dim>::output_results(const std::filesystem::path &dir,
                                           const std::string           &base,
-                                          unsigned int                 cycle) const
+                                          unsigned int                 cycle,
+                                          const double                 time) const
   {
     const auto names = Data::solution_names();
     const auto kinds = Data::solution_kinds();
@@ -113,18 +115,16 @@ namespace granular::continuum
     const std::string pvtu = data_out.write_vtu_with_pvtu_record(dir.string() + "/", base, cycle, d->comm, 4);
     if (Utilities::MPI::this_mpi_process(d->comm) == 0)
       {
-        // The .pvd lists the cycles 0..cycle; ParaView opens it as a series.
-        std::vector<std::pair<double, std::string>> records;
-        for (unsigned int c = 0; c <= cycle; ++c)
-          records.emplace_back(c, base + "_" + Utilities::int_to_string(c, 4) + ".pvtu");
-        records.back().second = pvtu;
-        const std::filesystem::path pvd = dir / (base + ".pvd");
-        const std::filesystem::path tmp = dir / (base + ".pvd.tmp");
-        {
-          std::ofstream file(tmp);
-          DataOutBase::write_pvd_record(file, records);
-        }
-        std::filesystem::rename(tmp, pvd); // never a half-written .pvd
+        // The .pvd lists the frames 0..cycle; ParaView opens it as a series.
+        // Frames of a run this object did not write (a resumed run) come
+        // from the .pvd already there.
+        const std::filesystem::path pvd    = dir / (base + ".pvd");
+        std::vector<io::PvdFrame>  &frames = d->pvd_frames[pvd.string()];
+        if (frames.empty() && cycle > 0)
+          frames = io::read_pvd(pvd);
+        frames.resize(std::min<std::size_t>(frames.size(), cycle));
+        frames.push_back({time >= 0 ? time : static_cast<double>(cycle), pvtu});
+        io::write_pvd(pvd, frames);
       }
   }
 
@@ -221,7 +221,8 @@ namespace granular::continuum
 
 #define GRANULAR_INSTANTIATE(dim)                                                          \
   template void StokesProblem<dim>::output_results(const std::filesystem::path &,            \
-                                                   const std::string &, unsigned int) const; \
+                                                   const std::string &, unsigned int, double) \
+    const;                                                                                   \
   template io::Table StokesProblem<dim>::line_profile(const Point<dim> &, const Point<dim> &, \
                                                       unsigned int) const;                   \
   template ErrorNorms StokesProblem<dim>::velocity_error(const VelocityFunction &) const;      \

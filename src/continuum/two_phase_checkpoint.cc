@@ -181,7 +181,7 @@ namespace granular::continuum
     std::istringstream frames(all.at(frames_file));
     std::string        t, name;
     while (frames >> t >> name)
-      d->pvd_records.emplace_back(std::strtod(t.c_str(), nullptr), name);
+      d->pvd_records.push_back({std::strtod(t.c_str(), nullptr), name});
     all.erase(frames_file);
     if (files)
       *files = std::move(all);

@@ -9,6 +9,7 @@
 #include "time_stepper_data.h"
 
 #include <granular/continuum/two_phase_flow.h>
+#include <granular/io/pvd.h>
 
 #include <memory>
 #include <string>
@@ -54,7 +55,7 @@ namespace granular::continuum
     double       next_step     = 0.0; ///< quasi-static: the step to try next [s]
     unsigned int step_number   = 0;
     bool         solved_once   = false; ///< quasi-static: the first solve continues from zero
-    mutable std::vector<std::pair<double, std::string>> pvd_records;
+    mutable std::vector<io::PvdFrame> pvd_records; ///< the field frames, by physical time
   };
 
 } // namespace granular::continuum

@@ -180,16 +180,9 @@ namespace granular::continuum
     MPI_Barrier(d->comm);
     const std::string pvtu = data_out.write_vtu_with_pvtu_record(dir.string() + "/", base, cycle, d->comm, 4);
     // The .pvd lists every frame by its physical time (ParaView's time axis).
-    d->pvd_records.emplace_back(d->time, pvtu);
+    d->pvd_records.push_back({d->time, pvtu});
     if (Utilities::MPI::this_mpi_process(d->comm) == 0)
-      {
-        const std::filesystem::path pvd = dir / (base + ".pvd"), tmp = dir / (base + ".pvd.tmp");
-        {
-          std::ofstream file(tmp);
-          DataOutBase::write_pvd_record(file, d->pvd_records);
-        }
-        std::filesystem::rename(tmp, pvd);
-      }
+      io::write_pvd(dir / (base + ".pvd"), d->pvd_records);
   }
 
   // Member-wise instantiation: the class itself is instantiated in

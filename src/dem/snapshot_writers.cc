@@ -61,17 +61,6 @@ namespace granular::dem
     io::write_file_atomically(file, s.str());
   }
 
-  void PvdCollection::add(double time, const std::string &vtu_file)
-  {
-    entries.emplace_back(time, vtu_file);
-    auto s = precise_stream();
-    s << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
-    for (const auto &[t, name] : entries)
-      s << "    <DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << name << "\"/>\n";
-    s << "  </Collection>\n</VTKFile>\n";
-    io::write_file_atomically(file, s.str());
-  }
-
   std::string liggghts_box_header(const Domain &d)
   {
     std::ostringstream s;

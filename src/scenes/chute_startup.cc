@@ -295,7 +295,7 @@ namespace granular
       Progress      progress("chute_startup", s.end_time, main_run && ctx.is_root());
       const bool    write_fields = main_run && field_interval > 0;
       if (write_fields && stepper.step_number() == 0)
-        problem->output_results(ctx.output_dir(), "chute-startup", field_cycle++);
+        problem->output_results(ctx.output_dir(), "chute-startup", field_cycle++, stepper.time());
 
       // The series travels in the checkpoint: a kill between its two writes
       // loses nothing. So do the figures of the output times so far, so that
@@ -360,7 +360,7 @@ namespace granular
             }
           const bool last = next_output == ref.times.size();
           if (write_fields && (st.step % field_interval == 0 || last))
-            problem->output_results(ctx.output_dir(), "chute-startup", field_cycle++);
+            problem->output_results(ctx.output_dir(), "chute-startup", field_cycle++, stepper.time());
           const bool checkpoint_due = main_run && s.checkpoint_interval > 0 && st.step % s.checkpoint_interval == 0;
           if (checkpoint_due)
             write_checkpoint();

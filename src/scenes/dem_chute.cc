@@ -9,6 +9,7 @@
 // local μ(I), and the continuum μ(I) chute (continuum::BagnoldProfile, the
 // exact solution the chute_flow scene reproduces) with the constants of the
 // included calibration.prm (docs/theory/dem.md §11).
+#include <granular/io/pvd.h>
 #include <granular/analysis/linear_fit.h>
 #include <granular/calibration/bagnold_fit.h>
 #include <granular/calibration/dem_snapshot.h>
@@ -295,7 +296,7 @@ namespace granular
       };
 
       std::filesystem::create_directories(ctx.path("snapshots"));
-      dem::PvdCollection pvd(ctx.path("dem-chute.pvd"));
+      io::PvdCollection pvd(ctx.path("dem-chute.pvd"));
       int  n_snapshots = 0;
       auto snapshot    = [&] {
         if (!ctx.is_root())

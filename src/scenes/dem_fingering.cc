@@ -14,6 +14,7 @@
 #include "fingering_fit_parameters.h"
 #include "fingering_report.h"
 
+#include <granular/io/pvd.h>
 #include <granular/analysis/interface.h>
 #include <granular/calibration/dem_snapshot.h>
 #include <granular/cg/lammps_dump.h>
@@ -564,7 +565,7 @@ namespace granular
         return e;
       };
       std::filesystem::create_directories(ctx.path("snapshots"));
-      dem::PvdCollection pvd(ctx.path("dem-fingering.pvd"));
+      io::PvdCollection pvd(ctx.path("dem-fingering.pvd"));
       int                n_snap = 0;
       const auto         snapshot = [&](const cg::Snapshot &frame, double t) {
         if (!ctx.is_root())

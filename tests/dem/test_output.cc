@@ -1,6 +1,7 @@
 // Snapshot, dump, time-series and data-file round trips.
 #include "dem_test_setup.h"
 
+#include <granular/io/pvd.h>
 #include <granular/core/errors.h>
 #include <granular/dem/lammps_data.h>
 #include <granular/dem/snapshot_writers.h>
@@ -108,7 +109,7 @@ TEST_CASE("VTU snapshots and the PVD collection name every particle and file", "
   const DemSystem sys = touching_pair();
   const fs::path  dir = scratch("vtu");
   write_vtu(dir / "p_0.vtu", sys.particles());
-  PvdCollection pvd(dir / "p.pvd");
+  granular::io::PvdCollection pvd(dir / "p.pvd");
   pvd.add(0.0, "p_0.vtu");
   pvd.add(1e-3, "p_1.vtu");
   const std::string vtu = slurp(dir / "p_0.vtu");

@@ -96,10 +96,14 @@ namespace granular::continuum
     SolveReport solve();
 
     /// Writes <base>_<cycle, 4 digits>.pvtu (+ one .vtu per rank) and <base>.pvd in dir:
-    /// velocity, pressure, viscosity, inertial number, strain rate.
+    /// velocity, pressure, viscosity, inertial number, strain rate. The
+    /// .pvd (io/pvd.h) lists frames 0..cycle at their physical `time` [s];
+    /// a steady study (time < 0) lists them by cycle. A run resumed in the
+    /// same dir continues the series it finds there.
     void output_results(const std::filesystem::path &dir,
                         const std::string           &base,
-                        unsigned int                 cycle = 0) const;
+                        unsigned int                 cycle = 0,
+                        double                       time  = -1.0) const;
 
     /// The same velocity and pressure as one HDF5 file written collectively
     /// by all ranks, <base>_<cycle, 4 digits>.h5 (datasets nodes, cells,

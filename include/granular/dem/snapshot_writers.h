@@ -6,8 +6,8 @@
  * Particle snapshots and contact lists on disk, all written atomically
  * (io/atomic_file.h):
  *  - VTK XML unstructured grid (.vtu) of points with radius, velocity,
- *    angular velocity, species and id, and a .pvd collection over time,
- *    for ParaView (Glyph filter, scale by "radius");
+ *    angular velocity, species and id, for ParaView (Glyph filter, scale
+ *    by "radius"; the scenes list them in an io::PvdCollection, io/pvd.h);
  *  - LIGGGHTS text dumps, the format the coarse-graining module reads:
  *    atom dumps ("ITEM: ATOMS id type x y z vx vy vz radius mass") and
  *    local contact dumps ("ITEM: ENTRIES id1 id2 fx fy fz cx cy cz") as
@@ -24,19 +24,6 @@
 namespace granular::dem
 {
   void write_vtu(const std::filesystem::path &file, const ParticleSet &particles);
-
-  /// A ParaView .pvd time collection; rewritten (atomically) after every add().
-  class PvdCollection
-  {
-  public:
-    explicit PvdCollection(std::filesystem::path pvd_file) : file(std::move(pvd_file)) {}
-    /// Records `vtu_file` (relative to the .pvd's folder) at `time` [s].
-    void add(double time, const std::string &vtu_file);
-
-  private:
-    std::filesystem::path                     file;
-    std::vector<std::pair<double, std::string>> entries;
-  };
 
   /// "ITEM: BOX BOUNDS pp pp ff": p where periodic, f where fixed.
   std::string liggghts_box_header(const Domain &domain);

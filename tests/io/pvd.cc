@@ -1,0 +1,63 @@
+// io: the one .pvd writer (io/pvd.h) — frames by physical time, read back
+// exactly, rewritten atomically.
+#include <granular/io/pvd.h>
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+using namespace granular::io;
+namespace fs = std::filesystem;
+
+namespace
+{
+  fs::path fresh_dir(const std::string &name)
+  {
+    fs::path d = fs::temp_directory_path() / ("granular-io-pvd-" + name);
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+  }
+} // namespace
+
+TEST_CASE("PVD: frames go out by physical time and come back bit for bit", "[io][pvd]")
+{
+  const fs::path dir = fresh_dir("roundtrip");
+  // Times a time stepper produces: not short decimals.
+  const std::vector<PvdFrame> frames{{0.0, "f_0000.pvtu"}, {0.1 + 0.2, "f_0001.pvtu"}, {2.7795000000000001, "f_0002.pvtu"}};
+  write_pvd(dir / "f.pvd", frames);
+  const std::vector<PvdFrame> back = read_pvd(dir / "f.pvd");
+  REQUIRE(back.size() == frames.size());
+  for (std::size_t k = 0; k < frames.size(); ++k)
+    {
+      CHECK(back[k].time == frames[k].time); // 17 digits: the same double
+      CHECK(back[k].file == frames[k].file);
+    }
+  // Nothing left under a temporary name; no file means no frames.
+  CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);
+  CHECK(read_pvd(dir / "missing.pvd").empty());
+}
+
+TEST_CASE("PVD: a collection rewrites the file after every frame and continues a series", "[io][pvd]")
+{
+  const fs::path dir = fresh_dir("collection");
+  {
+    PvdCollection pvd(dir / "p.pvd");
+    pvd.add(0.0, "snapshots/p_0.vtu");
+    pvd.add(0.5, "snapshots/p_1.vtu");
+    CHECK(read_pvd(dir / "p.pvd").size() == 2);
+  }
+  // A resumed run starts from what the file lists.
+  PvdCollection resumed(dir / "p.pvd", read_pvd(dir / "p.pvd"));
+  resumed.add(1.0, "snapshots/p_2.vtu");
+  const std::vector<PvdFrame> all = read_pvd(dir / "p.pvd");
+  REQUIRE(all.size() == 3);
+  CHECK(all[2].time == 1.0);
+  CHECK(all[1].file == "snapshots/p_1.vtu");
+  std::ifstream      in(dir / "p.pvd");
+  std::ostringstream text;
+  text << in.rdbuf();
+  CHECK(text.str().find("<VTKFile type=\"Collection\"") != std::string::npos);
+  CHECK(text.str().find("timestep=\"0.5\"") != std::string::npos);
+}
