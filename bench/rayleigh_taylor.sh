@@ -8,7 +8,7 @@
 #
 #   bench/rayleigh_taylor.sh [build-dir] [end-time-s] [rounds] [extra --set options...]
 #
-# Defaults: build, 2 s of simulated time, 1 round. The whole job is 10 s.
+# Defaults: build, 2 s of simulated time, 1 round (params/rayleigh-taylor.prm runs 2.5 s).
 set -eu
 build=${1:-build}
 end=${2:-2}
