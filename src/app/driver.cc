@@ -255,6 +255,9 @@ namespace granular
     MPI_Comm comm = MPI_COMM_WORLD;
     int      rank = 0;
     MPI_Comm_rank(comm, &rank);
+    // Log lines reach a file or a pipe as they are written, not when the
+    // run ends: a user watching `tail -f` of a long run sees where it is.
+    std::cout << std::unitbuf;
     std::ostream &err = std::cerr;
     try
       {

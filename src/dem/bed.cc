@@ -190,7 +190,10 @@ namespace granular::dem
     while (system.time() - t0 < o.maximum_time)
       {
         system.run(chunk);
-        if (system.time() - t0 >= o.minimum_time && kinetic_ratio(system) < o.kinetic_threshold)
+        const double ratio = kinetic_ratio(system);
+        if (o.on_check)
+          o.on_check(system.time() - t0, ratio);
+        if (system.time() - t0 >= o.minimum_time && ratio < o.kinetic_threshold)
           {
             r.settled = true;
             break;

@@ -488,7 +488,13 @@ namespace granular
       so.maximum_time            = c.settling_time;
       so.minimum_time            = std::min(0.1, 0.5 * c.settling_time);
       so.kinetic_threshold       = 1e-8;
+      // Settling a 3D slab takes minutes: show it (the longest it may take).
+      Progress settling("dem_fingering settling", c.settling_time, ctx.is_root());
+      so.on_check = [&](double t, double ratio) {
+        settling.update(t, "t = " + fmt(t) + " s, kinetic ratio " + fmt(ratio) + " (at rest below 1e-8)");
+      };
       const dem::SettleResult sr = dem::settle(sys, so);
+      settling.finish();
       s["settled"]               = sr.settled;
       s["settling_time_s"]       = sr.time;
       // Start the vibration at a zero of its offset (WallMotion uses the

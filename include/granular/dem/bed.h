@@ -15,6 +15,7 @@
 #include <granular/dem/material.h>
 #include <granular/dem/system.h>
 
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -123,6 +124,9 @@ namespace granular::dem
     double minimum_time      = 0.1;   ///< [s] from the call on
     double maximum_time      = 4.0;   ///< [s] from the call on
     double relax_time        = 0.05;  ///< [s] without drag at the end
+    /// Called after every check with the settling time so far [s] and the
+    /// kinetic ratio: a scene's progress line (it may throw to stop).
+    std::function<void(double, double)> on_check;
   };
 
   struct SettleResult
