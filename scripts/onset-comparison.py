@@ -193,12 +193,22 @@ FIGURES = [("onset", "onset_time_s"), ("lambda", "lambda_c_mm"), ("n", "n_c_per_
 COLUMNS = [k for k, _ in FIGURES] + ["Ylin"]
 
 
+def yield_figure(s, key):
+    """Y of a run with the whole density contrast phi (rho_H - rho_L) g (the
+    thesis' definition): both scenes write it as <key>_full_contrast. The
+    DEM's own Y is that one, so a DEM summary written before the key existed
+    (it has particle counts) gives it under the plain key."""
+    if key + "_full_contrast" in s:
+        return s[key + "_full_contrast"]
+    return s.get(key) if "particles_light" in s else None
+
+
 def fitted(s):
     """The figures of one run's summary, or None where the analysis found no
     fingering mode it could fit."""
     if s is None or not s.get("fingering") or not s.get("n_c_per_s"):
         return None
-    out = {k: s.get(key) for k, key in FIGURES}
+    out = {k: (yield_figure(s, key) if k == "Y" else s.get(key)) for k, key in FIGURES}
     out["lambda"] = s.get("lambda_c_interpolated_mm", s.get("lambda_c_mm"))
     return out
 
@@ -220,7 +230,7 @@ def over_seeds(runs):
         s = [s for s in runs if fitted(s) is not None][0]
         row["n"] = (row["n"][0], s.get("n_c_error_per_s"))
     # Y over the linear regime: from every run, fingering or not.
-    values = [s["Y_linear_regime_median"] for s in runs if s is not None and "Y_linear_regime_median" in s]
+    values = [v for v in (yield_figure(s, "Y_linear_regime_median") for s in runs if s is not None) if v is not None]
     row["Ylin"] = ((statistics.mean(values), statistics.stdev(values)) if len(values) > 1 else
                    (values[0], None) if values else (None, None))
     return row, len(ok)

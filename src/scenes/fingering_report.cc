@@ -89,6 +89,11 @@ namespace granular
     const analysis::InterfaceHistory &history = report.history;
     report.analysis = analysis::analyse_fingering(history, r.amplitude, o.fit);
     const analysis::FingeringAnalysis      &fa   = report.analysis;
+    // Y of the same sample with the whole contrast φ(ρ_H − ρ_L) g.
+    const auto full_contrast_Y = [&](stability::YieldInput yi, double pressure) {
+      yi.g = o.full_gravity > 0 ? o.full_gravity : o.yield.g;
+      return stability::yield_parameter(yi, pressure);
+    };
     const std::vector<analysis::GrowthFit> &fits = fa.fits;
     const auto                             &k    = fa.k;
     // n(k) of every mode beside the theory's for the same box.
@@ -124,19 +129,26 @@ namespace granular
         // was from yielding; the median is robust to a vibrated bed's
         // breathing pressure. dominant_k starts at the fit start time.
         const std::size_t   first = fa.first_sample;
-        std::vector<double> Y;
+        std::vector<double> Y, Y_full;
         for (std::size_t j = 0; j < fa.dominant_k.size() && first + j < n; ++j)
           {
             stability::YieldInput yi = o.yield;
             yi.lambda_c              = 1.0 / fa.dominant_k[j];
             const double y           = stability::yield_parameter(yi, r.pressure[first + j]);
             if (std::isfinite(y)) // no contact pressure: nothing holds the interface
-              Y.push_back(y);
+              {
+                Y.push_back(y);
+                Y_full.push_back(full_contrast_Y(yi, r.pressure[first + j]));
+              }
           }
+        const auto median = [](std::vector<double> v) {
+          std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+          return v[v.size() / 2];
+        };
         if (!Y.empty())
           {
-            std::nth_element(Y.begin(), Y.begin() + Y.size() / 2, Y.end());
-            s["Y_linear_regime_median"] = Y[Y.size() / 2];
+            s["Y_linear_regime_median"]               = median(Y);
+            s["Y_linear_regime_median_full_contrast"] = median(Y_full);
           }
       }
     s["minimum_wavelength_mm"] = 1e3 * o.fit.minimum_wavelength;
@@ -183,6 +195,7 @@ namespace granular
         yi.lambda_c              = 1.0 / k[mode_c];
         s["interface_pressure_at_onset_Pa"] = r.pressure[i];
         s["Y_at_onset"]                     = stability::yield_parameter(yi, r.pressure[i]);
+        s["Y_at_onset_full_contrast"]       = full_contrast_Y(yi, r.pressure[i]);
       }
     else
       s["k_c_per_mm"] = 0.0;

@@ -47,8 +47,14 @@ namespace granular
     /// [m] the wavelength a run was seeded with (0: none): its mode's fit is reported.
     double seeded_wavelength = 0;
     /// Y at onset (stability::yield_parameter): everything but λ_c, which
-    /// is the measured one.
+    /// is the measured one. Its g is the scene's driving gravity: the net
+    /// weight difference the gas leaves, over the density contrast.
     stability::YieldInput yield;
+    /// [m/s^2] The full gravity, for the *_full_contrast keys: Y with the
+    /// whole contrast φ(ρ_H − ρ_L) g, the thesis' definition, which the DEM
+    /// scene uses as its own Y. Both scenes write these keys, so that their
+    /// Y compare like with like. 0: the same as yield.g.
+    double full_gravity = 0;
     /// File names: <prefix>-interface.png, -amplitude.png, -dispersion.png.
     std::string plot_prefix;
     /// Interface snapshots in <prefix>-interface.png, evenly spaced in time.

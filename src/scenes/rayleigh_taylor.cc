@@ -387,7 +387,8 @@ namespace granular
       o.yield.g       = dr > 0 ? (setup.net_weight(setup.heavy, setup.support.heavy) -
                             setup.net_weight(setup.light, setup.support.light)) / dr :
                                  0.0;
-      o.yield.mu_s = setup.yield_mu_s;
+      o.full_gravity = setup.fluidization.gravity;
+      o.yield.mu_s   = setup.yield_mu_s;
       o.yield.Y_c  = setup.yield_critical;
       FingeringTheory theory;
       theory.available = prediction.available;

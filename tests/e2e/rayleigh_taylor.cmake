@@ -22,6 +22,11 @@ granular_e2e(rayleigh_taylor_stokes_single_mode
   --below ${work}/rayleigh_taylor_stokes_single_mode seeded_mode_relative_error 0.025
   --below ${work}/rayleigh_taylor_stokes_single_mode volume_error_heavy 1e-8
   --below ${work}/rayleigh_taylor_stokes_single_mode volume_error_light 1e-8
+  # Y with the whole contrast (the DEM's and the thesis' definition) against
+  # the scene's own Y from the net weight difference: g / g_eff.
+  --ratio ${work}/rayleigh_taylor_stokes_single_mode Y_linear_regime_median_full_contrast Y_linear_regime_median
+    53.0892 53.0893
+  --ratio ${work}/rayleigh_taylor_stokes_single_mode Y_at_onset_full_contrast Y_at_onset 53.0892 53.0893
   --file ${work}/rayleigh_taylor_stokes_single_mode statistics.csv
   --file ${work}/rayleigh_taylor_stokes_single_mode interface.csv
   --file ${work}/rayleigh_taylor_stokes_single_mode spectrum.csv
