@@ -12,7 +12,6 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
 
-#include <fstream>
 
 namespace granular::continuum
 {

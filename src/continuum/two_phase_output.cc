@@ -13,7 +13,6 @@
 #include <deal.II/numerics/data_out.h>
 
 #include <cmath>
-#include <fstream>
 
 namespace granular::continuum
 {

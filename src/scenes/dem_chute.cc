@@ -9,7 +9,6 @@
 // local μ(I), and the continuum μ(I) chute (continuum::BagnoldProfile, the
 // exact solution the chute_flow scene reproduces) with the constants of the
 // included calibration.prm (docs/theory/dem.md §11).
-#include <granular/io/pvd.h>
 #include <granular/analysis/linear_fit.h>
 #include <granular/calibration/bagnold_fit.h>
 #include <granular/calibration/dem_snapshot.h>
@@ -30,6 +29,7 @@
 #include <granular/dem/system.h>
 #include <granular/io/csv.h>
 #include <granular/io/plot.h>
+#include <granular/io/pvd.h>
 #include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/rheology_factory.h>
 

@@ -14,7 +14,6 @@
 #include "fingering_fit_parameters.h"
 #include "fingering_report.h"
 
-#include <granular/io/pvd.h>
 #include <granular/analysis/interface.h>
 #include <granular/calibration/dem_snapshot.h>
 #include <granular/cg/lammps_dump.h>
@@ -31,6 +30,7 @@
 #include <granular/io/csv.h>
 #include <granular/io/json.h>
 #include <granular/io/plot.h>
+#include <granular/io/pvd.h>
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
@@ -491,7 +491,8 @@ namespace granular
       // Settling a 3D slab takes minutes: show it (the longest it may take).
       Progress settling("dem_fingering settling", c.settling_time, ctx.is_root());
       so.on_check = [&](double t, double ratio) {
-        settling.update(t, "t = " + fmt(t) + " s, kinetic ratio " + fmt(ratio) + " (at rest below 1e-8)");
+        settling.update(t, "t = " + fmt(t) + " s, kinetic ratio " + fmt(ratio) + " (at rest below " +
+                                  fmt(so.kinetic_threshold) + ")");
       };
       const dem::SettleResult sr = dem::settle(sys, so);
       settling.finish();

@@ -1,11 +1,11 @@
 // Snapshot, dump, time-series and data-file round trips.
 #include "dem_test_setup.h"
 
-#include <granular/io/pvd.h>
 #include <granular/core/errors.h>
 #include <granular/dem/lammps_data.h>
 #include <granular/dem/snapshot_writers.h>
 #include <granular/dem/time_series.h>
+#include <granular/io/pvd.h>
 
 #include <catch2/catch.hpp>
 
