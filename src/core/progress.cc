@@ -34,9 +34,15 @@ namespace granular
   {
     if (samples.empty())
       first_wall = wall;
-    samples.emplace_back(wall, done);
-    // Keep the samples of the window, and always two to measure a rate.
     const double window = std::max(span, fraction * (wall - first_wall));
+    // At most ~100 samples per window: a loop that reports every step of a
+    // long run would otherwise keep millions. A sample closer than that to
+    // the one before the newest replaces the newest.
+    if (samples.size() >= 2 && wall - samples[samples.size() - 2].first < 0.01 * window)
+      samples.back() = {wall, done};
+    else
+      samples.emplace_back(wall, done);
+    // Keep the samples of the window, and always two to measure a rate.
     while (samples.size() > 2 && wall - samples[1].first >= window)
       samples.pop_front();
   }

@@ -48,3 +48,16 @@ TEST_CASE("RecentRate: a run that slows down is judged by its recent steps", "[c
     stalled.add(k, 1.0);
   CHECK(stalled.eta_seconds(2.0) < 0);
 }
+
+TEST_CASE("RecentRate: a loop that reports every step keeps a bounded window", "[core][progress]")
+{
+  // A million reports over 1000 s (a DEM loop reporting each step): the
+  // window (250 s at the end) keeps about a hundred of them (the gap is a
+  // hundredth of the window when each was taken, and the window grew:
+  // 117 here), and the rate is still the run's.
+  RecentRate rate(30.0);
+  for (int k = 0; k <= 1000000; ++k)
+    rate.add(1e-3 * k, 2e-3 * k);
+  CHECK(rate.size() <= 150);
+  CHECK(rate.eta_seconds(4000.0) == Approx(1000.0).epsilon(1e-6));
+}

@@ -29,6 +29,7 @@ namespace granular
   public:
     explicit RecentRate(double span_seconds = 30.0, double fraction = 0.25);
     void add(double wall_seconds, double done);
+    std::size_t size() const { return samples.size(); } ///< samples kept
     /// Seconds to reach `total` at the window's rate; negative if unknown
     /// (fewer than two samples, or no progress over the window).
     double eta_seconds(double total) const;
