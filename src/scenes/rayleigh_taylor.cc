@@ -387,9 +387,9 @@ namespace granular
       o.yield.g       = dr > 0 ? (setup.net_weight(setup.heavy, setup.support.heavy) -
                             setup.net_weight(setup.light, setup.support.light)) / dr :
                                  0.0;
-      o.full_gravity = setup.fluidization.gravity;
       o.yield.mu_s   = setup.yield_mu_s;
-      o.yield.Y_c  = setup.yield_critical;
+      o.yield.Y_c    = setup.yield_critical;
+      o.full_gravity = setup.fluidization.gravity; // for the whole-contrast Y
       FingeringTheory theory;
       theory.available = prediction.available;
       theory.k_per_m   = prediction.k_per_m;

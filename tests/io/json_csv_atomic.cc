@@ -3,6 +3,8 @@
 #include <granular/io/csv.h>
 #include <granular/io/json.h>
 
+#include "scratch_dir.h"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -11,16 +13,7 @@
 using namespace granular::io;
 namespace fs = std::filesystem;
 
-namespace
-{
-  fs::path scratch(const std::string &name)
-  {
-    fs::path d = fs::temp_directory_path() / ("granular-io-test-" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }
-} // namespace
+using granular::testing::scratch_dir;
 
 TEST_CASE("JSON round trip keeps numbers to full precision and order of members")
 {
@@ -57,7 +50,7 @@ TEST_CASE("Malformed JSON is rejected with the offset")
 
 TEST_CASE("CSV round trip is exact")
 {
-  const auto dir = scratch("csv");
+  const auto dir = scratch_dir("csv");
   Table      t({"k_per_mm", "n_per_s"});
   t.add_row({0.015, 12.490370602180384});
   t.add_row({1e-7, 1.0 / 3.0});
@@ -71,7 +64,7 @@ TEST_CASE("CSV round trip is exact")
 
 TEST_CASE("An interrupted atomic write leaves the old file and no temporary")
 {
-  const auto dir = scratch("atomic");
+  const auto dir = scratch_dir("atomic");
   write_file_atomically(dir / "summary.json", "old");
   try
     {

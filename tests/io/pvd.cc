@@ -2,6 +2,8 @@
 // exactly, rewritten atomically.
 #include <granular/io/pvd.h>
 
+#include "scratch_dir.h"
+
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -10,20 +12,11 @@
 using namespace granular::io;
 namespace fs = std::filesystem;
 
-namespace
-{
-  fs::path fresh_dir(const std::string &name)
-  {
-    fs::path d = fs::temp_directory_path() / ("granular-io-pvd-" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }
-} // namespace
+using granular::testing::scratch_dir;
 
 TEST_CASE("PVD: frames go out by physical time and come back bit for bit", "[io][pvd]")
 {
-  const fs::path dir = fresh_dir("roundtrip");
+  const fs::path dir = scratch_dir("pvd-roundtrip");
   // Times a time stepper produces: not short decimals.
   const std::vector<PvdFrame> frames{{0.0, "f_0000.pvtu"}, {0.1 + 0.2, "f_0001.pvtu"}, {2.7795000000000001, "f_0002.pvtu"}};
   write_pvd(dir / "f.pvd", frames);
@@ -41,7 +34,7 @@ TEST_CASE("PVD: frames go out by physical time and come back bit for bit", "[io]
 
 TEST_CASE("PVD: a collection rewrites the file after every frame and continues a series", "[io][pvd]")
 {
-  const fs::path dir = fresh_dir("collection");
+  const fs::path dir = scratch_dir("pvd-collection");
   {
     PvdCollection pvd(dir / "p.pvd");
     pvd.add(0.0, "snapshots/p_0.vtu");
