@@ -2,6 +2,7 @@
 
 #include <granular/continuum/chute_problem.h>
 #include <granular/continuum/viscosity_law_material.h>
+#include <granular/core/mpi_start.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -25,6 +26,7 @@ namespace granular::continuum::testing
       static char   name[] = "test_continuum";
       static char  *args[] = {name, nullptr};
       static char **argv   = args;
+      prepare_mpi_start();
       new dealii::Utilities::MPI::MPI_InitFinalize(argc, argv, 1);
       std::atexit([] {
         int finalised = 0;

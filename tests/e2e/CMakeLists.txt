@@ -375,3 +375,13 @@ include(probe_cases.cmake)
 # The two-phase Rayleigh-Taylor scene.
 include(rayleigh_taylor.cmake)
 include(dem_fingering.cmake)
+
+# The harness itself: a command whose MPI start-up fails is run again (twice
+# at most), a command that fails on its own is not.
+granular_e2e(harness_mpi_start_retried
+  --exit 0 --stdout started
+  -- ${GRANULAR_PYTHON} ${e2e}/probe/fail_mpi_start.py ${work}/harness_mpi_start_retried 2)
+granular_e2e(harness_mpi_start_gives_up
+  --exit 1 -- ${GRANULAR_PYTHON} ${e2e}/probe/fail_mpi_start.py ${work}/harness_mpi_start_gives_up 3)
+granular_e2e(harness_own_failure_not_retried
+  --exit 1 -- ${GRANULAR_PYTHON} ${e2e}/probe/fail_mpi_start.py ${work}/harness_own_failure_not_retried 1 --plain)

@@ -19,11 +19,13 @@ TEXT is printed exactly once (MPI runs print on rank 0).
 """
 import json, os, subprocess, sys
 
+from mpi_start import run_retrying_mpi_start
+
 
 def main(argv):
     split = argv.index("--")
     opts, cmd = argv[:split], argv[split + 1:]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
+    proc = run_retrying_mpi_start(lambda: subprocess.run(cmd, capture_output=True, text=True))
     out, err = proc.stdout, proc.stderr
     failures = []
     i = 0

@@ -20,12 +20,15 @@ Exit 0 if all holds, 1 with the list of failures otherwise.
 """
 import argparse, csv, hashlib, json, os, re, shutil, signal, subprocess, sys, time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from mpi_start import run_retrying_mpi_start
+
 WALL = {"wall_time_s", "transient_wall_time_s", "reference_wall_time_s"}
 
 
 def granular(_, exe, prm, *extra):
     cmd = [exe, prm, "--set", "Chute startup/Field output interval=0", *extra]
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    return run_retrying_mpi_start(lambda: subprocess.run(cmd, capture_output=True, text=True, timeout=600))
 
 
 def figures(d):

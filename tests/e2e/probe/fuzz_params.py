@@ -19,6 +19,9 @@ with the same seed; each failing mutant is kept in WORK with its command.
 """
 import argparse, concurrent.futures, os, random, re, shutil, subprocess, sys, time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from mpi_start import run_retrying_mpi_start
+
 # Scenes that run in about a second each, so that a few hundred runs fit in
 # CI: the fuzzer is after the input handling, which every scene shares.
 FILES = ["dispersion-thesis.prm", "dispersion-calibrated.prm", "plane-shear.prm",
@@ -32,8 +35,6 @@ COUNTS = ["-1", "0", "1", "2", "3", "2147483648", "-2147483649", "99999999999999
           "nan", "1e3", "", "x"]
 NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
 SET_LINE = re.compile(r"^(\s*set\s+[^=]+=\s*)(.*)$")
-# A singleton MPI process without the Open MPI daemon starts faster.
-ENV = dict(os.environ, OMPI_MCA_ess_singleton_isolated="1")
 BAD_OVERRIDES = ["=5", "=", "= 5", " =5", "/=1", "a//b=1", "Scene=", "Scene=nope", "Media/Gravity=1e-310",
                  "Nowhere/Entry=1", "Output directory=", "Stokes solver/Linear tolerance=1e-400"]
 
@@ -103,7 +104,7 @@ def run(case, granular, timeout):
     cmd = [granular, prm, "--output", out] + extra
     problem, start = None, time.monotonic()
     try:
-        p = subprocess.run(cmd, capture_output=True, timeout=timeout, env=ENV)
+        p = run_retrying_mpi_start(lambda: subprocess.run(cmd, capture_output=True, timeout=timeout))
         err = p.stderr.decode("utf-8", "replace")
         if p.returncode < 0:
             problem = f"killed by signal {-p.returncode}"
@@ -119,7 +120,14 @@ def run(case, granular, timeout):
         problem, rc = f"no exit within {timeout} s", None
     if problem is None:
         shutil.rmtree(d)
-    return i, name, what, rc, time.monotonic() - start, problem, " ".join(repr(c) for c in cmd), err.strip()[-600:]
+    return i, name, what, rc, time.monotonic() - start, problem, " ".join(repr(c) for c in cmd), excerpt(err)
+
+
+def excerpt(err, keep=700):
+    """Both ends of a long stderr: the cause is often in its first lines
+    (MPI's own start-up messages), the last word in its last ones."""
+    err = err.strip()
+    return err if len(err) <= 2 * keep else err[:keep] + "\n  [...]\n" + err[-keep:]
 
 
 def main():
