@@ -37,7 +37,6 @@
 #include <granular/continuum/stokes_settings.h>
 #include <granular/continuum/viscosity_law_material.h>
 #include <granular/core/errors.h>
-#include <granular/core/mpi_start.h>
 #include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/rheology_factory.h>
 
@@ -351,7 +350,6 @@ namespace
 
 int main(int argc, char **argv)
 {
-  granular::prepare_mpi_start();
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   MPI_Comm                                 comm    = MPI_COMM_WORLD;
   const int                                n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);

@@ -2,7 +2,6 @@
 
 #include <granular/continuum/chute_problem.h>
 #include <granular/continuum/viscosity_law_material.h>
-#include <granular/core/mpi_start.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -26,7 +25,6 @@ namespace granular::continuum::testing
       static char   name[] = "test_continuum";
       static char  *args[] = {name, nullptr};
       static char **argv   = args;
-      prepare_mpi_start();
       new dealii::Utilities::MPI::MPI_InitFinalize(argc, argv, 1);
       std::atexit([] {
         int finalised = 0;

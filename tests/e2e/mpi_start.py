@@ -1,10 +1,17 @@
 """Running a command whose MPI start-up may fail for reasons of its own.
 
-Open MPI's MPI_Init now and then aborts on a loaded machine before the
-program has run a line of its own ("ompi_rte_init failed", once in a few
-thousand starts of a test suite that launches hundreds of them). Such a run
-says nothing about granular, so the harnesses run it again, up to twice, and
-say so; a run that fails the same way three times is reported as it is.
+A process started without mpirun is an Open MPI "singleton". With
+OMPI_MCA_ess_singleton_isolated=1 (no helper daemon) every such process
+gets job family 0 and shares the session directory /tmp/ompi.<host>.<uid>/jf.0:
+one that exits removes it while another is creating it, and that one's
+MPI_Init aborts ("A call to mkdir was unable to create the desired
+directory ... orte_session_dir failed"). Under stress, 6 parallel starts,
+that happened in 9 of ~900 starts; the fuzzer used to set it, and it cost
+a CI run. Nothing here sets it any more. The default singleton forks its own
+daemon with a job family of its own, which is slower to start but does not
+collide. Should a start still fail in MPI_Init, the run says nothing about
+granular: the harnesses run it again, up to twice, and say so; a run that
+fails that way three times is reported as it is.
 """
 import sys
 
