@@ -5,9 +5,10 @@ OMPI_MCA_ess_singleton_isolated=1 (no helper daemon) every such process
 gets job family 0 and shares the session directory /tmp/ompi.<host>.<uid>/jf.0:
 one that exits removes it while another is creating it, and that one's
 MPI_Init aborts ("A call to mkdir was unable to create the desired
-directory ... orte_session_dir failed"). Under stress, 6 parallel starts,
-that happened in 9 of ~900 starts; the fuzzer used to set it, and it cost
-a CI run. Nothing here sets it any more. The default singleton forks its own
+directory ... orte_session_dir failed"). Starting 6 at a time beside a
+running test suite, 9 starts failed that way (a second run of 600, alone,
+had none: the window is narrow); the fuzzer used to set it, and it cost a
+CI run. The default singleton: 0 failures in 1800 starts of the same kind. Nothing here sets it any more. The default singleton forks its own
 daemon with a job family of its own, which is slower to start but does not
 collide. Should a start still fail in MPI_Init, the run says nothing about
 granular: the harnesses run it again, up to twice, and say so; a run that
