@@ -9,10 +9,14 @@
 // rayleigh_taylor scene (fingering_report.h): k_c, n(k), onset, Y.
 // Mode `dump` reads a species-tagged LIGGGHTS/LAMMPS dump series instead
 // of simulating, so an external run enters the same analysis
-// (docs/theory/dem_fingering.md).
+// A simulated run writes a restart checkpoint (dem-fingering-state.ckp)
+// at its end, on SIGINT/SIGTERM and every Checkpoint interval; Resume from
+// checkpoint continues it bit for bit (docs/theory/dem_fingering.md).
+#include "dem_fingering_record.h"
 #include "dem_fingering_sample.h"
 #include "fingering_fit_parameters.h"
 #include "fingering_report.h"
+#include "scene_checkpoint.h"
 
 #include <granular/analysis/interface.h>
 #include <granular/calibration/dem_snapshot.h>
@@ -27,6 +31,7 @@
 #include <granular/dem/parameters.h>
 #include <granular/dem/snapshot_writers.h>
 #include <granular/dem/system.h>
+#include <granular/io/atomic_file.h>
 #include <granular/io/csv.h>
 #include <granular/io/json.h>
 #include <granular/io/plot.h>
@@ -39,6 +44,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <random>
 #include <sstream>
@@ -61,6 +67,8 @@ namespace granular
       bool   pressure_gradient_force = true;
       dem::GasProperties gas;
       double settling_time = 2, end_time = 5, output_interval = 0.1, snapshot_interval = 1;
+      double checkpoint_interval = 0;
+      bool   resume = false;
       double cg_width = 0, grid_spacing = 0, wall_margin = 0;
       bool   spectrum_from_contour = false;
       unsigned snapshots = 6, seed = 1;
@@ -71,22 +79,18 @@ namespace granular
       int    dump_upper_type = 2;
     };
 
-    /// What the run collects at the output times.
-    struct Record
-    {
-      io::Table statistics{{"time_s", "step", "container_offset_m", "interface_mean_m", "interface_amplitude_m",
-                            "interface_amplitude_smoothed_m", "mean_height_upper_m", "mean_height_lower_m", "solid_fraction", "kinetic_energy_J",
-                            "gas_pressure_drop_Pa", "bed_weight_per_area_Pa", "interface_pressure_Pa",
-                            "yield_parameter_dominant", "lost_particles", "wall_time_s"}};
-      io::Table interface{{"time_s", "x_m", "z_m"}};
-      io::Table spectrum{{"time_s", "k_per_m", "amplitude_m"}};
-      std::vector<double>                     times, pressure;
-      std::vector<double>                     amplitude;     ///< [m] peak-to-peak of the smoothed interface
-      std::vector<double>                     raw_amplitude; ///< [m] peak-to-peak of z(x)
-      std::vector<analysis::Spectrum>         spectra;
-      std::vector<analysis::InterfaceProfile> profiles;
-      double                                  solid_fraction0 = 0;
-    };
+    using Record = DemFingeringRecord;
+
+    /// Entries a resumed run may set otherwise than the run that wrote the
+    /// checkpoint: how long it runs, how often it writes snapshots and
+    /// checkpoints, on how many threads (the same bits on any number) —
+    /// not what it computes up to the checkpoint.
+    const std::vector<std::string> resumable_entries = {
+      "DEM fingering/End time", "DEM fingering/Resume from checkpoint", "DEM fingering/Checkpoint interval",
+      "DEM fingering/Snapshot interval", "DEM fingering/Snapshots", "DEM/Threads", "Output directory"};
+
+    const char *state_file      = "dem-fingering-state.ckp";
+    const char *parameters_file = "dem-fingering-state-parameters.txt";
 
     std::string fmt(double x, int precision = 4)
     {
@@ -105,6 +109,7 @@ namespace granular
     private:
       FingeringSettings  c;
       dem::DemParameters dem_prm;
+      std::map<std::string, std::string> parameters; ///< result_parameters() of this run
 
       int    up() const { return dem_prm.settings.dimension == 2 ? 1 : 2; }
       double light_diameter() const { return dem_prm.sizes[0].diameter; }
@@ -191,6 +196,13 @@ namespace granular
                         "[m] Columns closer than this to a side wall are left out of the interface analysis.");
       prm.declare_entry("Snapshots", "6", Integer(1, 100),
                         "[-] Interface snapshots in dem-fingering-interface.png.");
+      prm.declare_entry("Checkpoint interval", "0", Double(0, 1e6),
+                        "[s] Agitated time between restart checkpoints (dem-fingering-state.ckp, at the next output "
+                        "time); 0: only at the end and when stopped by SIGINT/SIGTERM, which always write one.");
+      prm.declare_entry("Resume from checkpoint", "false", Bool(),
+                        "[-] Continue the run whose checkpoint is in the output directory, to a later End time; "
+                        "the result equals the uninterrupted run's. Only End time, the snapshot and checkpoint "
+                        "intervals and DEM/Threads may differ from the run that wrote it.");
       declare_fingering_fit_parameters(prm);
       prm.declare_entry("Seed", "1", Integer(0, 1 << 30), "[-] Random seed of the insertion.");
       prm.declare_entry("Dump files", "", Patterns::Anything(),
@@ -250,6 +262,8 @@ namespace granular
       c.spectrum_from_contour   = prm.get("Spectrum from") == "contour";
       c.wall_margin             = prm.get_double("Wall margin");
       c.snapshots               = unsigned(prm.get_integer("Snapshots"));
+      c.checkpoint_interval     = prm.get_double("Checkpoint interval");
+      c.resume                  = prm.get_bool("Resume from checkpoint");
       c.fit                     = parse_fingering_fit_parameters(prm);
       c.seed                    = unsigned(prm.get_integer("Seed"));
       c.dump_files              = file_list(prm.get("Dump files"));
@@ -262,7 +276,11 @@ namespace granular
       c.yield_critical = prm.get_double("Critical value");
       prm.leave_subsection();
       dem_prm.parse_parameters(prm);
+      parameters = scene_checkpoint::result_parameters(prm, resumable_entries);
 
+      if (c.resume && c.dump_mode)
+        throw InputError("DEM fingering/Resume from checkpoint: Mode = dump has nothing to resume (it reads "
+                         "finished dumps)");
       if (dem_prm.species.size() != 2)
         throw InputError("DEM/Number of species: dem_fingering takes 2 (Species 1 the light-large medium, "
                          "Species 2 the heavy-small one), got " + std::to_string(dem_prm.species.size()));
@@ -435,10 +453,56 @@ namespace granular
       p.write_png(file);
     }
 
+    /// The settled, agitated run's own numbers that a checkpoint carries besides the DEM state.
+    struct RunState
+    {
+      double      t0 = 0;            ///< [s] system time at which the agitation started
+      double      phi_bulk = 0;      ///< settled bulk solid fraction of the gas model
+      double      time_step = 0;     ///< [s] the automatic step, before fitting it to the samples
+      bool        settled = false;
+      double      settling_time = 0; ///< [s]
+      std::size_t per_sample = 1;    ///< steps per output interval
+      std::size_t next_sample = 1;   ///< the sample being computed (1 = the first after t0)
+      std::size_t done = 0;          ///< its steps already done
+      int         n_snap = 0;
+      double      next_snapshot = 0, next_checkpoint = 0; ///< [s] agitated time
+      double      wall_before = 0;   ///< [s] wall time of the runs before a resume
+
+      static constexpr const char *keys[] = {"t0", "phi_bulk", "time_step", "settled", "settling_time",
+                                             "per_sample", "next_sample", "done", "n_snap", "next_snapshot",
+                                             "next_checkpoint", "wall_before"};
+      void save(dem::CheckpointExtras &x) const
+      {
+        const double v[] = {t0, phi_bulk, time_step, double(settled), settling_time, double(per_sample),
+                            double(next_sample), double(done), double(n_snap), next_snapshot, next_checkpoint,
+                            wall_before};
+        for (std::size_t k = 0; k < std::size(keys); ++k)
+          x[std::string("run/") + keys[k]] = {v[k]};
+      }
+      void restore(const dem::CheckpointExtras &x, const std::filesystem::path &file)
+      {
+        double v[std::size(keys)];
+        for (std::size_t k = 0; k < std::size(keys); ++k)
+          {
+            const auto it = x.find(std::string("run/") + keys[k]);
+            if (it == x.end() || it->second.size() != 1 || !std::isfinite(it->second[0]))
+              throw InputError("Resume from checkpoint: " + file.string() + " lacks 'run/" + keys[k] +
+                               "': not a checkpoint of this version of dem_fingering");
+            v[k] = it->second[0];
+          }
+        t0 = v[0], phi_bulk = v[1], time_step = v[2], settled = v[3] != 0, settling_time = v[4];
+        per_sample = std::size_t(v[5]), next_sample = std::size_t(v[6]), done = std::size_t(v[7]);
+        n_snap = int(v[8]), next_snapshot = v[9], next_checkpoint = v[10], wall_before = v[11];
+      }
+    };
+
     void DemFingeringScene::simulate(RunContext &ctx, Record &r)
     {
       const auto   start = std::chrono::steady_clock::now();
-      const auto   wall  = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+      RunState     run;
+      const auto   wall  = [&] {
+        return run.wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      };
       const int    dim = dem_prm.settings.dimension, ua = up();
       const double d_max = largest_diameter();
       const double bed   = c.light_height + c.heavy_height;
@@ -469,9 +533,33 @@ namespace granular
       const dem::BedLayer light{0, dem_prm.sizes[0], dem::layer_count(phi_fill, extent, c.light_height, dem_prm.sizes[0], dim)};
       const dem::BedLayer heavy{1, dem_prm.sizes[1], dem::layer_count(phi_fill, extent, c.heavy_height, dem_prm.sizes[1], dim)};
       layered.layers = c.heavy_on_top ? std::vector<dem::BedLayer>{light, heavy} : std::vector<dem::BedLayer>{heavy, light};
-      std::mt19937_64 rng(c.seed);
-      dem::insert_layered_bed(sys, layered, rng);
-      const double dt = sys.time_step();
+      const std::filesystem::path state_path = ctx.path(state_file);
+      if (c.resume)
+        {
+          // Before anything is written: a checkpoint of this scene, written
+          // with the same result-relevant parameters, and time left to run.
+          const std::filesystem::path prm_path = ctx.path(parameters_file);
+          std::ifstream               in(prm_path);
+          if (!in)
+            throw InputError("DEM fingering/Resume from checkpoint: no " + prm_path.string() +
+                             " (a simulated dem_fingering run writes it with its checkpoint)");
+          const std::string then((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+          scene_checkpoint::require_same_parameters(parameters, then, prm_path, resumable_entries);
+          const dem::CheckpointExtras x = sys.load_checkpoint(state_path);
+          run.restore(x, state_path);
+          r.restore(x, state_path);
+          if (!(sys.time() - run.t0 < c.end_time * (1 - 1e-12)))
+            throw InputError("DEM fingering/End time = " + fmt(c.end_time) + " s is not after the time of the "
+                             "checkpoint " + state_path.string() + " (t = " + fmt(sys.time() - run.t0) +
+                             " s): nothing is left to compute; set a later End time");
+        }
+      else
+        {
+          std::mt19937_64 rng(c.seed);
+          dem::insert_layered_bed(sys, layered, rng);
+          run.time_step = sys.time_step();
+        }
+      const double dt = run.time_step;
       io::Json    &s  = ctx.summary();
       s["dimension"]         = dim;
       s["particles_light"]   = light.count;
@@ -481,34 +569,6 @@ namespace granular
       s["friction_light"]    = dem_prm.species[0].friction;
       s["friction_heavy"]    = dem_prm.species[1].friction;
       s["peak_acceleration_Gamma"] = c.amplitude * std::pow(2 * M_PI * c.frequency, 2) / dem_prm.settings.gravity.norm();
-      ctx.log() << "dem_fingering: " << dim << "D, " << light.count << " light + " << heavy.count << " heavy "
-                << (dim == 2 ? "disks" : "spheres") << ", dt = " << fmt(dt) << " s; settling\n";
-
-      dem::SettleOptions so;
-      so.maximum_time            = c.settling_time;
-      so.minimum_time            = std::min(0.1, 0.5 * c.settling_time);
-      so.kinetic_threshold       = 1e-8;
-      // Settling a 3D slab takes minutes: show it (the longest it may take).
-      Progress settling("dem_fingering settling", c.settling_time, ctx.is_root());
-      so.on_check = [&](double t, double ratio) {
-        settling.update(t, "t = " + fmt(t) + " s, kinetic ratio " + fmt(ratio) + " (at rest below " +
-                                  fmt(so.kinetic_threshold) + ")");
-      };
-      const dem::SettleResult sr = dem::settle(sys, so);
-      settling.finish();
-      s["settled"]               = sr.settled;
-      s["settling_time_s"]       = sr.time;
-      // Start the vibration at a zero of its offset (WallMotion uses the
-      // system's time): wait for the next period, the bed at rest.
-      const double period = c.frequency > 0 ? 1 / c.frequency : 0;
-      if (period > 0)
-        {
-          const double t_start = std::ceil(sys.time() / period) * period;
-          sys.run(std::size_t(std::max(0.0, std::ceil((t_start - sys.time()) / dt))));
-        }
-      const double t0 = sys.time();
-      if (c.amplitude > 0 && c.frequency > 0)
-        sys.set_wall_motion(dem::WallMotion::sinusoidal(c.amplitude, c.frequency, Vector3::Unit(ua)));
       dem::GasMeanFieldSettings gs;
       gs.gas                     = c.gas;
       gs.cell_size               = c.gas_cell;
@@ -518,23 +578,59 @@ namespace granular
       gs.pressure_gradient_force = c.pressure_gradient_force;
       if (dim == 2)
         gs.lo[2] = 0, gs.hi[2] = 0;
-      // The settled bulk solid fraction of the gas model (3D-equivalent for
-      // disks): the cells whose top lies below 80 % of the bed's height.
-      double phi_bulk = 0;
-      {
-        dem::GasMeanField probe(sys, gs);
-        probe.update(sys);
-        double      top_bed = 0;
-        for (std::size_t i = 0; i < sys.particles().size(); ++i)
-          top_bed = std::max(top_bed, sys.particles().x[i][ua]);
-        const double dz = (gs.hi[ua] - gs.lo[ua]) / double(probe.nz());
-        std::size_t  n  = 0;
-        for (std::size_t k = 0; double(k + 1) * dz < 0.8 * top_bed; ++k)
-          for (std::size_t j = 0; j < probe.ny(); ++j)
-            for (std::size_t i = 0; i < probe.nx(); ++i)
-              phi_bulk += probe.solid_fraction(i, j, k), ++n;
-        phi_bulk = n > 0 ? phi_bulk / double(n) : 0.6;
-      }
+      if (c.resume)
+        ctx.log() << "dem_fingering: resumed from " << state_file << " at t = " << fmt(sys.time() - run.t0)
+                  << " s, step " << sys.step_count() << ", " << sys.particles().size() << " particles\n";
+      else
+        {
+          ctx.log() << "dem_fingering: " << dim << "D, " << light.count << " light + " << heavy.count << " heavy "
+                    << (dim == 2 ? "disks" : "spheres") << ", dt = " << fmt(dt) << " s; settling\n";
+          dem::SettleOptions so;
+          so.maximum_time            = c.settling_time;
+          so.minimum_time            = std::min(0.1, 0.5 * c.settling_time);
+          so.kinetic_threshold       = 1e-8;
+          // Settling a 3D slab takes minutes: show it (the longest it may take).
+          Progress settling("dem_fingering settling", c.settling_time, ctx.is_root());
+          so.on_check = [&](double t, double ratio) {
+            settling.update(t, "t = " + fmt(t) + " s, kinetic ratio " + fmt(ratio) + " (at rest below " +
+                                      fmt(so.kinetic_threshold) + ")");
+          };
+          const dem::SettleResult sr = dem::settle(sys, so);
+          settling.finish();
+          run.settled = sr.settled, run.settling_time = sr.time;
+          // Start the vibration at a zero of its offset (WallMotion uses the
+          // system's time): wait for the next period, the bed at rest.
+          const double period = c.frequency > 0 ? 1 / c.frequency : 0;
+          if (period > 0)
+            {
+              const double t_start = std::ceil(sys.time() / period) * period;
+              sys.run(std::size_t(std::max(0.0, std::ceil((t_start - sys.time()) / dt))));
+            }
+          run.t0 = sys.time();
+          if (c.amplitude > 0 && c.frequency > 0)
+            sys.set_wall_motion(dem::WallMotion::sinusoidal(c.amplitude, c.frequency, Vector3::Unit(ua)));
+          // The settled bulk solid fraction of the gas model (3D-equivalent for
+          // disks): the cells whose top lies below 80 % of the bed's height.
+          dem::GasMeanField probe(sys, gs);
+          probe.update(sys);
+          double top_bed = 0;
+          for (std::size_t i = 0; i < sys.particles().size(); ++i)
+            top_bed = std::max(top_bed, sys.particles().x[i][ua]);
+          const double dz = (gs.hi[ua] - gs.lo[ua]) / double(probe.nz());
+          std::size_t  n  = 0;
+          for (std::size_t k = 0; double(k + 1) * dz < 0.8 * top_bed; ++k)
+            for (std::size_t j = 0; j < probe.ny(); ++j)
+              for (std::size_t i = 0; i < probe.nx(); ++i)
+                run.phi_bulk += probe.solid_fraction(i, j, k), ++n;
+          run.phi_bulk = n > 0 ? run.phi_bulk / double(n) : 0.6;
+          // Samples land on multiples of the output interval: dt is shortened to fit.
+          run.per_sample      = std::max<std::size_t>(1, std::size_t(std::ceil(c.output_interval / dt)));
+          run.next_snapshot   = c.snapshot_interval;
+          run.next_checkpoint = c.checkpoint_interval;
+        }
+      s["settled"]         = run.settled;
+      s["settling_time_s"] = run.settling_time;
+      const double t0       = run.t0, phi_bulk = run.phi_bulk;
       const double gn   = dem_prm.settings.gravity.norm();
       const double grav = c.pressure_gradient_force ? gn * (1 - phi_bulk) : gn;
       const double U_mf_light =
@@ -550,16 +646,15 @@ namespace granular
       s["U_over_U_mf_heavy"]            = gs.superficial_velocity / U_mf_heavy;
       dem::GasMeanField gas(sys, gs);
       gas.update(sys);
-      if (gs.superficial_velocity > 0)
+      if (gs.superficial_velocity > 0 && c.resume)
+        sys.restore_external_force(gas.external_force());
+      else if (gs.superficial_velocity > 0)
         sys.set_external_force(gas.external_force());
 
-      // Both media's U_mf of this gas model at the settled bulk solid fraction.
-      const cg::Snapshot first = calibration::dem_snapshot(sys);
       const int          upper_type = c.heavy_on_top ? 2 : 1;
       const FingeringGrid g = grid(0, c.width, 0, bed * 1.6 + 10 * d_max, upper_type);
 
-      // Samples land on multiples of the output interval: dt is shortened to fit.
-      const std::size_t per_sample = std::max<std::size_t>(1, std::size_t(std::ceil(c.output_interval / dt)));
+      const std::size_t per_sample = run.per_sample;
       sys.set_time_step(c.output_interval / double(per_sample));
       const double      h          = sys.time_step();
       const std::size_t per_gas    = std::max<std::size_t>(1, std::size_t(std::lround(c.gas_update / h)));
@@ -572,41 +667,67 @@ namespace granular
         return e;
       };
       std::filesystem::create_directories(ctx.path("snapshots"));
-      io::PvdCollection pvd(ctx.path("dem-fingering.pvd"));
-      int                n_snap = 0;
+      // A resumed run continues the series up to its checkpoint's snapshots.
+      std::vector<io::PvdFrame> frames = c.resume ? io::read_pvd(ctx.path("dem-fingering.pvd")) : std::vector<io::PvdFrame>{};
+      frames.resize(std::min(frames.size(), std::size_t(run.n_snap)));
+      io::PvdCollection pvd(ctx.path("dem-fingering.pvd"), frames);
       const auto         snapshot = [&](const cg::Snapshot &frame, double t) {
         if (!ctx.is_root())
           return;
-        const std::string name = "snapshots/particles_" + std::to_string(n_snap) + ".vtu";
+        const std::string name = "snapshots/particles_" + std::to_string(run.n_snap) + ".vtu";
         dem::write_vtu(ctx.path(name), sys.particles());
         pvd.add(t, name);
-        particle_png(ctx.path("dem-fingering-particles-" + std::to_string(n_snap) + ".png"), frame, 2, ua,
+        particle_png(ctx.path("dem-fingering-particles-" + std::to_string(run.n_snap) + ".png"), frame, 2, ua,
                      sys.wall_motion().offset(sys.time())[ua], t);
-        ++n_snap;
+        ++run.n_snap;
       };
       const auto record = [&](const cg::Snapshot &frame) {
         const double t = sys.time() - t0;
         add_sample(r, frame, g, t, sys.wall_motion().offset(sys.time())[ua], sys.step_count(), kinetic(),
                    gas.pressure_drop(), gas.weight_per_area(), sys.lost_particles().size(), wall());
       };
-      record(first);
-      snapshot(first, 0.0);
-      ctx.log() << "  settled in " << fmt(sr.time) << " s (" << (sr.settled ? "at rest" : "time limit")
-                << "), bulk solid fraction " << fmt(phi_bulk, 3) << (dim == 2 ? " (3D-equivalent)" : "")
-                << "; U = " << fmt(gs.superficial_velocity, 3) << " m/s, U_mf light " << fmt(U_mf_light, 3)
-                << ", heavy " << fmt(U_mf_heavy, 3) << " m/s\n";
+      // The parameters beside the state (both written atomically, the
+      // parameters first: they are the same all run long).
+      const auto write_checkpoint = [&](RunState now) {
+        if (!ctx.is_root())
+          return;
+        io::AtomicFile out(ctx.path(parameters_file));
+        out.stream() << scene_checkpoint::as_lines(parameters);
+        out.commit();
+        dem::CheckpointExtras x;
+        now.wall_before = wall();
+        now.save(x);
+        r.save(x);
+        sys.save_checkpoint(state_path, x);
+      };
+      if (!c.resume)
+        {
+          const cg::Snapshot first = calibration::dem_snapshot(sys);
+          record(first);
+          snapshot(first, 0.0);
+          ctx.log() << "  settled in " << fmt(run.settling_time) << " s ("
+                    << (run.settled ? "at rest" : "time limit") << "), bulk solid fraction " << fmt(phi_bulk, 3)
+                    << (dim == 2 ? " (3D-equivalent)" : "") << "; U = " << fmt(gs.superficial_velocity, 3)
+                    << " m/s, U_mf light " << fmt(U_mf_light, 3) << ", heavy " << fmt(U_mf_heavy, 3) << " m/s\n";
+        }
       Progress progress("dem_fingering", c.end_time, ctx.is_root());
-      double   next_snapshot = c.snapshot_interval;
+      const auto finish = [&] {
+        s["steps"]       = sys.step_count();
+        s["wall_time_s"] = wall();
+        s["state_checkpoint"] = state_file;
+        write_checkpoint(run);
+        write_all(ctx, r);
+      };
       try
         {
-          for (std::size_t k = 1; k <= n_samples; ++k)
+          for (; run.next_sample <= n_samples; ++run.next_sample, run.done = 0)
             {
-              for (std::size_t done = 0; done < per_sample;)
+              while (run.done < per_sample)
                 {
-                  const std::size_t n = std::min(per_gas, per_sample - done);
+                  const std::size_t n = std::min(per_gas, per_sample - run.done);
                   gas.update(sys);
                   sys.run(n);
-                  done += n;
+                  run.done += n;
                   std::ostringstream detail;
                   detail << "t = " << fmt(sys.time() - t0) << " s, " << sys.step_count() << " steps, dP/weight "
                          << fmt(gas.pressure_drop() / gas.weight_per_area(), 3);
@@ -615,33 +736,48 @@ namespace granular
               const cg::Snapshot frame = calibration::dem_snapshot(sys);
               record(frame);
               const double t = sys.time() - t0;
-              if ((c.snapshot_interval > 0 && t >= next_snapshot * (1 - 1e-9)) || k == n_samples)
+              if ((c.snapshot_interval > 0 && t >= run.next_snapshot * (1 - 1e-9)) || run.next_sample == n_samples)
                 {
                   snapshot(frame, t);
-                  while (next_snapshot <= t * (1 + 1e-9) && c.snapshot_interval > 0)
-                    next_snapshot += c.snapshot_interval;
+                  while (run.next_snapshot <= t * (1 + 1e-9) && c.snapshot_interval > 0)
+                    run.next_snapshot += c.snapshot_interval;
+                }
+              if (c.checkpoint_interval > 0 && t >= run.next_checkpoint * (1 - 1e-9) && run.next_sample < n_samples)
+                {
+                  while (run.next_checkpoint <= t * (1 + 1e-9))
+                    run.next_checkpoint += c.checkpoint_interval;
+                  // The sample is complete: the resumed run starts the next one.
+                  RunState next = run;
+                  ++next.next_sample, next.done = 0;
+                  write_checkpoint(next);
+                  // The series with it: a run killed without warning keeps them up to here.
+                  if (ctx.is_root())
+                    {
+                      r.statistics.write_csv(ctx.path("statistics.csv"));
+                      r.interface.write_csv(ctx.path("interface.csv"));
+                      r.spectrum.write_csv(ctx.path("spectrum.csv"));
+                    }
                 }
             }
         }
       catch (const NumericalFailure &)
         {
-          s["steps"] = sys.step_count();
+          // The last good checkpoint stays (the state now is not good).
+          s["steps"]       = sys.step_count();
           s["wall_time_s"] = wall();
           write_all(ctx, r);
           throw;
         }
       catch (const Interrupted &)
         {
-          s["steps"] = sys.step_count();
-          s["wall_time_s"] = wall();
-          write_all(ctx, r);
+          // Mid-sample: the checkpoint holds how far the sample got.
+          finish();
           throw;
         }
       progress.finish();
-      s["steps"]          = sys.step_count();
-      s["wall_time_s"]    = wall();
       s["lost_particles"] = sys.lost_particles().size();
-      write_all(ctx, r);
+      // The end state too, so that the run can be extended to a later End time.
+      finish();
     }
 
     void DemFingeringScene::analyse_dumps(RunContext &ctx, Record &r)

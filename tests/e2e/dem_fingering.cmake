@@ -24,6 +24,40 @@ granular_e2e(dem_fingering_heavy_over_light
   --file ${work}/dem_fingering_heavy_over_light growth-rates.csv
   --file ${work}/dem_fingering_heavy_over_light dem-fingering.pvd
   -- ${granular} ${df}/ci.prm --output ${work}/dem_fingering_heavy_over_light)
+# Its output directory is the reference of the restart tests below.
+set_tests_properties(e2e:dem_fingering_heavy_over_light PROPERTIES FIXTURES_SETUP dem_fingering_reference)
+
+# Restart = uninterrupted: the CI run stopped at 0.5 s and resumed from
+# its checkpoint to 1 s ends in the same bits (steps, final interface,
+# heights: tolerance 0), its series files too.
+set(df_cmd "'${granular}' '${df}/ci.prm'")
+granular_e2e(dem_fingering_restart
+  --exit 0 --stdout "dem_fingering: resumed from dem-fingering-state.ckp at t = 0.5"
+  --same ${work}/dem_fingering_heavy_over_light ${work}/dem_fingering_restart steps 0
+  --same ${work}/dem_fingering_heavy_over_light ${work}/dem_fingering_restart interface_amplitude_final_m 0
+  --same ${work}/dem_fingering_heavy_over_light ${work}/dem_fingering_restart mean_height_difference_final_m 0
+  --same ${work}/dem_fingering_heavy_over_light ${work}/dem_fingering_restart interface_amplitude_smoothed_final_m 0
+  -- sh -c "${df_cmd} --set 'DEM fingering/End time=0.5' --output '${work}/dem_fingering_restart' > /dev/null && ${df_cmd} --set 'DEM fingering/Resume from checkpoint=true' --output '${work}/dem_fingering_restart' && cmp '${work}/dem_fingering_heavy_over_light/interface.csv' '${work}/dem_fingering_restart/interface.csv' && cmp '${work}/dem_fingering_heavy_over_light/spectrum.csv' '${work}/dem_fingering_restart/spectrum.csv'")
+set_tests_properties(e2e:dem_fingering_restart PROPERTIES FIXTURES_REQUIRED dem_fingering_reference)
+
+# A resume that would change the result, or has nothing left to run, or
+# finds no checkpoint, is bad input: exit 2, the entry named, nothing
+# written (the reference run's directory is left as it was).
+granular_e2e(dem_fingering_resume_changed_entry
+  --exit 2 --stderr "DEM fingering/Superficial velocity over U_mf = 0.9 (checkpoint: 0.95"
+  -- ${granular} ${df}/ci.prm --set "DEM fingering/Resume from checkpoint=true" --set "DEM fingering/End time=2"
+     --set "DEM fingering/Superficial velocity over U_mf=0.9" --output ${work}/dem_fingering_heavy_over_light)
+granular_e2e(dem_fingering_resume_nothing_left
+  --exit 2 --stderr "is not after the time of the checkpoint"
+  -- ${granular} ${df}/ci.prm --set "DEM fingering/Resume from checkpoint=true"
+     --output ${work}/dem_fingering_heavy_over_light)
+set_tests_properties(e2e:dem_fingering_resume_changed_entry e2e:dem_fingering_resume_nothing_left
+  PROPERTIES FIXTURES_REQUIRED dem_fingering_reference)
+granular_e2e(dem_fingering_resume_without_checkpoint
+  --exit 2 --stderr "dem-fingering-state-parameters.txt" --absent ${work}/dem_fingering_resume_without_checkpoint
+  -- ${granular} ${df}/ci.prm --set "DEM fingering/Resume from checkpoint=true"
+     --output ${work}/dem_fingering_resume_without_checkpoint)
+
 granular_e2e(dem_fingering_light_over_heavy
   --exit 0
   --ratio ${work}/dem_fingering_light_over_heavy mean_height_difference_final_m mean_height_difference_initial_m 0.85 1.15
@@ -55,12 +89,29 @@ granular_e2e(dem_fingering_missing_dump
   -- ${granular} ${df}/dump.prm --set "DEM fingering/Dump files=no-such.dump"
      --output ${work}/dem_fingering_missing_dump)
 
-# SIGTERM mid-run: exit 143, summary.json "interrupted", the series and
-# particle snapshots recorded so far written.
+# SIGTERM mid-run (1 s into the agitated phase, whose first snapshot
+# series dem-fingering.pvd marks, so that a loaded machine still stops it
+# there and not in the settling): exit 143, summary.json "interrupted",
+# the series, particle snapshots and the restart checkpoint written.
 granular_e2e(dem_fingering_sigterm
   --exit 143 --status ${work}/dem_fingering_sigterm interrupted --stderr "stopped by SIGTERM"
   --file ${work}/dem_fingering_sigterm statistics.csv --file ${work}/dem_fingering_sigterm interface.csv
   --file ${work}/dem_fingering_sigterm dem-fingering.pvd
-  -- ${GRANULAR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/probe/interrupt.py --signal TERM --after 8
-     --dir ${work}/dem_fingering_sigterm
+  --file ${work}/dem_fingering_sigterm dem-fingering-state.ckp
+  -- ${GRANULAR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/probe/interrupt.py --signal TERM --after 1
+     --dir ${work}/dem_fingering_sigterm --file dem-fingering.pvd
      -- ${granular} ${df}/ci.prm --set "DEM fingering/End time=60" --output ${work}/dem_fingering_sigterm)
+set_tests_properties(e2e:dem_fingering_sigterm PROPERTIES FIXTURES_SETUP dem_fingering_interrupted)
+
+# Resumed from that checkpoint, written in the middle of a sample, to the
+# CI run's End time: the reference run's bits (End time may change on a
+# resume; the agitated phase takes ~10 s of CPU, so the signal came well
+# before 1 s of simulated time).
+granular_e2e(dem_fingering_resume_after_sigterm
+  --exit 0 --stdout "dem_fingering: resumed from dem-fingering-state.ckp at t = 0."
+  --same ${work}/dem_fingering_heavy_over_light ${work}/dem_fingering_sigterm steps 0
+  --same ${work}/dem_fingering_heavy_over_light ${work}/dem_fingering_sigterm interface_amplitude_final_m 0
+  --same ${work}/dem_fingering_heavy_over_light ${work}/dem_fingering_sigterm mean_height_difference_final_m 0
+  -- sh -c "${df_cmd} --set 'DEM fingering/Resume from checkpoint=true' --output '${work}/dem_fingering_sigterm' && cmp '${work}/dem_fingering_heavy_over_light/interface.csv' '${work}/dem_fingering_sigterm/interface.csv'")
+set_tests_properties(e2e:dem_fingering_resume_after_sigterm
+  PROPERTIES FIXTURES_REQUIRED "dem_fingering_reference;dem_fingering_interrupted")

@@ -127,6 +127,10 @@ namespace granular::dem
       return groups.at(group).members;
     }
     void        set_external_force(ExternalForce f) { external = std::move(f); forces_valid = false; }
+    /// The hook again after load_checkpoint(), without invalidating the
+    /// loaded forces: they were computed with this same hook, and a
+    /// re-evaluation would change the restarted run's bits.
+    void        restore_external_force(ExternalForce f) { external = std::move(f); }
     const ExternalForce &external_force() const { return external; }
     void        set_threads(unsigned n);
     /// Changes the Lees–Edwards shear rate [1/s] from the next step on (the

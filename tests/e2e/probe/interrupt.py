@@ -2,10 +2,12 @@
 """Start a granular run, send it a signal once it has run for a while, and
 return its exit code (for check_run.py, which then checks it and summary.json).
 
-usage: interrupt.py --signal TERM|INT --after SECONDS --dir DIR -- COMMAND...
+usage: interrupt.py --signal TERM|INT --after SECONDS --dir DIR [--file NAME] -- COMMAND...
 
 Waits until DIR exists (the run has passed its input checks and started),
-then SECONDS more, sends the signal, and waits at most 120 s for the exit.
+or with --file until DIR/NAME exists (the run has reached a stage that
+writes it, however loaded the machine), then SECONDS more, sends the
+signal, and waits at most 120 s for the exit.
 A process killed by the signal (instead of catching it and exiting with
 128 + its number) or one that does not end is reported as failure (exit 1).
 """
@@ -17,9 +19,10 @@ def main(argv):
     opts, cmd = dict(zip(argv[:split:2], argv[1:split:2])), argv[split + 1:]
     sig = getattr(signal, "SIG" + opts["--signal"])
     after, directory = float(opts["--after"]), opts["--dir"]
+    ready = os.path.join(directory, opts["--file"]) if "--file" in opts else directory
     proc = subprocess.Popen(cmd)
-    deadline = time.monotonic() + 120
-    while not os.path.isdir(directory) and proc.poll() is None and time.monotonic() < deadline:
+    deadline = time.monotonic() + 300
+    while not os.path.exists(ready) and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.05)
     time.sleep(after)
     if proc.poll() is not None:
