@@ -64,7 +64,8 @@ namespace granular::dem
       }
     cell_volume = dh * du * dd;
     const std::size_t n = n_h * n_depth * n_up;
-    phi.assign(n, 0.0), u_gas.assign(n, 0.0), p.assign(n, 0.0), grad_p.assign(n, 0.0), mean_up.assign(n, 0.0);
+    phi.assign(n, 0.0), p.assign(n, 0.0);
+    u_gas.assign(n, Vector3::Zero()), grad_p.assign(n, Vector3::Zero()), mean_v.assign(n, Vector3::Zero());
     volume_scale.assign(n, 1.0);
   }
 
@@ -107,11 +108,10 @@ namespace granular::dem
 
   Vector3 GasMeanField::drag(const ParticleSet &ps, std::size_t i, const Stencil &st) const
   {
-    double phi_i = 0, u_i = 0;
+    double  phi_i = 0;
+    Vector3 u     = Vector3::Zero();
     for (int c = 0; c < st.n; ++c)
-      phi_i += st.weight[c] * phi[st.cell[c]], u_i += st.weight[c] * u_gas[st.cell[c]];
-    Vector3 u = Vector3::Zero();
-    u[up]     = u_i;
+      phi_i += st.weight[c] * phi[st.cell[c]], u += st.weight[c] * u_gas[st.cell[c]];
     const double d = 2 * ps.radius[i];
     return particle_volume(ps, i) / (M_PI * d * d * d / 6) * koch_hill_drag(d, ps.v[i], u, phi_i, s.gas);
   }
@@ -123,7 +123,8 @@ namespace granular::dem
     offset                  = system.wall_motion().offset(t);
     const double v_box      = system.wall_motion().velocity(t)[up];
     const std::size_t n     = phi.size();
-    std::vector<double> volume(n, 0.0), momentum(n, 0.0), drag_up(n, 0.0);
+    std::vector<double>  volume(n, 0.0), drag_up(n, 0.0);
+    std::vector<Vector3> momentum(n, Vector3::Zero());
     std::vector<Stencil> stencils(ps.size());
     double              weight = 0;
     for (std::size_t i = 0; i < ps.size(); ++i)
@@ -134,7 +135,7 @@ namespace granular::dem
           for (int c = 0; c < stencils[i].n; ++c)
             {
               volume[stencils[i].cell[c]] += stencils[i].weight[c] * V;
-              momentum[stencils[i].cell[c]] += stencils[i].weight[c] * V * ps.v[i][up];
+              momentum[stencils[i].cell[c]] += stencils[i].weight[c] * V * ps.v[i];
             }
           weight += ps.mass[i] * gravity;
         }
@@ -148,9 +149,16 @@ namespace granular::dem
         // scaled by φ/f, so that it sums to φ/ε times the cell's drag and
         // the bed feels exactly the pressure drop minus the gas' weight.
         volume_scale[c] = f > 0 ? phi[c] / f : 1.0;
-        mean_up[c]     = volume[c] > 0 ? momentum[c] / volume[c] : 0.0;
-        u_gas[c]       = (s.superficial_velocity + v_box - phi[c] * mean_up[c]) / (1 - phi[c]);
+        mean_v[c]      = volume[c] > 0 ? Vector3(momentum[c] / volume[c]) : Vector3::Zero();
+        u_gas[c]       = Vector3::Zero();
+        u_gas[c][up]   = (s.superficial_velocity + v_box - phi[c] * mean_v[c][up]) / (1 - phi[c]);
       }
+    if (s.flow == GasFlow::darcy)
+      {
+        solve_darcy(ps, stencils, v_box);
+        return;
+      }
+    picard = 0;
     for (std::size_t i = 0; i < ps.size(); ++i)
       if (ps.moving(i))
         {
@@ -168,9 +176,10 @@ namespace granular::dem
             {
               const std::size_t c   = index(i, j, k);
               const double      eps = 1 - phi[c];
-              grad_p[c]             = -drag_up[c] / (cell_volume * eps) - rho_g;
-              p[c]                  = p_top - 0.5 * du * grad_p[c];
-              p_top -= du * grad_p[c];
+              grad_p[c]             = Vector3::Zero();
+              grad_p[c][up]         = -drag_up[c] / (cell_volume * eps) - rho_g;
+              p[c]                  = p_top - 0.5 * du * grad_p[c][up];
+              p_top -= du * grad_p[c][up];
             }
         }
   }
@@ -181,10 +190,10 @@ namespace granular::dem
     Vector3       f  = drag(ps, i, st);
     if (s.pressure_gradient_force)
       {
-        double g = 0;
+        Vector3 g = Vector3::Zero();
         for (int c = 0; c < st.n; ++c)
-          g += st.weight[c] * grad_p[st.cell[c]] * volume_scale[st.cell[c]];
-        f[up] -= particle_volume(ps, i) * g;
+          g += st.weight[c] * volume_scale[st.cell[c]] * grad_p[st.cell[c]];
+        f -= particle_volume(ps, i) * g;
       }
     return f;
   }
@@ -199,7 +208,7 @@ namespace granular::dem
     double sum = 0;
     for (std::size_t j = 0; j < n_depth; ++j)
       for (std::size_t i = 0; i < n_h; ++i)
-        sum += p[index(i, j, 0)] - 0.5 * du * grad_p[index(i, j, 0)];
+        sum += p[index(i, j, 0)] - 0.5 * du * grad_p[index(i, j, 0)][up];
     return sum / double(n_h * n_depth);
   }
 } // namespace granular::dem

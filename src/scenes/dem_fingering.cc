@@ -65,6 +65,7 @@ namespace granular
       double amplitude = 1e-3, frequency = 10;
       double superficial_velocity = 1.13, velocity_over_umf = 0, gas_cell = 5e-3, gas_update = 1e-3;
       bool   pressure_gradient_force = true;
+      bool   darcy = false;
       dem::GasProperties gas;
       double settling_time = 2, end_time = 5, output_interval = 0.1, snapshot_interval = 1;
       double checkpoint_interval = 0;
@@ -176,6 +177,10 @@ namespace granular
       prm.declare_entry("Pressure gradient force", "true", Bool(),
                         "[-] The gas force on a particle is its Koch-Hill drag plus -V grad p (thesis Eq. 6.6); "
                         "false: drag only.");
+      prm.declare_entry("Gas flow", "columns", Selection("columns|darcy"),
+                        "[-] columns: the gas flows straight up every column of gas cells, each carrying U; "
+                        "darcy: a Darcy pressure solve on the cells, so that the gas may cross between columns and "
+                        "channel through looser regions (light fingers).");
       prm.declare_entry("Settling time", "2", Double(0.01, 1e4),
                         "[s] Longest settling of the inserted layers (damped, no gas, no vibration).");
       prm.declare_entry("End time", "5", Double(1e-6, 1e6), "[s] Agitated time simulated after settling.");
@@ -253,6 +258,7 @@ namespace granular
       c.gas_cell                = prm.get_double("Gas cell size");
       c.gas_update              = prm.get_double("Gas update interval");
       c.pressure_gradient_force = prm.get_bool("Pressure gradient force");
+      c.darcy                   = prm.get("Gas flow") == "darcy";
       c.settling_time           = prm.get_double("Settling time");
       c.end_time                = prm.get_double("End time");
       c.output_interval         = prm.get_double("Output interval");
@@ -576,6 +582,7 @@ namespace granular
       gs.hi                      = hi;
       gs.hi[ua]                  = std::min(top, 2 * bed + 20 * d_max);
       gs.pressure_gradient_force = c.pressure_gradient_force;
+      gs.flow                    = c.darcy ? dem::GasFlow::darcy : dem::GasFlow::columns;
       if (dim == 2)
         gs.lo[2] = 0, gs.hi[2] = 0;
       if (c.resume)

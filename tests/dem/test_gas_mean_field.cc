@@ -2,6 +2,8 @@
 // against the Carman-Kozeny law and the full Koch-Hill expression, the
 // force balance at the minimum fluidization velocity, and a settled bed
 // of disks that the gas carries above U_mf and does not below it.
+#include "cubic_bed.h"
+
 #include <granular/core/errors.h>
 #include <granular/dem/bed.h>
 #include <granular/dem/gas_mean_field.h>
@@ -15,44 +17,11 @@
 using namespace granular;
 using namespace granular::dem;
 
+using granular::dem::testing::CubicBed;
+
 namespace
 {
-  constexpr double g = 9.81;
-
-  /// A simple cubic lattice of spheres of diameter d touching each other,
-  /// filling the gas grid [0, 20] x [0, 10] x [0, 30] mm: phi = pi/6 in
-  /// every 5 mm cell (the cloud-in-cell weights keep a uniform bed uniform
-  /// up to the grid's faces).
-  struct CubicBed
-  {
-    static constexpr double d = 1e-3, rho = 2500, H = 0.03, H_grid = 0.03, Lx = 0.02, Ly = 0.01;
-    DemSystem               sys;
-    CubicBed() : sys(make())
-    {
-      for (int i = 0; i < 20; ++i)
-        for (int j = 0; j < 10; ++j)
-          for (int k = 0; k < 30; ++k)
-            sys.add_particle(0, 0.5 * d, Vector3((i + 0.5) * d, (j + 0.5) * d, (k + 0.5) * d));
-    }
-    static DemSystem make()
-    {
-      Domain box;
-      box.lo = Vector3::Zero();
-      box.hi = Vector3(Lx, Ly, 0.05);
-      DemSettings set;
-      set.gravity = Vector3(0, 0, -g);
-      return DemSystem(box, {Material{rho, 5e7, 0.3, 0.5, 0.3}}, SpringCoefficients{},
-                       {"hertz/material", "hertz/liggghts", "none", "coulomb"}, set);
-    }
-    GasMeanFieldSettings gas(double U) const
-    {
-      GasMeanFieldSettings s;
-      s.superficial_velocity = U;
-      s.lo                   = Vector3::Zero();
-      s.hi                   = Vector3(Lx, Ly, H_grid);
-      return s;
-    }
-  };
+  constexpr double g = granular::dem::testing::g;
 
   double total_up_force(const GasMeanField &gas, const DemSystem &sys)
   {

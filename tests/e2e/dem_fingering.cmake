@@ -24,6 +24,18 @@ granular_e2e(dem_fingering_heavy_over_light
   --file ${work}/dem_fingering_heavy_over_light growth-rates.csv
   --file ${work}/dem_fingering_heavy_over_light dem-fingering.pvd
   -- ${granular} ${df}/ci.prm --output ${work}/dem_fingering_heavy_over_light)
+# Gas flow = darcy (the pressure solve that lets the gas cross between
+# columns): the same box still fingers. Measured: the height difference
+# 15.1 -> 7.2 mm (ratio 0.48: slower than the columns' 0.18, the gas
+# bypassing the dense regions), the peak-to-peak height 2.0 -> 28 mm.
+# Bounds: ratio below 0.75 (the stable control stays at 0.85-1.15),
+# final peak-to-peak above 15 mm.
+granular_e2e(dem_fingering_darcy
+  --exit 0
+  --ratio ${work}/dem_fingering_darcy mean_height_difference_final_m mean_height_difference_initial_m -1 0.75
+  --above ${work}/dem_fingering_darcy interface_amplitude_final_m 0.015
+  -- ${granular} ${df}/ci.prm --set "DEM fingering/Gas flow=darcy" --output ${work}/dem_fingering_darcy)
+
 # Its output directory is the reference of the restart tests below.
 set_tests_properties(e2e:dem_fingering_heavy_over_light PROPERTIES FIXTURES_SETUP dem_fingering_reference)
 

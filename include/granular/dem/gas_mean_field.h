@@ -40,10 +40,28 @@
  * φ₃ = 2/√(π√3) φ₂^{3/2} (hexagonal 0.907 → fcc 0.740), and each disk's
  * volume π r² t (so drag and weight scale alike).
  *
+ * Flow `darcy` lifts the straight-up assumption: the gas may cross
+ * between columns and channel through looser regions (light fingers).
+ * Per cell the gas momentum balance without inertia, ε ∇p = −f_d + ε ρ_f g
+ * with the drag per volume f_d = β (u_f − ū_p), is written as the gas flux
+ * relative to the solids
+ *
+ *   q = ε (u_f − ū_p) = −k (∇p − ρ_f g),   k = ε² / β,
+ *
+ * with β the drag per volume per slip of the cell's particles (their
+ * Koch–Hill coefficients, summed with the cloud-in-cell weights), and the
+ * mixture's volume balance ∇·(q + ū_p) = 0 on the cells (finite volumes,
+ * harmonic face means of k): the flux U + V_box enters through the floor,
+ * p = 0 at the top of the grid, no flux through the side walls. A sparse
+ * Cholesky solve (Eigen) gives p; β depends on the slip, so the solve is
+ * repeated with the new gas velocities (Picard) until they change by less
+ * than 10⁻⁶ of U. The particle force is the same drag plus −V_i ∇p, now
+ * with all components. In a laterally uniform bed it is the column model.
+ *
  * What this leaves out next to CFD–DEM (docs/theory/dem_fingering.md):
- * lateral gas flow and pressure redistribution (no channelling through
- * light fingers; U is the same in every column), gas inertia and viscous
- * stress, compressibility.
+ * with `columns`, lateral gas flow and pressure redistribution (no
+ * channelling through light fingers; U is the same in every column); with
+ * either, gas inertia and viscous stress, compressibility.
  */
 
 #include <granular/dem/contact_geometry.h>
@@ -58,6 +76,13 @@ namespace granular::dem
   class DemSystem;
   struct ParticleSet;
 
+  /// How the gas crosses the bed: straight up each column, or by a Darcy pressure solve.
+  enum class GasFlow
+  {
+    columns,
+    darcy
+  };
+
   struct GasMeanFieldSettings
   {
     GasProperties gas;
@@ -70,6 +95,7 @@ namespace granular::dem
     double        maximum_solid_fraction = 0.74;
     /// false: drag only (no −V ∇p term), as UniformGasFlow.
     bool          pressure_gradient_force = true;
+    GasFlow       flow = GasFlow::columns;
   };
 
   /// Hoomans et al. (1996): 3D-equivalent solid fraction of a disk area fraction.
@@ -109,7 +135,11 @@ namespace granular::dem
     /// φ (3D-equivalent for disks) of cell (i, j, k): i, j horizontal, k up.
     double solid_fraction(std::size_t i, std::size_t j, std::size_t k) const { return phi[index(i, j, k)]; }
     /// [m/s] gas velocity along up in cell (i, j, k).
-    double gas_velocity(std::size_t i, std::size_t j, std::size_t k) const { return u_gas[index(i, j, k)]; }
+    double gas_velocity(std::size_t i, std::size_t j, std::size_t k) const { return u_gas[index(i, j, k)][up]; }
+    /// [m/s] gas velocity vector in cell (i, j, k) (lateral components 0 with flow `columns`).
+    Vector3 gas_velocity_vector(std::size_t i, std::size_t j, std::size_t k) const { return u_gas[index(i, j, k)]; }
+    /// Picard iterations of the last update's Darcy solve (0 with flow `columns`).
+    unsigned darcy_iterations() const { return picard; }
     /// [Pa] pressure at the centre of cell (i, j, k).
     double pressure(std::size_t i, std::size_t j, std::size_t k) const { return p[index(i, j, k)]; }
     const GasMeanFieldSettings &settings() const { return s; }
@@ -128,6 +158,8 @@ namespace granular::dem
     /// Koch–Hill drag of particle i with φ and u_f interpolated with its stencil.
     Vector3     drag(const ParticleSet &particles, std::size_t i, const Stencil &st) const;
     double      particle_volume(const ParticleSet &particles, std::size_t i) const;
+    /// Flow `darcy`: p, ∇p and u_f of every cell (gas_darcy.cc).
+    void        solve_darcy(const ParticleSet &particles, const std::vector<Stencil> &stencils, double v_box);
 
     GasMeanFieldSettings s;
     int                  dimension = 3, up = 2, axis_h = 0, axis_d = 1;
@@ -137,9 +169,11 @@ namespace granular::dem
     std::size_t          n_h = 1, n_depth = 1, n_up = 1;
     double               dh = 0, dd = 0, du = 0, cell_volume = 0;
     Vector3              offset = Vector3::Zero(); ///< container offset at the last update
-    std::vector<double>  phi, u_gas, p, grad_p, mean_up; ///< per cell
+    std::vector<double>  phi, p;           ///< per cell
+    std::vector<Vector3> u_gas, grad_p, mean_v; ///< per cell: gas velocity, ∇p, mean particle velocity
     std::vector<double>  volume_scale; ///< per cell: φ over the particles' volume fraction
     double               weight_area = 0;
+    unsigned             picard = 0;
   };
 } // namespace granular::dem
 
