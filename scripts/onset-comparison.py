@@ -112,7 +112,10 @@ def read_study(path):
             "friction": number(c, "Friction", f"{path}, {n}", 0, 10),
             "u_over_umf": number(c, "Superficial velocity over U_mf", f"{path}, {n}", 0, 10),
             "seeds": seed_list(c["Seeds"], f"{n}/Seeds") if "Seeds" in c else None,
+            "gas_flow": c.get("Gas flow", "columns"),
         })
+        if study["configurations"][-1]["gas_flow"] not in ("columns", "darcy"):
+            fail(f"{path}, {n}/Gas flow: columns or darcy, got '{c['Gas flow']}'")
     return study
 
 
@@ -137,6 +140,8 @@ def dem_run(study, c, seed):
     settings.update({"DEM fingering/Width": c["width"], "DEM fingering/Superficial velocity over U_mf": c["u_over_umf"],
                      "DEM fingering/Seed": seed, "DEM/Species 1/Friction": c["friction"],
                      "DEM/Species 2/Friction": c["friction"], "Yield criterion/Static friction": study["yield_mu_s"]})
+    if c["gas_flow"] != "columns":  # only then: the column runs already made stay reusable
+        settings["DEM fingering/Gas flow"] = c["gas_flow"]
     return run_scene(out, study["dem_prm"], settings, REPORT_ONLY, f"DEM {c['name']}, seed {seed}"), out
 
 
@@ -255,6 +260,8 @@ def compare(study):
         calibrations[f] = {m: calibration(study, f, m) for m in ("heavy", "light")}
     for c in study["configurations"]:
         label = f"{c['name']}: l_x {1e3 * c['width']:g} mm, mu_p {c['friction']:g}, U/U_mf,H {c['u_over_umf']:g}"
+        if c["gas_flow"] != "columns":
+            label += f", {c['gas_flow']} gas"
         dem = [dem_run(study, c, seed) for seed in (c["seeds"] or study["seeds"])]
         dem_figures = [s for s, _ in dem if s is not None]
         row, n_ok = over_seeds(dem_figures)
