@@ -4,7 +4,7 @@
 // mu = 0.5, dt = 1e-5 s, skin 1 mm, gravity -z.
 //
 //   bench_dem_throughput DATA_FILE [N_STEPS=2000] [LIGGGHTS_DECK_DIR]
-//   bench_dem_throughput --scaling DATA_FILE [PARTICLE_STEPS=4e6]
+//   bench_dem_throughput --scaling DATA_FILE [PARTICLE_STEPS=4e6] [--only N] [--threads T] [--kind K]
 //   bench_dem_throughput --make-bed OUT_FILE [N=8000] [SEED=12345] [STEPS=60000]
 //
 // The first form prints particle-timesteps per second on 1 and 2 threads.
@@ -18,6 +18,9 @@
 // a static hexagonal bed of 2D disks (same material, d = 5 mm, periodic in x
 // and y, overlap 1e-5 m, no gravity) of about the same sizes. Each point runs
 // about PARTICLE_STEPS particle-steps after its neighbour list is built.
+// --only N keeps the points of N particles, --threads T those on T threads
+// and --kind spheres|disks those beds: one point alone, to profile it
+// (perf record) without the others.
 //
 // --make-bed writes the settled bed of the reference case (the data file the
 // other two forms read; bench/liggghts/lig_settle.in is the same settling in
@@ -83,10 +86,12 @@ namespace
     double wall = 0, cpu = 0; ///< [s]
   };
 
-  /// Times n_steps after the first neighbour-list build (like LIGGGHTS' set-up before its loop).
+  /// Times n_steps after the first neighbour-list build and force evaluation
+  /// (like LIGGGHTS' set-up before its loop). (run(0) did nothing: the
+  /// set-up was timed, half of the 10 timed steps' time at 5e5 particles.)
   Timing time_run(DemSystem &sys, std::size_t n_steps)
   {
-    sys.run(0);
+    sys.prepare();
     const auto         start = std::chrono::steady_clock::now();
     const std::clock_t cpu0  = std::clock();
     sys.run(n_steps);
@@ -217,24 +222,41 @@ namespace
                 work / time.cpu, sys.contacts().size());
   }
 
-  void scaling(const LammpsData &data, double particle_steps)
+  /// Which points of the scaling run to time: all (0, "") or only N particles, T threads, one kind.
+  struct ScalingSelection
+  {
+    std::size_t only_particles = 0;
+    unsigned    only_threads   = 0;
+    std::string only_kind;
+
+    bool wants(const std::string &kind, std::size_t n, unsigned threads) const
+    {
+      return (only_particles == 0 || n == only_particles) &&
+             (only_threads == 0 || threads == only_threads) &&
+             (only_kind.empty() || kind == only_kind);
+    }
+  };
+
+  void scaling(const LammpsData &data, double particle_steps, const ScalingSelection &selection)
   {
     std::printf("DEM cost per particle-step against the number of particles "
                 "(load average %s)\n", load_average().c_str());
     const int tiles[3][2] = {{1, 1}, {2, 4}, {8, 8}};
     for (const auto &t : tiles)
       for (const unsigned threads : {1u, 2u})
-        {
-          DemSystem sys = sphere_bed(tiled(data, t[0], t[1]), threads);
-          print_scaling("spheres", sys, particle_steps, threads);
-        }
+        if (selection.wants("spheres", data.atoms.size() * std::size_t(t[0] * t[1]), threads))
+          {
+            DemSystem sys = sphere_bed(tiled(data, t[0], t[1]), threads);
+            print_scaling("spheres", sys, particle_steps, threads);
+          }
     const int disks[3][2] = {{100, 80}, {320, 200}, {800, 640}};
     for (const auto &b : disks)
       for (const unsigned threads : {1u, 2u})
-        {
-          DemSystem sys = disk_bed(b[0], b[1], threads);
-          print_scaling("disks", sys, particle_steps, threads);
-        }
+        if (selection.wants("disks", std::size_t(b[0] * b[1]), threads))
+          {
+            DemSystem sys = disk_bed(b[0], b[1], threads);
+            print_scaling("disks", sys, particle_steps, threads);
+          }
     std::printf("  load average after: %s\n", load_average().c_str());
   }
 
@@ -294,7 +316,7 @@ int main(int argc, char **argv)
   if (argc < 2 + int(scale || bed))
     {
       std::cerr << "usage: " << argv[0] << " DATA_FILE [N_STEPS] [LIGGGHTS_DECK_DIR]\n"
-                << "       " << argv[0] << " --scaling DATA_FILE [PARTICLE_STEPS]\n"
+                << "       " << argv[0] << " --scaling DATA_FILE [PARTICLE_STEPS] [--only N] [--threads T] [--kind spheres|disks]\n"
                 << "       " << argv[0] << " --make-bed OUT_FILE [N=8000] [SEED=12345] [STEPS=60000]\n";
       return 2;
     }
@@ -306,7 +328,21 @@ int main(int argc, char **argv)
       const LammpsData data = read_lammps_data(argv[1 + int(scale)]);
       if (scale)
         {
-          scaling(data, argc > 3 ? std::stod(argv[3]) : 4e6);
+          ScalingSelection selection;
+          double           particle_steps = 4e6;
+          for (int a = 3; a < argc; ++a)
+            {
+              const std::string arg = argv[a];
+              if (arg == "--only" && a + 1 < argc)
+                selection.only_particles = std::stoul(argv[++a]);
+              else if (arg == "--threads" && a + 1 < argc)
+                selection.only_threads = unsigned(std::stoul(argv[++a]));
+              else if (arg == "--kind" && a + 1 < argc)
+                selection.only_kind = argv[++a];
+              else
+                particle_steps = std::stod(arg);
+            }
+          scaling(data, particle_steps, selection);
           return 0;
         }
       const std::size_t n_steps = argc > 2 ? std::stoul(argv[2]) : 2000;

@@ -360,11 +360,16 @@ namespace granular::dem
     return s.str();
   }
 
+  void DemSystem::prepare()
+  {
+    if (!forces_valid)
+      compute_forces(0.0);
+  }
+
   void DemSystem::step()
   {
     const double dt = time_step();
-    if (!forces_valid)
-      compute_forces(0.0);
+    prepare();
     // The speed check before moving: an exploding contact must not carry
     // particles out of the box (where they would count as lost) or far past
     // each other.

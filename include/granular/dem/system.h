@@ -141,6 +141,10 @@ namespace granular::dem
 
     void step();
     void run(std::size_t n_steps);
+    /// Evaluates the forces of the present state if they are not valid
+    /// (building the neighbour list, springs not advanced): what the next
+    /// step() would do first, so that a timed loop of steps can leave it out.
+    void prepare();
 
     double                       time() const { return t; }
     std::uint64_t                step_count() const { return steps; }
