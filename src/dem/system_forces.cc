@@ -23,6 +23,13 @@ namespace granular::dem
   {
     /// In a touch list: a pair computed before (a cross pair), of which only i is ours.
     constexpr std::uint32_t cross_flag = 1u << 31;
+
+    /// Whether all three components are +0.0 (the bits of setZero()).
+    bool is_positive_zero(const Vector3 &v)
+    {
+      return !std::signbit(v.x()) && !std::signbit(v.y()) && !std::signbit(v.z()) &&
+             v.x() == 0.0 && v.y() == 0.0 && v.z() == 0.0;
+    }
   } // namespace
 
   template <class Law>
@@ -118,9 +125,11 @@ namespace granular::dem
           m += cross ? was : touching;
           if (!cross)
             {
-              flag[k] = touching;
+              // Written only when it changes: an unchanged flag would still
+              // dirty its cache line, written back to memory every step.
               if (fresh || touching != was) // a contact began or ended (rare)
                 {
+                  flag[k]                    = touching;
                   s.pair_results[k].touching = touching;
                   if (!touching)
                     np.history.setZero();
@@ -315,7 +324,11 @@ namespace granular::dem
       const double     overlap = p.radius[i] - s.wall_distance(wall, s.container_now, p.x[i]);
       if (overlap <= 0.0)
         {
-          history.setZero();
+          // Most particles are off most walls: the reset is skipped when it
+          // would write the zeros already there (bitwise, so a -0 is still
+          // reset), so that their history lines stay clean.
+          if (!is_positive_zero(history))
+            history.setZero();
           return;
         }
       if (!(overlap <= s.config.max_overlap_fraction * p.radius[i]))
@@ -372,25 +385,20 @@ namespace granular::dem
       return finite;
     }
 
-    /// Everything thread t owns (see ForceSchedule), after the cross pairs.
-    void own(unsigned t, std::vector<std::uint32_t> &touch, std::vector<std::string> &pair_failures,
-             std::vector<std::string> &failures, std::vector<std::string> &too_fast) const
+    /// Own pairs classified and computed per chunk of this many listed
+    /// pairs, so that the law's second read of a pair and its particles
+    /// finds them in cache and the touch list stays small. Classifying all
+    /// of a thread's pairs first reads both from memory twice once they
+    /// outgrow the caches (the gain measured at 5e5 particles was within
+    /// the noise of a shared machine: docs/bench/liggghts.md).
+    static constexpr std::size_t chunk = 2048;
+
+    /// The touching pairs of `touch` (one chunk, ascending), computed in
+    /// batches and added to their particles in order, cross pairs
+    /// (computed before) in their places.
+    void own_pairs(const std::vector<std::uint32_t> &touch,
+                   std::vector<std::string> &pair_failures) const
     {
-      const ForceSchedule &sc = s.schedule;
-      const std::uint32_t  lo = sc.first[t], hi = sc.first[t + 1];
-      for (std::uint32_t i = lo; i < hi; ++i)
-        start(i);
-      for (std::size_t c = sc.incoming_begin[t]; c < sc.incoming_begin[t + 1]; ++c)
-        {
-          const std::uint32_t k = sc.incoming[c];
-          if (s.touching_flags[k])
-            add_to_j(pairs[k].j, s.pair_results[k].force.data(), s.pair_results[k].n_cross_f.data());
-        }
-      const std::size_t pb = sc.pair_begin[t];
-      classify([pb](std::size_t c) { return std::uint32_t(pb + c); }, sc.pair_begin[t + 1] - pb, hi,
-               touch);
-      // Batches of own pairs; the sums then run through the touch list in
-      // order, cross pairs (computed before) in their places.
       Batch       batch;
       std::size_t next = 0;
       while (next < touch.size())
@@ -421,12 +429,43 @@ namespace granular::dem
                 ++l;
             }
         }
-      // The closing half kick of the step, while the particle is in cache.
-      // A particle whose force is not finite is not kicked (the step ends
-      // with the failure and its velocity stays finite).
+    }
+
+    /// Everything thread t owns (see ForceSchedule), after the cross pairs.
+    void own(unsigned t, std::vector<std::uint32_t> &touch, std::vector<std::string> &pair_failures,
+             std::vector<std::string> &failures, std::vector<std::string> &too_fast) const
+    {
+      const ForceSchedule &sc = s.schedule;
+      const std::uint32_t  lo = sc.first[t], hi = sc.first[t + 1];
       for (std::uint32_t i = lo; i < hi; ++i)
-        if (finish(i, failures) && s.half_kick > 0.0)
-          s.kick_one(i, s.half_kick, s.kick_limit, too_fast);
+        start(i);
+      for (std::size_t c = sc.incoming_begin[t]; c < sc.incoming_begin[t + 1]; ++c)
+        {
+          const std::uint32_t k = sc.incoming[c];
+          if (s.touching_flags[k])
+            add_to_j(pairs[k].j, s.pair_results[k].force.data(), s.pair_results[k].n_cross_f.data());
+        }
+      // The closing half kick of the step, as soon as a particle's sum is
+      // complete and while it is in cache: its pairs as j came before its
+      // own (i < j, pairs sorted by i), so every particle below the i of
+      // the next chunk's first pair is complete. A particle whose force is
+      // not finite is not kicked (the step ends with the failure and its
+      // velocity stays finite).
+      std::uint32_t done = lo;
+      const auto    close_below = [&](std::uint32_t complete) {
+        for (; done < complete; ++done)
+          if (finish(done, failures) && s.half_kick > 0.0)
+            s.kick_one(done, s.half_kick, s.kick_limit, too_fast);
+      };
+      const std::size_t pb = sc.pair_begin[t], pe = sc.pair_begin[t + 1];
+      for (std::size_t cb = pb; cb < pe; cb += chunk)
+        {
+          const std::size_t ce = std::min(cb + chunk, pe);
+          classify([cb](std::size_t c) { return std::uint32_t(cb + c); }, ce - cb, hi, touch);
+          own_pairs(touch, pair_failures);
+          close_below(ce < pe ? pairs[ce].i : hi);
+        }
+      close_below(hi);
     }
   };
 
