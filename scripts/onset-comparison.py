@@ -270,25 +270,29 @@ def compare(study):
             f"{dem_figures[0]['U_over_U_mf_light']:.3f}" if dem_figures else "not run"])
         curves += [(c["name"], "DEM", out, s) for s, out in dem if s is not None]
 
-        cal = calibrations[c["friction"]]
-        if dem_figures and all(p for p, _ in cal.values()):
-            s, out = continuum_dem_calibrated(study, c, dem_figures[0], {m: p for m, (p, _) in cal.items()})
-            if s is not None:
-                mu = {m: read_prm(p)["Rheology/mu(I)/Static friction coefficient"] for m, (p, _) in cal.items()}
-                rows.append([label, "continuum (DEM-calibrated)", int(fitted(s) is not None), 1] +
-                            [cell(single(s)[k]) for k in COLUMNS] +
-                            [f"mu_s H {float(mu['heavy']):.3f}, L {float(mu['light']):.3f}; support H "
-                             f"{s['support_fraction_heavy']:.3f}, L {s['support_fraction_light']:.3f}"])
-                curves.append((c["name"], "continuum (DEM-calibrated)", out, s))
+        # The continuum has no counterpart of the DEM's gas flow: a
+        # configuration that differs from another only by it (darcy) has
+        # that one's continuum rows, not a second copy of them.
+        if c["gas_flow"] == "columns":
+            cal = calibrations[c["friction"]]
+            if dem_figures and all(p for p, _ in cal.values()):
+                s, out = continuum_dem_calibrated(study, c, dem_figures[0], {m: p for m, (p, _) in cal.items()})
+                if s is not None:
+                    mu = {m: read_prm(p)["Rheology/mu(I)/Static friction coefficient"] for m, (p, _) in cal.items()}
+                    rows.append([label, "continuum (DEM-calibrated)", int(fitted(s) is not None), 1] +
+                                [cell(single(s)[k]) for k in COLUMNS] +
+                                [f"mu_s H {float(mu['heavy']):.3f}, L {float(mu['light']):.3f}; support H "
+                                 f"{s['support_fraction_heavy']:.3f}, L {s['support_fraction_light']:.3f}"])
+                    curves.append((c["name"], "continuum (DEM-calibrated)", out, s))
 
-        s, out = continuum_theory_calibrated(study, c)
-        if s is not None:
-            rows.append([label, "continuum (theory-calibrated)", int(fitted(s) is not None), 1] +
-                        [cell(single(s)[k]) for k in COLUMNS] + ["(eta, g_eff) of the stability module"])
-            curves.append((c["name"], "continuum (theory-calibrated)", out, s))
-            if "theory_n_c_per_s" in s:
-                rows.append([label, "linear theory (box)", 1, 1, "", f"{s['theory_lambda_c_mm']:.4g}",
-                             f"{s['theory_n_c_per_s']:.4g}", "", "", "fastest box mode, (eta, g_eff) calibration"])
+            s, out = continuum_theory_calibrated(study, c)
+            if s is not None:
+                rows.append([label, "continuum (theory-calibrated)", int(fitted(s) is not None), 1] +
+                            [cell(single(s)[k]) for k in COLUMNS] + ["(eta, g_eff) of the stability module"])
+                curves.append((c["name"], "continuum (theory-calibrated)", out, s))
+                if "theory_n_c_per_s" in s:
+                    rows.append([label, "linear theory (box)", 1, 1, "", f"{s['theory_lambda_c_mm']:.4g}",
+                                 f"{s['theory_n_c_per_s']:.4g}", "", "", "fastest box mode, (eta, g_eff) calibration"])
 
         for applies, source, figures in THESIS_ROWS:
             if applies(c):
@@ -348,7 +352,9 @@ def plot_figures(study, rows):
                         ms=10, mew=2, label=f"{src}: no growing mode")
     for ax, title in ((axes[0], "n(k_c) [1/s]"), (axes[1], "lambda_c [mm]")):
         ax.set_xticks(range(len(configs)))
-        ax.set_xticklabels([c.split(":")[0] for c in configs])
+        tilt = len(configs) > 4  # long names would overlap side by side
+        ax.set_xticklabels([c.split(":")[0] for c in configs], rotation=30 if tilt else 0,
+                           ha="right" if tilt else "center")
         ax.set_ylabel(title)
         ax.grid(True, axis="y", alpha=0.3)
     axes[0].set_yscale("log")
