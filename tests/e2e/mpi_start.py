@@ -2,15 +2,18 @@
 
 A process started without mpirun is an Open MPI "singleton". With
 OMPI_MCA_ess_singleton_isolated=1 (no helper daemon) every such process
-gets job family 0 and shares the session directory /tmp/ompi.<host>.<uid>/jf.0:
-one that exits removes it while another is creating it, and that one's
-MPI_Init aborts ("A call to mkdir was unable to create the desired
-directory ... orte_session_dir failed"). Starting 6 at a time beside a
-running test suite, 9 starts failed that way (a second run of 600, alone,
-had none: the window is narrow); the fuzzer used to set it, and it cost a
-CI run. The default singleton: 0 failures in 1800 starts of the same kind. Nothing here sets it any more. The default singleton forks its own
-daemon with a job family of its own, which is slower to start but does not
-collide. Should a start still fail in MPI_Init, the run says nothing about
+gets job family 0 and shares one session directory (Open MPI's folder for
+job family 0 in the system's temporary directory): one that exits removes
+it while another is creating it, and that one's MPI_Init aborts ("A call
+to mkdir was unable to create the desired directory ... orte_session_dir
+failed"). Starting 6 at a time beside a running test suite, 9 starts
+failed that way (600 alone had none: the window is narrow); the fuzzer
+used to set it, and it cost a CI run. Nothing here sets it any more: the
+default singleton forks its own daemon with a job family of its own,
+slower to start but without the collision (0 failures in 1800 starts of
+the same kind).
+
+Should a start still fail in MPI_Init, the run says nothing about
 granular: the harnesses run it again, up to twice, and say so; a run that
 fails that way three times is reported as it is.
 """
