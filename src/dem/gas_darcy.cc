@@ -32,7 +32,11 @@ namespace granular::dem
     std::vector<Axis> axes = {{axis_h, n_h, 1, dh, du * dd}, {up, n_up, n_h * n_depth, du, dh * dd}};
     if (dimension == 3)
       axes.push_back({axis_d, n_depth, n_h, dd, dh * du});
-    const auto position = [&](std::size_t c, const Axis &a) { return (c / a.stride) % a.count; };
+    // The neighbour of cell c across its face on `side` (−1, +1) along a, or n at the boundary.
+    const auto neighbour = [&](std::size_t c, const Axis &a, int side) {
+      const std::size_t at = (c / a.stride) % a.count;
+      return (side < 0 ? at > 0 : at + 1 < a.count) ? (side < 0 ? c - a.stride : c + a.stride) : n;
+    };
 
     std::vector<double>  k(n);
     std::vector<Vector3> u_new(n);
@@ -43,6 +47,13 @@ namespace granular::dem
     std::vector<Eigen::Triplet<double>>                entries;
     const double tolerance = 1e-6 * std::max(std::abs(inflow), 1e-3);
     double       change    = 0;
+    bool         analysed  = false; // the matrix pattern is the same in every iteration
+    // φ at each particle does not change over the iterations, only the gas velocity.
+    std::vector<double> phi_at(ps.size(), 0.0);
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (ps.moving(i))
+        for (int c = 0; c < stencils[i].n; ++c)
+          phi_at[i] += stencils[i].weight[c] * phi[stencils[i].cell[c]];
     for (picard = 1; picard <= 50; ++picard)
       {
         // β per cell: the particles' drag coefficients |F(w)| / |w| at their
@@ -51,23 +62,23 @@ namespace granular::dem
         for (std::size_t i = 0; i < ps.size(); ++i)
           if (ps.moving(i))
             {
-              const Stencil &st    = stencils[i];
-              double         phi_i = 0;
-              Vector3        u     = Vector3::Zero();
+              const Stencil &st = stencils[i];
+              Vector3        u  = Vector3::Zero();
               for (int c = 0; c < st.n; ++c)
-                phi_i += st.weight[c] * phi[st.cell[c]], u += st.weight[c] * u_gas[st.cell[c]];
+                u += st.weight[c] * u_gas[st.cell[c]];
               const Vector3 w   = u - ps.v[i];
               const double  wn  = std::max(w.norm(), 1e-9);
               const Vector3 dir = w.norm() > 0 ? Vector3(w / w.norm()) : Vector3(Vector3::Unit(up));
               const double  d   = 2 * ps.radius[i];
               const double  scale = particle_volume(ps, i) / (M_PI * d * d * d / 6);
               const double  coefficient =
-                scale * koch_hill_drag(d, Vector3::Zero(), wn * dir, phi_i, s.gas).norm() / wn;
+                scale * koch_hill_drag(d, Vector3::Zero(), wn * dir, phi_at[i], s.gas).norm() / wn;
               for (int c = 0; c < st.n; ++c)
                 beta[st.cell[c]] += st.weight[c] * coefficient / cell_volume;
             }
         for (std::size_t c = 0; c < n; ++c)
           k[c] = std::pow(1 - phi[c], 2) / std::max(beta[c], beta_min);
+        const auto face_k = [&](std::size_t c, std::size_t nb) { return 2 * k[c] * k[nb] / (k[c] + k[nb]); };
 
         // Σ over the faces of the volume flux out of the cell = 0, the flux
         // being q + ū_p with q·n = −k_f ((p_nb − p_c)/h − ρ_f g·n).
@@ -77,15 +88,13 @@ namespace granular::dem
           for (const Axis &a : axes)
             {
               const double g_a = a.dir == up ? -rho_g : 0.0; // ρ_f g along +dir
-              const std::size_t at = position(c, a);
               for (const int side : {-1, 1})
                 {
-                  const bool inside = side < 0 ? at > 0 : at + 1 < a.count;
-                  if (inside)
+                  const std::size_t nb = neighbour(c, a, side);
+                  if (nb < n)
                     {
-                      const std::size_t nb = side < 0 ? c - a.stride : c + a.stride;
-                      const double      kf = 2 * k[c] * k[nb] / (k[c] + k[nb]);
-                      const double      T  = a.area * kf / a.h;
+                      const double kf = face_k(c, nb);
+                      const double T  = a.area * kf / a.h;
                       entries.emplace_back(long(c), long(c), T);
                       entries.emplace_back(long(c), long(nb), -T);
                       rhs[long(c)] -= a.area * (kf * side * g_a + side * 0.5 * (mean_v[c][a.dir] + mean_v[nb][a.dir]));
@@ -102,7 +111,9 @@ namespace granular::dem
                 }
             }
         A.setFromTriplets(entries.begin(), entries.end());
-        cholesky.compute(A);
+        if (!analysed)
+          cholesky.analyzePattern(A), analysed = true;
+        cholesky.factorize(A);
         if (cholesky.info() != Eigen::Success)
           throw NumericalFailure("gas mean field (Darcy): the pressure matrix could not be factorised");
         pressure = cholesky.solve(rhs);
@@ -118,19 +129,14 @@ namespace granular::dem
             Vector3 q = Vector3::Zero();
             for (const Axis &a : axes)
               {
-                const double      g_a = a.dir == up ? -rho_g : 0.0;
-                const std::size_t at  = position(c, a);
-                double            face[2];
+                const double g_a = a.dir == up ? -rho_g : 0.0;
+                double       face[2];
                 for (const int side : {-1, 1})
                   {
-                    const bool inside = side < 0 ? at > 0 : at + 1 < a.count;
-                    double    &f      = face[side > 0];
-                    if (inside)
-                      {
-                        const std::size_t nb = side < 0 ? c - a.stride : c + a.stride;
-                        const double      kf = 2 * k[c] * k[nb] / (k[c] + k[nb]);
-                        f = -kf * (side * (pressure[long(nb)] - pressure[long(c)]) / a.h - g_a);
-                      }
+                    const std::size_t nb = neighbour(c, a, side);
+                    double           &f  = face[side > 0];
+                    if (nb < n)
+                      f = -face_k(c, nb) * (side * (pressure[long(nb)] - pressure[long(c)]) / a.h - g_a);
                     else if (a.dir == up && side < 0)
                       f = inflow - mean_v[c][a.dir];
                     else if (a.dir == up)

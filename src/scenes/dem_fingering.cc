@@ -390,11 +390,7 @@ namespace granular
     {
       io::Json &s = ctx.summary();
       if (ctx.is_root())
-        {
-          r.statistics.write_csv(ctx.path("statistics.csv"));
-          r.interface.write_csv(ctx.path("interface.csv"));
-          r.spectrum.write_csv(ctx.path("spectrum.csv"));
-        }
+        r.write_series(ctx.output_dir());
       s["samples"] = r.times.size();
       if (r.times.empty())
         return;
@@ -693,14 +689,19 @@ namespace granular
         add_sample(r, frame, g, t, sys.wall_motion().offset(sys.time())[ua], sys.step_count(), kinetic(),
                    gas.pressure_drop(), gas.weight_per_area(), sys.lost_particles().size(), wall());
       };
-      // The parameters beside the state (both written atomically, the
-      // parameters first: they are the same all run long).
-      const auto write_checkpoint = [&](RunState now) {
+      // The parameters beside the state (both written atomically), once per
+      // run before its first state: they are the same all run long.
+      bool       parameters_written = false;
+      const auto write_checkpoint   = [&](RunState now) {
         if (!ctx.is_root())
           return;
-        io::AtomicFile out(ctx.path(parameters_file));
-        out.stream() << scene_checkpoint::as_lines(parameters);
-        out.commit();
+        if (!parameters_written)
+          {
+            io::AtomicFile out(ctx.path(parameters_file));
+            out.stream() << scene_checkpoint::as_lines(parameters);
+            out.commit();
+            parameters_written = true;
+          }
         dem::CheckpointExtras x;
         now.wall_before = wall();
         now.save(x);
@@ -759,11 +760,7 @@ namespace granular
                   write_checkpoint(next);
                   // The series with it: a run killed without warning keeps them up to here.
                   if (ctx.is_root())
-                    {
-                      r.statistics.write_csv(ctx.path("statistics.csv"));
-                      r.interface.write_csv(ctx.path("interface.csv"));
-                      r.spectrum.write_csv(ctx.path("spectrum.csv"));
-                    }
+                    r.write_series(ctx.output_dir());
                 }
             }
         }

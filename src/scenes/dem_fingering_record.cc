@@ -39,6 +39,13 @@ namespace granular
     }
   } // namespace
 
+  void DemFingeringRecord::write_series(const std::filesystem::path &dir) const
+  {
+    statistics.write_csv(dir / "statistics.csv");
+    interface.write_csv(dir / "interface.csv");
+    spectrum.write_csv(dir / "spectrum.csv");
+  }
+
   void DemFingeringRecord::save(dem::CheckpointExtras &extras) const
   {
     put_table(statistics, "statistics", extras);

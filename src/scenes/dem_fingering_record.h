@@ -32,6 +32,8 @@ namespace granular
     std::vector<analysis::InterfaceProfile> profiles;
     double                                  solid_fraction0 = 0;
 
+    /// statistics.csv, interface.csv and spectrum.csv in `dir` (each atomically).
+    void write_series(const std::filesystem::path &dir) const;
     /// The tables (row-major, bit for bit) and the profiles' sampling into `extras`.
     void save(dem::CheckpointExtras &extras) const;
     /// The record of save(); InputError naming `file` if `extras` does not hold one.
