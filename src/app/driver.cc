@@ -19,7 +19,7 @@ namespace granular
   namespace
   {
     const char *usage =
-      "usage: granular FILE.prm [--set \"Section/Entry=value\"]... [--output DIR]\n"
+      "usage: granular FILE.prm [--set \"Section/Entry=value\"]... [--output DIR] [--check]\n"
       "       granular --print-parameters SCENE [--format prm|json|markdown]\n"
       "       granular --list-scenes | --version | --help\n"
       "\n"
@@ -27,7 +27,9 @@ namespace granular
       "summary.json, CSV series, PNG plots and fields into the output directory.\n"
       "Exit codes: 0 done, 2 bad input (nothing written), 3 numerical failure\n"
       "(diagnostics printed, last good output kept), 1 other errors; 130/143:\n"
-      "stopped by SIGINT/SIGTERM (summary.json says \"interrupted\").\n";
+      "stopped by SIGINT/SIGTERM (summary.json says \"interrupted\").\n"
+      "--check reads and checks FILE.prm (every entry, its range, the output\n"
+      "directory) as a run would, says so, and runs and writes nothing.\n";
 
     struct CommandLine
     {
@@ -37,6 +39,7 @@ namespace granular
       std::optional<std::string> print_scene;
       std::string                format = "prm";
       bool                       list = false, version = false, help = false;
+      bool                       check_only = false;
     };
 
     CommandLine parse_command_line(int argc, char **argv)
@@ -58,6 +61,8 @@ namespace granular
             cl.print_scene = value(i, a);
           else if (a == "--format")
             cl.format = value(i, a);
+          else if (a == "--check")
+            cl.check_only = true;
           else if (a == "--list-scenes")
             cl.list = true;
           else if (a == "--version")
@@ -196,6 +201,15 @@ namespace granular
       if (out.empty())
         out = std::filesystem::path("output") / scene_name;
       check_output_directory(out);
+      if (cl.check_only)
+        {
+          int rank = 0;
+          MPI_Comm_rank(comm, &rank);
+          if (rank == 0)
+            std::cout << file.string() << ": scene " << scene_name
+                      << ", parameters valid; output would go to " << out.string() << std::endl;
+          return exit_success;
+        }
 
       const std::filesystem::path created = first_created(out);
       create_output_directory(out, comm);

@@ -84,6 +84,25 @@ granular_e2e(bad_option
   --exit 2 --stderr "unknown option"
   -- ${granular} --frobnicate)
 
+# Every parameter file in params/ that runs a scene is read and checked as a
+# run would read it (entries, ranges, the output directory), and nothing is
+# written: a typo in a long study's file shows here, not an hour into it.
+# Files without `set Scene` are fragments included by others (the media's
+# calibrations) or a study script's input, checked through those.
+granular_e2e(check_only_bad_entry
+  --exit 2 --stderr "Heavy viscositty" --absent ${work}/check_only_bad_entry
+  -- ${granular} ${e2e}/bad_entry.prm --check --output ${work}/check_only_bad_entry)
+file(GLOB granular_param_files CONFIGURE_DEPENDS ${params}/*.prm)
+foreach(prm_file ${granular_param_files})
+  file(STRINGS ${prm_file} scene_line REGEX "^ *set Scene *=")
+  if(scene_line)
+    get_filename_component(stem ${prm_file} NAME_WE)
+    granular_e2e(check_params_${stem}
+      --exit 0 --stdout "parameters valid" --absent ${work}/check_params_${stem}
+      -- ${granular} ${prm_file} --check --output ${work}/check_params_${stem})
+  endif()
+endforeach()
+
 # Informational commands.
 granular_e2e(list_scenes --exit 0 --stdout "dispersion" -- ${granular} --list-scenes)
 granular_e2e(version --exit 0 --stdout "granular 0." --stdout "git" -- ${granular} --version)
