@@ -48,6 +48,7 @@
 #include <iomanip>
 #include <random>
 #include <sstream>
+#include <type_traits>
 
 namespace granular
 {
@@ -470,31 +471,35 @@ namespace granular
       double      next_snapshot = 0, next_checkpoint = 0; ///< [s] agitated time
       double      wall_before = 0;   ///< [s] wall time of the runs before a resume
 
-      static constexpr const char *keys[] = {"t0", "phi_bulk", "time_step", "settled", "settling_time",
-                                             "per_sample", "next_sample", "done", "n_snap", "next_snapshot",
-                                             "next_checkpoint", "wall_before"};
+      /// Every field once, with its checkpoint key: save and restore walk the same list.
+      template <class State, class Visit>
+      static void for_each_field(State &s, Visit &&visit)
+      {
+        visit("t0", s.t0), visit("phi_bulk", s.phi_bulk), visit("time_step", s.time_step);
+        visit("settled", s.settled), visit("settling_time", s.settling_time);
+        visit("per_sample", s.per_sample), visit("next_sample", s.next_sample), visit("done", s.done);
+        visit("n_snap", s.n_snap), visit("next_snapshot", s.next_snapshot);
+        visit("next_checkpoint", s.next_checkpoint), visit("wall_before", s.wall_before);
+      }
       void save(dem::CheckpointExtras &x) const
       {
-        const double v[] = {t0, phi_bulk, time_step, double(settled), settling_time, double(per_sample),
-                            double(next_sample), double(done), double(n_snap), next_snapshot, next_checkpoint,
-                            wall_before};
-        for (std::size_t k = 0; k < std::size(keys); ++k)
-          x[std::string("run/") + keys[k]] = {v[k]};
+        for_each_field(*this, [&](const char *key, const auto &value) {
+          x[std::string("run/") + key] = {double(value)};
+        });
       }
       void restore(const dem::CheckpointExtras &x, const std::filesystem::path &file)
       {
-        double v[std::size(keys)];
-        for (std::size_t k = 0; k < std::size(keys); ++k)
-          {
-            const auto it = x.find(std::string("run/") + keys[k]);
-            if (it == x.end() || it->second.size() != 1 || !std::isfinite(it->second[0]))
-              throw InputError("Resume from checkpoint: " + file.string() + " lacks 'run/" + keys[k] +
-                               "': not a checkpoint of this version of dem_fingering");
-            v[k] = it->second[0];
-          }
-        t0 = v[0], phi_bulk = v[1], time_step = v[2], settled = v[3] != 0, settling_time = v[4];
-        per_sample = std::size_t(v[5]), next_sample = std::size_t(v[6]), done = std::size_t(v[7]);
-        n_snap = int(v[8]), next_snapshot = v[9], next_checkpoint = v[10], wall_before = v[11];
+        for_each_field(*this, [&](const char *key, auto &value) {
+          const auto it = x.find(std::string("run/") + key);
+          if (it == x.end() || it->second.size() != 1 || !std::isfinite(it->second[0]))
+            throw InputError("Resume from checkpoint: " + file.string() + " lacks 'run/" + key +
+                             "': not a checkpoint of this version of dem_fingering");
+          using T = std::decay_t<decltype(value)>;
+          if constexpr (std::is_same_v<T, bool>)
+            value = it->second[0] != 0;
+          else
+            value = T(it->second[0]);
+        });
       }
     };
 
