@@ -204,7 +204,8 @@ namespace granular
                         "[-] Interface snapshots in dem-fingering-interface.png.");
       prm.declare_entry("Checkpoint interval", "0", Double(0, 1e6),
                         "[s] Agitated time between restart checkpoints (dem-fingering-state.ckp, at the next output "
-                        "time); 0: only at the end and when stopped by SIGINT/SIGTERM, which always write one.");
+                        "time), and one of the settled bed before the agitation starts; 0: only at the end and when "
+                        "stopped by SIGINT/SIGTERM, which always write one.");
       prm.declare_entry("Resume from checkpoint", "false", Bool(),
                         "[-] Continue the run whose checkpoint is in the output directory, to a later End time; "
                         "the result equals the uninterrupted run's. Only End time, the snapshot and checkpoint "
@@ -722,6 +723,15 @@ namespace granular
                     << (run.settled ? "at rest" : "time limit") << "), bulk solid fraction " << fmt(phi_bulk, 3)
                     << (dim == 2 ? " (3D-equivalent)" : "") << "; U = " << fmt(gs.superficial_velocity, 3)
                     << " m/s, U_mf light " << fmt(U_mf_light, 3) << ", heavy " << fmt(U_mf_heavy, 3) << " m/s\n";
+          // The settled bed is the first checkpoint of a run that keeps
+          // them: the thesis' slab takes ~40 min to settle, which a run
+          // stopped before its first periodic checkpoint would repeat.
+          if (c.checkpoint_interval > 0)
+            {
+              write_checkpoint(run);
+              if (ctx.is_root())
+                r.write_series(ctx.output_dir());
+            }
         }
       Progress progress("dem_fingering", c.end_time, ctx.is_root());
       const auto finish = [&] {

@@ -127,3 +127,17 @@ granular_e2e(dem_fingering_resume_after_sigterm
   -- sh -c "${df_cmd} --set 'DEM fingering/Resume from checkpoint=true' --output '${work}/dem_fingering_sigterm' && cmp '${work}/dem_fingering_heavy_over_light/interface.csv' '${work}/dem_fingering_sigterm/interface.csv'")
 set_tests_properties(e2e:dem_fingering_resume_after_sigterm
   PROPERTIES FIXTURES_REQUIRED "dem_fingering_reference;dem_fingering_interrupted")
+
+# With a Checkpoint interval, the settled bed is the first checkpoint
+# (written before any agitation). Kept aside while the run goes on, copied
+# back after it and resumed to the CI End time: the reference run's bits,
+# i.e. a run stopped before its first periodic checkpoint does not settle
+# again.
+set(df_settled ${work}/dem_fingering_settled_checkpoint)
+granular_e2e(dem_fingering_settled_checkpoint
+  --exit 0 --stdout "dem_fingering: resumed from dem-fingering-state.ckp at t = 0 s"
+  --same ${work}/dem_fingering_heavy_over_light ${df_settled} steps 0
+  --same ${work}/dem_fingering_heavy_over_light ${df_settled} interface_amplitude_final_m 0
+  --same ${work}/dem_fingering_heavy_over_light ${df_settled} mean_height_difference_final_m 0
+  -- sh -c "'${GRANULAR_PYTHON}' '${CMAKE_CURRENT_SOURCE_DIR}/probe/keep_first_file.py' --file '${df_settled}/dem-fingering-state.ckp' -- ${df_cmd} --set 'DEM fingering/Checkpoint interval=5' --output '${df_settled}' && ${df_cmd} --set 'DEM fingering/Resume from checkpoint=true' --output '${df_settled}' && cmp '${work}/dem_fingering_heavy_over_light/interface.csv' '${df_settled}/interface.csv'")
+set_tests_properties(e2e:dem_fingering_settled_checkpoint PROPERTIES FIXTURES_REQUIRED dem_fingering_reference)
