@@ -39,7 +39,9 @@
 #include <cmath>
 #include <ctime>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <random>
@@ -113,15 +115,36 @@ namespace
     return sys;
   }
 
+  /// FNV-1a over the bits of every particle's x, v, ω, force and torque:
+  /// two builds or thread counts that print the same hash computed the
+  /// same bits (the kinetic energies' 8 digits cannot say that).
+  std::uint64_t state_hash(const ParticleSet &p)
+  {
+    std::uint64_t h = 14695981039346656037ull;
+    const auto    mix = [&](const Vector3 &v) {
+      for (int k = 0; k < 3; ++k)
+        {
+          std::uint64_t bits;
+          std::memcpy(&bits, &v[k], sizeof bits);
+          for (int b = 0; b < 8; ++b)
+            h = (h ^ ((bits >> (8 * b)) & 0xffu)) * 1099511628211ull;
+        }
+    };
+    for (std::size_t i = 0; i < p.size(); ++i)
+      mix(p.x[i]), mix(p.v[i]), mix(p.omega[i]), mix(p.force[i]), mix(p.torque[i]);
+    return h;
+  }
+
   Throughput run_ours(const LammpsData &data, unsigned threads, std::size_t n_steps)
   {
     DemSystem    sys  = sphere_bed(data, threads);
     const Timing time = time_run(sys, n_steps);
     const Energy e    = sys.energy();
     std::printf("  ours, %u thread(s): %zu steps in %.2f s wall (%.2f s CPU), %zu list builds, "
-                "KE %.7e J, rotational KE %.7e J, %zu contacts, %zu lost\n",
+                "KE %.7e J, rotational KE %.7e J, %zu contacts, %zu lost, state %016llx\n",
                 threads, n_steps, time.wall, time.cpu, sys.n_neighbor_builds(), e.kinetic,
-                e.rotational, sys.contacts().size(), sys.lost_particles().size());
+                e.rotational, sys.contacts().size(), sys.lost_particles().size(),
+                static_cast<unsigned long long>(state_hash(sys.particles())));
     const double work = double(data.atoms.size()) * double(n_steps);
     return {work / time.wall, work / time.cpu};
   }

@@ -24,13 +24,15 @@ granular_module(dem         DEALII DEPENDS core io fluidization LIBS Eigen3::Eig
 # -O3 on top of deal.II's -O2, and sqrt without errno and no FP traps, so
 # that the batched contact law vectorises (src/dem/system_forces.cc). The
 # results are the same bits (no fast-math). Opt-in: code for the build
-# machine's CPU only (not portable; FMA contraction changes the last bits).
+# machine's CPU only (not portable), wider vectors for the same law; with
+# -ffp-contract=off, so that no multiply-add is fused and the results stay
+# the same bits as the portable build's.
 option(GRANULAR_DEM_NATIVE "Compile the DEM library with -march=native (not portable)" OFF)
 if(TARGET granular_dem)
   target_compile_options(granular_dem PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>
                          -fno-math-errno -fno-trapping-math)
   if(GRANULAR_DEM_NATIVE)
-    target_compile_options(granular_dem PRIVATE -march=native)
+    target_compile_options(granular_dem PRIVATE -march=native -ffp-contract=off)
   endif()
 endif()
 granular_module(cg          DEPENDS core io LIBS Eigen3::Eigen)
