@@ -32,7 +32,11 @@ REPORT_ONLY = "--report" in sys.argv
 # particles (n ~ 5.3 1/s, 400 mm bed) and the critical yield parameter
 # Y_c = 15.7 +- 1.98 (fig. 6.12). Each entry: (applies, label, figures).
 def thesis_gas(c):
-    """The thesis' U = 1.13 m/s is 0.95 U_mf of its heavy medium."""
+    """The thesis' U = 1.13 m/s is 0.95 U_mf of its heavy (frictional)
+    medium, and it kept that U when it changed mu_p: a configuration at the
+    U of another one is at the thesis' gas if that one is."""
+    if c["u_from"] is not None:
+        return thesis_gas(c["u_from"])
     return abs(c["u_over_umf"] - 0.95) < 0.01
 
 
@@ -106,11 +110,24 @@ def read_study(path):
         fail(f"{path}: no 'subsection Configuration N'")
     for n in names:
         c = {k[len(n) + 1:]: v for k, v in e.items() if k.startswith(n + "/")}
+        # The gas: a multiple of the bed's own U_mf,H, or the U that an
+        # earlier configuration's DEM runs had (the thesis' way of varying
+        # mu_p: one U for every friction).
+        u_from = None
+        if "Superficial velocity from" in c:
+            earlier = {d["name"]: d for d in study["configurations"]}
+            u_from = earlier.get(c["Superficial velocity from"])
+            if u_from is None:
+                fail(f"{path}, {n}/Superficial velocity from: '{c['Superficial velocity from']}' is not the Name "
+                     f"of an earlier configuration ({', '.join(earlier) or 'none'})")
+            if "Superficial velocity over U_mf" in c:
+                fail(f"{path}, {n}: set either 'Superficial velocity over U_mf' or 'Superficial velocity from'")
         study["configurations"].append({
             "name": c.get("Name", n.lower().replace(" ", "")),
             "width": number(c, "Width", f"{path}, {n}", 1e-3, 10),
             "friction": number(c, "Friction", f"{path}, {n}", 0, 10),
-            "u_over_umf": number(c, "Superficial velocity over U_mf", f"{path}, {n}", 0, 10),
+            "u_over_umf": None if u_from else number(c, "Superficial velocity over U_mf", f"{path}, {n}", 0, 10),
+            "u_from": u_from,
             "seeds": seed_list(c["Seeds"], f"{n}/Seeds") if "Seeds" in c else None,
             "gas_flow": c.get("Gas flow", "columns"),
         })
@@ -134,12 +151,19 @@ def calibration(study, friction, medium):
     return (os.path.join(out, "calibration.prm") if s is not None else None), s
 
 
-def dem_run(study, c, seed):
+def dem_run(study, c, seed, velocity=None):
+    """One seed of a configuration; velocity [m/s] where its U is that of
+    another configuration."""
     out = os.path.join(study["out"], "dem", f"{c['name']}-seed{seed}")
     settings = dict(study["dem_set"])
-    settings.update({"DEM fingering/Width": c["width"], "DEM fingering/Superficial velocity over U_mf": c["u_over_umf"],
-                     "DEM fingering/Seed": seed, "DEM/Species 1/Friction": c["friction"],
-                     "DEM/Species 2/Friction": c["friction"], "Yield criterion/Static friction": study["yield_mu_s"]})
+    settings.update({"DEM fingering/Width": c["width"], "DEM fingering/Seed": seed,
+                     "DEM/Species 1/Friction": c["friction"], "DEM/Species 2/Friction": c["friction"],
+                     "Yield criterion/Static friction": study["yield_mu_s"]})
+    if velocity is None:
+        settings["DEM fingering/Superficial velocity over U_mf"] = c["u_over_umf"]
+    else:
+        settings.update({"DEM fingering/Superficial velocity over U_mf": 0,
+                         "DEM fingering/Superficial velocity": f"{velocity:.6g}"})
     if c["gas_flow"] != "columns":  # only then: the column runs already made stay reusable
         settings["DEM fingering/Gas flow"] = c["gas_flow"]
     return run_scene(out, study["dem_prm"], settings, REPORT_ONLY, f"DEM {c['name']}, seed {seed}"), out
@@ -258,16 +282,31 @@ def compare(study):
     calibrations = {}
     for f in frictions:
         calibrations[f] = {m: calibration(study, f, m) for m in ("heavy", "light")}
+    velocities = {}  # configuration name -> mean U of its DEM runs [m/s]
     for c in study["configurations"]:
-        label = f"{c['name']}: l_x {1e3 * c['width']:g} mm, mu_p {c['friction']:g}, U/U_mf,H {c['u_over_umf']:g}"
+        velocity = None
+        if c["u_from"] is not None:
+            velocity = velocities.get(c["u_from"]["name"])
+            gas = f"U {velocity:.3f} m/s of {c['u_from']['name']}" if velocity else f"U of {c['u_from']['name']}"
+        else:
+            gas = f"U/U_mf,H {c['u_over_umf']:g}"
+        label = f"{c['name']}: l_x {1e3 * c['width']:g} mm, mu_p {c['friction']:g}, {gas}"
         if c["gas_flow"] != "columns":
             label += f", {c['gas_flow']} gas"
-        dem = [dem_run(study, c, seed) for seed in (c["seeds"] or study["seeds"])]
+        seeds = c["seeds"] or study["seeds"]
+        if c["u_from"] is not None and velocity is None:
+            dem = [(None, None)] * len(seeds)  # --report before that configuration ran
+        else:
+            dem = [dem_run(study, c, seed, velocity) for seed in seeds]
         dem_figures = [s for s, _ in dem if s is not None]
+        if dem_figures:
+            velocities[c["name"]] = statistics.mean(s["superficial_velocity_m_per_s"] for s in dem_figures)
         row, n_ok = over_seeds(dem_figures)
         rows.append([label, "DEM", n_ok, len(dem_figures)] + [cell(row[k]) for k in COLUMNS] + [
             f"U = {dem_figures[0]['superficial_velocity_m_per_s']:.3f} m/s, U/U_mf,L "
-            f"{dem_figures[0]['U_over_U_mf_light']:.3f}" if dem_figures else "not run"])
+            f"{dem_figures[0]['U_over_U_mf_light']:.3f}" +
+            (f", U/U_mf,H {dem_figures[0]['U_over_U_mf_heavy']:.3f}" if c["u_from"] is not None else "")
+            if dem_figures else "not run"])
         curves += [(c["name"], "DEM", out, s) for s, out in dem if s is not None]
 
         # The continuum has no counterpart of the DEM's gas flow: a
