@@ -5,11 +5,14 @@
  * @file
  * A small persistent pool of std::threads for the DEM loops. parallel_for
  * splits [0, n) into one contiguous chunk per thread and waits for all.
+ * Waiting threads poll for a short while (~0.1 ms) before they
+ * sleep: the rounds of a DEM step follow each other closely.
  * Results never depend on the number of threads as long as each index
  * writes only its own output (the DEM loops are written that way: per-pair
  * forces first, then per-particle sums in a fixed order).
  */
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
@@ -43,12 +46,12 @@ namespace granular::dem
     std::vector<std::thread> threads;
     std::mutex               mutex;
     std::condition_variable  start_cv, done_cv;
-    const Body              *task      = nullptr;
-    std::size_t              task_size = 0;
-    unsigned long            generation = 0;
-    unsigned                 pending    = 0;
-    bool                     stopping   = false;
-    std::exception_ptr       error;
+    const Body                *task      = nullptr;
+    std::size_t                task_size = 0;
+    std::atomic<unsigned long> generation{0}; ///< rounds started; a worker polls it
+    std::atomic<unsigned>      pending{0};    ///< workers' chunks not yet done; the caller polls it
+    std::atomic<bool>          stopping{false};
+    std::exception_ptr         error;
   };
 } // namespace granular::dem
 
