@@ -30,6 +30,7 @@
 // d/2; velocities uniform in +-0.1 m/s, no spin), then STEPS steps of the
 // reference model under gravity over the wall at z = 0 (0.6 s for 60000).
 #include <filesystem>
+#include <granular/core/fnv1a.h>
 #include <granular/dem/lammps_data.h>
 #include <granular/dem/system.h>
 #include <granular/dem/wall.h>
@@ -41,7 +42,6 @@
 #include <cstdio>
 #include <cstdint>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <random>
@@ -120,18 +120,13 @@ namespace
   /// same bits (the kinetic energies' 8 digits cannot say that).
   std::uint64_t state_hash(const ParticleSet &p)
   {
-    std::uint64_t h = 14695981039346656037ull;
-    const auto    mix = [&](const Vector3 &v) {
-      for (int k = 0; k < 3; ++k)
-        {
-          std::uint64_t bits;
-          std::memcpy(&bits, &v[k], sizeof bits);
-          for (int b = 0; b < 8; ++b)
-            h = (h ^ ((bits >> (8 * b)) & 0xffu)) * 1099511628211ull;
-        }
-    };
+    std::uint64_t h = granular::fnv1a_offset;
     for (std::size_t i = 0; i < p.size(); ++i)
-      mix(p.x[i]), mix(p.v[i]), mix(p.omega[i]), mix(p.force[i]), mix(p.torque[i]);
+      for (const auto *field : {&p.x, &p.v, &p.omega, &p.force, &p.torque})
+        {
+          const double c[3] = {(*field)[i].x(), (*field)[i].y(), (*field)[i].z()};
+          h = granular::fnv1a(c, sizeof c, h);
+        }
     return h;
   }
 

@@ -3,6 +3,7 @@
 #include "checkpoint_directory.h"
 
 #include <granular/core/errors.h>
+#include <granular/core/fnv1a.h>
 
 #include <cerrno>
 #include <cmath>
@@ -35,12 +36,11 @@ namespace granular::continuum::checkpoint
       std::ifstream in(file, std::ios::binary);
       if (!in)
         refuse(file, "cannot be read");
-      std::uint64_t h = 14695981039346656037ull;
+      std::uint64_t h = fnv1a_offset;
       char          buffer[1 << 16];
       while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
         {
-          for (std::streamsize i = 0; i < in.gcount(); ++i)
-            h = (h ^ static_cast<unsigned char>(buffer[i])) * 1099511628211ull;
+          h = fnv1a(buffer, std::size_t(in.gcount()), h);
           if (!in)
             break;
         }

@@ -3,6 +3,7 @@
 // the restarted run continues bit for bit; nothing is recomputed on load.
 #include <granular/dem/system.h>
 #include <granular/core/errors.h>
+#include <granular/core/fnv1a.h>
 #include <granular/io/atomic_file.h>
 
 #include <cstdint>
@@ -18,16 +19,7 @@ namespace granular::dem
     constexpr char          magic[8]   = {'G', 'R', 'D', 'E', 'M', 'C', 'K', 'P'};
     constexpr std::uint32_t byte_order = 0x01020304u;
 
-    std::uint64_t fnv1a(const std::string &data)
-    {
-      std::uint64_t h = 14695981039346656037ull;
-      for (const unsigned char c : data)
-        {
-          h ^= c;
-          h *= 1099511628211ull;
-        }
-      return h;
-    }
+    std::uint64_t fnv1a(const std::string &data) { return granular::fnv1a(data.data(), data.size()); }
 
     class Writer
     {

@@ -714,6 +714,13 @@ namespace granular
         r.save(x);
         sys.save_checkpoint(state_path, x);
       };
+      // A periodic checkpoint writes the series with it: a run killed without
+      // warning keeps them up to there.
+      const auto write_checkpoint_and_series = [&](const RunState &now) {
+        write_checkpoint(now);
+        if (ctx.is_root())
+          r.write_series(ctx.output_dir());
+      };
       if (!c.resume)
         {
           const cg::Snapshot first = calibration::dem_snapshot(sys);
@@ -727,11 +734,7 @@ namespace granular
           // them: the thesis' slab takes ~40 min to settle, which a run
           // stopped before its first periodic checkpoint would repeat.
           if (c.checkpoint_interval > 0)
-            {
-              write_checkpoint(run);
-              if (ctx.is_root())
-                r.write_series(ctx.output_dir());
-            }
+            write_checkpoint_and_series(run);
         }
       Progress progress("dem_fingering", c.end_time, ctx.is_root());
       const auto finish = [&] {
@@ -772,10 +775,7 @@ namespace granular
                   // The sample is complete: the resumed run starts the next one.
                   RunState next = run;
                   ++next.next_sample, next.done = 0;
-                  write_checkpoint(next);
-                  // The series with it: a run killed without warning keeps them up to here.
-                  if (ctx.is_root())
-                    r.write_series(ctx.output_dir());
+                  write_checkpoint_and_series(next);
                 }
             }
         }
