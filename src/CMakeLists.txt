@@ -22,17 +22,20 @@ granular_module(fluidization DEALII DEPENDS core)
 granular_module(dem         DEALII DEPENDS core io fluidization LIBS Eigen3::Eigen Threads::Threads)
 # The DEM force loop is the hot path of every DEM scene: the DEM library gets
 # -O3 on top of deal.II's -O2, and sqrt without errno and no FP traps, so
-# that the batched contact law vectorises (src/dem/system_forces.cc). The
-# results are the same bits (no fast-math). Opt-in: code for the build
-# machine's CPU only (not portable), wider vectors for the same law; with
-# -ffp-contract=off, so that no multiply-add is fused and the results stay
-# the same bits as the portable build's.
+# that the batched contact law vectorises (src/dem/system_forces.cc); no
+# fused multiply-add (-ffp-contract=off), so that the same code gives the
+# same bits whatever vector width it is compiled for. The hot loops are
+# compiled for AVX-512, AVX2 and the baseline and the widest the CPU has is
+# taken at start-up (src/dem/hot_path.h), so the portable build runs the
+# wide vectors too. Opt-in: the whole library for the build machine's CPU
+# only (not portable).
 option(GRANULAR_DEM_NATIVE "Compile the DEM library with -march=native (not portable)" OFF)
 if(TARGET granular_dem)
   target_compile_options(granular_dem PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>
-                         -fno-math-errno -fno-trapping-math)
+                         -fno-math-errno -fno-trapping-math -ffp-contract=off)
   if(GRANULAR_DEM_NATIVE)
-    target_compile_options(granular_dem PRIVATE -march=native -ffp-contract=off)
+    target_compile_options(granular_dem PRIVATE -march=native)
+    target_compile_definitions(granular_dem PRIVATE GRANULAR_DEM_NATIVE_BUILD)
   endif()
 endif()
 granular_module(cg          DEPENDS core io LIBS Eigen3::Eigen)

@@ -3,6 +3,8 @@
 #include <granular/dem/system.h>
 #include <granular/core/errors.h>
 
+#include "hot_path.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -287,6 +289,41 @@ namespace granular::dem
   // displacement check are one pass over the particles: each particle's
   // part needs only its own state, so the results are those of separate
   // passes, with one synchronisation of the threads instead of three.
+  struct DemSystem::KickDriftPass
+  {
+    DemSystem   &s;
+    const double half_dt, dt, limit, limit2;
+    const bool   built;
+
+    /// Particles [b, e): whether one left the box (`outside`) or moved
+    /// beyond the list's displacement limit (`moved`).
+    GRANULAR_DEM_HOT void run(std::size_t b, std::size_t e, std::vector<std::string> &offenders,
+                              char &outside, char &moved) const
+    {
+      ParticleSet  &p   = s.p;
+      const Domain &box = s.box;
+      for (std::size_t i = b; i < e; ++i)
+        {
+          if (!s.kick_one(i, half_dt, limit, offenders))
+            continue; // not moved: the step ends with the failure
+          if (!p.active[i]) // glued particles move with their (group) velocity, 0 unless set
+            continue;
+          for (int k = 0; k < 3; ++k) // x += dt v, on plain numbers (see kick_one())
+            p.x[i][k] += dt * p.v[i][k];
+          if (!box.needs_wrap(p.x[i])) // wrap() would change nothing
+            ;
+          else if (p.fixed[i])
+            box.wrap(p.x[i]); // a prescribed velocity is not remapped
+          else
+            box.wrap(p.x[i], p.v[i]);
+          if (!box.inside(p.x[i]))
+            outside = 1;
+          if (built && s.neighbors.moved_beyond(p, box, i, limit2))
+            moved = 1;
+        }
+    }
+  };
+
   void DemSystem::kick_drift(double half_dt, double dt)
   {
     const double limit = speed_limit(dt);
@@ -301,6 +338,7 @@ namespace granular::dem
       }
     const bool   built  = neighbors.built_for(p.size());
     const double limit2 = neighbors.displacement_limit2(box);
+    const KickDriftPass pass{*this, half_dt, dt, limit, limit2, built};
     const unsigned T = pool->size();
     std::vector<std::vector<std::string>> offenders(T);
     std::vector<char> outside(T, 0), moved(T, 0);
@@ -312,24 +350,7 @@ namespace granular::dem
     pool->parallel_for(by_owner ? T : p.size(), [&](std::size_t b, std::size_t e, unsigned thread) {
       if (by_owner)
         b = schedule.first[b], e = schedule.first[e];
-      for (std::size_t i = b; i < e; ++i)
-        {
-          if (!kick_one(i, half_dt, limit, offenders[thread]))
-            continue; // not moved: the step ends with the failure
-          if (!p.active[i]) // glued particles move with their (group) velocity, 0 unless set
-            continue;
-          p.x[i] += dt * p.v[i];
-          if (!box.needs_wrap(p.x[i])) // wrap() would change nothing
-            ;
-          else if (p.fixed[i])
-            box.wrap(p.x[i]); // a prescribed velocity is not remapped
-          else
-            box.wrap(p.x[i], p.v[i]);
-          if (!box.inside(p.x[i]))
-            outside[thread] = 1;
-          if (built && neighbors.moved_beyond(p, box, i, limit2))
-            moved[thread] = 1;
-        }
+      pass.run(b, e, offenders[thread], outside[thread], moved[thread]);
     });
     throw_if_too_fast(offenders, limit);
     list_checked = true;

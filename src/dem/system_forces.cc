@@ -10,6 +10,7 @@
 #include <granular/core/errors.h>
 
 #include "contact_law.h"
+#include "hot_path.h"
 
 #include <algorithm>
 #include <array>
@@ -25,7 +26,7 @@ namespace granular::dem
     constexpr std::uint32_t cross_flag = 1u << 31;
 
     /// Whether all three components are +0.0 (the bits of setZero()).
-    bool is_positive_zero(const Vector3 &v)
+    GRANULAR_DEM_INLINE bool is_positive_zero(const Vector3 &v)
     {
       return !std::signbit(v.x()) && !std::signbit(v.y()) && !std::signbit(v.z()) &&
              v.x() == 0.0 && v.y() == 0.0 && v.z() == 0.0;
@@ -52,7 +53,7 @@ namespace granular::dem
       /// Periodic length and half of it; not periodic: 0 and +inf (no shift ever).
       std::array<double, 3> length{}, half{{infinite, infinite, infinite}};
 
-      void separation(const double *xi, const double *xj, double *d) const
+      GRANULAR_DEM_INLINE void separation(const double *xi, const double *xj, double *d) const
       {
         for (int k = 0; k < 3; ++k)
           {
@@ -77,8 +78,8 @@ namespace granular::dem
 
     /// d = x_i - x_j, minimum image (Domain::minimum_image). Returns the
     /// Lees–Edwards image.
-    int separation(std::uint32_t i, std::uint32_t j, double *d,
-                   const PeriodicBox &box) const
+    GRANULAR_DEM_INLINE int separation(std::uint32_t i, std::uint32_t j, double *d,
+                                       const PeriodicBox &box) const
     {
       if (sheared)
         {
@@ -90,7 +91,7 @@ namespace granular::dem
       box.separation(p.x[i].data(), p.x[j].data(), d);
       return 0;
     }
-    int separation(std::uint32_t i, std::uint32_t j, double *d) const
+    GRANULAR_DEM_INLINE int separation(std::uint32_t i, std::uint32_t j, double *d) const
     {
       return separation(i, j, d, periodic);
     }
@@ -103,7 +104,7 @@ namespace granular::dem
      * Histories of contacts that ended are reset (history starts afresh).
      */
     template <class Index>
-    void classify(Index ks, std::size_t n, std::uint32_t hi, std::vector<std::uint32_t> &touch) const
+    GRANULAR_DEM_INLINE void classify(Index ks, std::size_t n, std::uint32_t hi, std::vector<std::uint32_t> &touch) const
     {
       touch.resize(n);
       std::uint32_t *out = touch.data();
@@ -163,7 +164,7 @@ namespace granular::dem
     };
 
     /// Adds touching pair k to the batch; false if it is full or of another species pair.
-    bool add(Batch &b, std::uint32_t k) const
+    GRANULAR_DEM_INLINE bool add(Batch &b, std::uint32_t k) const
     {
       const NeighborPair     &np = pairs[k];
       const auto              i = np.i, j = np.j;
@@ -198,7 +199,7 @@ namespace granular::dem
     }
 
     /// The contact law on every lane (overlap, normal, relative velocity, law).
-    void compute(Batch &b) const
+    GRANULAR_DEM_INLINE void compute(Batch &b) const
     {
       if (b.size == 0)
         return;
@@ -232,7 +233,7 @@ namespace granular::dem
 
     /// Lane l's result into its pair's slot and history; false (with a
     /// message) for an overlap explosion or coincident centres.
-    bool store(const Batch &b, std::size_t l, std::vector<std::string> &failures) const
+    GRANULAR_DEM_INLINE bool store(const Batch &b, std::size_t l, std::vector<std::string> &failures) const
     {
       const std::uint32_t k    = b.pair[l];
       PairResult         &slot = s.pair_results[k];
@@ -259,7 +260,7 @@ namespace granular::dem
     }
 
     /// The cross pairs cross[b .. e) into their slots (before any thread sums).
-    void cross_pairs(std::size_t b, std::size_t e, std::vector<std::uint32_t> &touch,
+    GRANULAR_DEM_HOT void cross_pairs(std::size_t b, std::size_t e, std::vector<std::uint32_t> &touch,
                      std::vector<std::string> &failures) const
     {
       const auto &cross = s.schedule.cross;
@@ -280,7 +281,7 @@ namespace granular::dem
 
     /// Body forces of particle i: the start of its sum. The torque slot
     /// collects Σ n × F over its pairs until finish().
-    void start(std::size_t i) const
+    GRANULAR_DEM_INLINE void start(std::size_t i) const
     {
       p.torque[i].setZero();
       if (!p.moving(i)) // lost: no force; glued: only the contact force, for group_force()
@@ -288,7 +289,8 @@ namespace granular::dem
           p.force[i].setZero();
           return;
         }
-      p.force[i] = p.mass[i] * s.config.gravity;
+      for (int k = 0; k < 3; ++k) // p.mass[i] * gravity, on plain numbers (as in finish())
+        p.force[i][k] = p.mass[i] * s.config.gravity[k];
       if (s.external)
         p.force[i] += s.external(p, i, s.t);
     }
@@ -297,7 +299,7 @@ namespace granular::dem
     // just stored in parts, which would stall store forwarding. `force` and
     // `n_cross_f` come from a slot or, for a pair computed here, straight
     // from its batch lane (the same numbers, not read back from memory).
-    void add_to_i(std::uint32_t i, const double *force, const double *n_cross_f) const
+    GRANULAR_DEM_INLINE void add_to_i(std::uint32_t i, const double *force, const double *n_cross_f) const
     {
       double *f = p.force[i].data(), *t = p.torque[i].data();
       for (int k = 0; k < 3; ++k)
@@ -306,7 +308,7 @@ namespace granular::dem
           t[k] += n_cross_f[k]; // torque -r_i n × F on both sides of the pair
         }
     }
-    void add_to_j(std::uint32_t j, const double *force, const double *n_cross_f) const
+    GRANULAR_DEM_INLINE void add_to_j(std::uint32_t j, const double *force, const double *n_cross_f) const
     {
       double *f = p.force[j].data(), *t = p.torque[j].data();
       for (int k = 0; k < 3; ++k)
@@ -316,7 +318,7 @@ namespace granular::dem
         }
     }
 
-    void wall_contact(std::size_t w, std::size_t i, Vector3 &f, Vector3 &tq,
+    GRANULAR_DEM_INLINE void wall_contact(std::size_t w, std::size_t i, Vector3 &f, Vector3 &tq,
                       std::vector<std::string> &failures) const
     {
       const PlaneWall &wall    = s.wall_list[w];
@@ -351,16 +353,19 @@ namespace granular::dem
 
     /// After all pairs of i: torque from Σ n × F, walls, checks; false if
     /// the force or torque is not finite.
-    bool finish(std::size_t i, std::vector<std::string> &failures) const
+    GRANULAR_DEM_INLINE bool finish(std::size_t i, std::vector<std::string> &failures) const
     {
       if (!p.moving(i))
         {
           p.torque[i].setZero();
           return true;
         }
-      Vector3 f  = p.force[i];
-      Vector3 tq = Vector3::Zero();
-      tq -= p.radius[i] * p.torque[i];
+      // On plain numbers (as Eigen's tq = 0 - r τ would be): an Eigen
+      // operation is a call that the wide clones of the loop cannot inline.
+      Vector3 f = p.force[i];
+      Vector3 tq;
+      for (int k = 0; k < 3; ++k)
+        tq[k] = 0.0 - p.radius[i] * p.torque[i][k];
       if (walls)
         for (std::size_t w = 0; w < s.wall_list.size(); ++w)
           wall_contact(w, i, f, tq, failures);
@@ -396,7 +401,7 @@ namespace granular::dem
     /// The touching pairs of `touch` (one chunk, ascending), computed in
     /// batches and added to their particles in order, cross pairs
     /// (computed before) in their places.
-    void own_pairs(const std::vector<std::uint32_t> &touch,
+    GRANULAR_DEM_INLINE void own_pairs(const std::vector<std::uint32_t> &touch,
                    std::vector<std::string> &pair_failures) const
     {
       Batch       batch;
@@ -432,7 +437,7 @@ namespace granular::dem
     }
 
     /// Everything thread t owns (see ForceSchedule), after the cross pairs.
-    void own(unsigned t, std::vector<std::uint32_t> &touch, std::vector<std::string> &pair_failures,
+    GRANULAR_DEM_HOT void own(unsigned t, std::vector<std::uint32_t> &touch, std::vector<std::string> &pair_failures,
              std::vector<std::string> &failures, std::vector<std::string> &too_fast) const
     {
       const ForceSchedule &sc = s.schedule;
@@ -452,7 +457,7 @@ namespace granular::dem
       // not finite is not kicked (the step ends with the failure and its
       // velocity stays finite).
       std::uint32_t done = lo;
-      const auto    close_below = [&](std::uint32_t complete) {
+      const auto    close_below = [&](std::uint32_t complete) GRANULAR_DEM_LAMBDA_INLINE {
         for (; done < complete; ++done)
           if (finish(done, failures) && s.half_kick > 0.0)
             s.kick_one(done, s.half_kick, s.kick_limit, too_fast);

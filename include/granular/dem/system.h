@@ -219,17 +219,27 @@ namespace granular::dem
       return config.max_speed > 0.0 ? config.max_speed : 0.2 * r_min / dt;
     }
     /// v += half_dt F/m (and the spin) of particle i; false (with a message
-    /// in `offenders`) if its speed is then above `limit` (or NaN). Inline:
-    /// it runs once per particle and half step.
-    bool kick_one(std::size_t i, double half_dt, double limit, std::vector<std::string> &offenders)
+    /// in `offenders`) if its speed is then above `limit` (or NaN). Always
+    /// inlined: it runs once per particle and half step, inside loops that
+    /// are compiled for several vector widths (src/dem/hot_path.h).
+    [[gnu::always_inline]] bool kick_one(std::size_t i, double half_dt, double limit, std::vector<std::string> &offenders)
     {
+      // On plain numbers, the arithmetic of Eigen's v += (h/m) F: an Eigen
+      // operation is a call that the wide clones of a loop cannot inline.
+      double *v = p.v[i].data();
       if (p.moving(i))
         {
-          p.v[i] += half_dt / p.mass[i] * p.force[i];
+          const double a = half_dt / p.mass[i];
+          for (int k = 0; k < 3; ++k)
+            v[k] += a * p.force[i][k];
           if (config.rotation)
-            p.omega[i] += half_dt / p.inertia(i) * p.torque[i];
+            {
+              const double b = half_dt / p.inertia(i);
+              for (int k = 0; k < 3; ++k)
+                p.omega[i][k] += b * p.torque[i][k];
+            }
         }
-      const double s = p.v[i].squaredNorm();
+      const double s = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
       if (p.active[i] && !(s <= limit * limit)) // also catches NaN
         return report_too_fast(i, offenders);
       return true;
@@ -241,6 +251,8 @@ namespace granular::dem
     /// ends with NumericalFailure after the pass), the lost-particle scan and
     /// the neighbour list's displacement check (`list_stale`).
     void kick_drift(double half_dt, double dt);
+    /// kick_drift() on a range of particles (system.cc).
+    struct KickDriftPass;
     void freeze_lost();
     void throw_if_failed(const std::vector<std::vector<std::string>> &per_thread,
                          const char *what) const;
