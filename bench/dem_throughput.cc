@@ -5,6 +5,7 @@
 //
 //   bench_dem_throughput DATA_FILE [N_STEPS=2000] [LIGGGHTS_DECK_DIR]
 //   bench_dem_throughput --scaling DATA_FILE [PARTICLE_STEPS=4e6] [--only N] [--threads T] [--kind K]
+//                        [--liggghts DECK_DIR]
 //   bench_dem_throughput --make-bed OUT_FILE [N=8000] [SEED=12345] [STEPS=60000]
 //
 // The first form prints particle-timesteps per second on 1 and 2 threads.
@@ -20,7 +21,10 @@
 // about PARTICLE_STEPS particle-steps after its neighbour list is built.
 // --only N keeps the points of N particles, --threads T those on T threads
 // and --kind spheres|disks those beds: one point alone, to profile it
-// (perf record) without the others.
+// (perf record) without the others. --liggghts DECK_DIR also runs LIGGGHTS
+// (1 rank, the deck's lig_bench.in) on each tiled sphere bed, written to a
+// temporary data file, for as many steps as our one-thread point, and
+// prints its cost beside ours: the peer's curve from the same run.
 //
 // --make-bed writes the settled bed of the reference case (the data file the
 // other two forms read; bench/liggghts/lig_settle.in is the same settling in
@@ -228,16 +232,23 @@ namespace
     return sys;
   }
 
-  void print_scaling(const char *what, DemSystem &sys, double particle_steps, unsigned threads)
+  std::size_t scaling_steps(std::size_t n, double particle_steps)
+  {
+    return std::max<std::size_t>(10, std::size_t(particle_steps / double(n)));
+  }
+
+  /// Prints the point and returns its µs of wall time per particle-step.
+  double print_scaling(const char *what, DemSystem &sys, double particle_steps, unsigned threads)
   {
     const std::size_t n     = sys.particles().size();
-    const std::size_t steps = std::max<std::size_t>(10, std::size_t(particle_steps / double(n)));
+    const std::size_t steps = scaling_steps(n, particle_steps);
     const Timing      time  = time_run(sys, steps);
     const double      work  = double(n) * double(steps);
     std::printf("  %-7s %7zu particles, %u thread(s): %5zu steps, %.3f us per particle-step "
                 "(%.3e particle-steps/s; per CPU second %.3e), %zu contacts\n",
                 what, n, threads, steps, 1e6 * time.wall / work, work / time.wall,
                 work / time.cpu, sys.contacts().size());
+    return 1e6 * time.wall / work;
   }
 
   /// Which points of the scaling run to time: all (0, "") or only N particles, T threads, one kind.
@@ -246,6 +257,7 @@ namespace
     std::size_t only_particles = 0;
     unsigned    only_threads   = 0;
     std::string only_kind;
+    std::string liggghts_deck; ///< run LIGGGHTS on the sphere beds too (if not empty)
 
     bool wants(const std::string &kind, std::size_t n, unsigned threads) const
     {
@@ -254,6 +266,27 @@ namespace
              (only_kind.empty() || kind == only_kind);
     }
   };
+
+  Throughput run_liggghts(const std::string &deck_dir, const std::string &data,
+                          std::size_t n_steps, std::size_t n_atoms);
+
+  /// LIGGGHTS on the bed of `sys` (written to a temporary data file), for
+  /// the steps of our point; prints its cost and our ratio to it.
+  void liggghts_scaling_point(const std::string &deck, const DemSystem &sys, double particle_steps,
+                              double ours_us)
+  {
+    const std::size_t n    = sys.particles().size();
+    const auto        file = std::filesystem::temp_directory_path() /
+                      ("granular_bench_tiled_" + std::to_string(n) + ".data");
+    write_lammps_data(file, sys);
+    const std::size_t steps = scaling_steps(n, particle_steps);
+    const Throughput  lig   = run_liggghts(deck, file.string(), steps, n);
+    std::filesystem::remove(file);
+    if (lig.wall > 0)
+      std::printf("  LIGGGHTS %6zu particles, 1 rank:      %5zu steps, %.3f us per particle-step "
+                  "(%.3e particle-steps/s); ours on 1 thread %.2fx LIGGGHTS\n",
+                  n, steps, 1e6 / lig.wall, lig.wall, (1e6 / lig.wall) / ours_us);
+  }
 
   void scaling(const LammpsData &data, double particle_steps, const ScalingSelection &selection)
   {
@@ -264,8 +297,14 @@ namespace
       for (const unsigned threads : {1u, 2u})
         if (selection.wants("spheres", data.atoms.size() * std::size_t(t[0] * t[1]), threads))
           {
-            DemSystem sys = sphere_bed(tiled(data, t[0], t[1]), threads);
-            print_scaling("spheres", sys, particle_steps, threads);
+            DemSystem    sys = sphere_bed(tiled(data, t[0], t[1]), threads);
+            const double us  = print_scaling("spheres", sys, particle_steps, threads);
+            if (threads == 1 && !selection.liggghts_deck.empty())
+              {
+                // The same bed for LIGGGHTS: the state before our timed steps.
+                DemSystem fresh = sphere_bed(tiled(data, t[0], t[1]), 1);
+                liggghts_scaling_point(selection.liggghts_deck, fresh, particle_steps, us);
+              }
           }
     const int disks[3][2] = {{100, 80}, {320, 200}, {800, 640}};
     for (const auto &b : disks)
@@ -334,7 +373,7 @@ int main(int argc, char **argv)
   if (argc < 2 + int(scale || bed))
     {
       std::cerr << "usage: " << argv[0] << " DATA_FILE [N_STEPS] [LIGGGHTS_DECK_DIR]\n"
-                << "       " << argv[0] << " --scaling DATA_FILE [PARTICLE_STEPS] [--only N] [--threads T] [--kind spheres|disks]\n"
+                << "       " << argv[0] << " --scaling DATA_FILE [PARTICLE_STEPS] [--only N] [--threads T] [--kind spheres|disks] [--liggghts DECK_DIR]\n"
                 << "       " << argv[0] << " --make-bed OUT_FILE [N=8000] [SEED=12345] [STEPS=60000]\n";
       return 2;
     }
@@ -357,6 +396,8 @@ int main(int argc, char **argv)
                 selection.only_threads = unsigned(std::stoul(argv[++a]));
               else if (arg == "--kind" && a + 1 < argc)
                 selection.only_kind = argv[++a];
+              else if (arg == "--liggghts" && a + 1 < argc)
+                selection.liggghts_deck = std::filesystem::absolute(argv[++a]).string();
               else
                 particle_steps = std::stod(arg);
             }

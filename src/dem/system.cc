@@ -402,7 +402,18 @@ namespace granular::dem
 
   void DemSystem::run(std::size_t n_steps)
   {
+    // Only the last step's pair forces can be seen (contacts(), checkpoints):
+    // the steps before leave the own pairs' slots unwritten, which saves a
+    // store per contact (13 % of a step at 5e5 spheres: docs/bench/liggghts.md).
+    struct KeepForcesAgain
+    {
+      bool &keep;
+      ~KeepForcesAgain() { keep = true; } // also if a step throws
+    } again{keep_pair_forces};
     for (std::size_t s = 0; s < n_steps; ++s)
-      step();
+      {
+        keep_pair_forces = s + 1 == n_steps;
+        step();
+      }
   }
 } // namespace granular::dem

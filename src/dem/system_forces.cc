@@ -231,9 +231,11 @@ namespace granular::dem
         }
     }
 
-    /// Lane l's result into its pair's slot and history; false (with a
-    /// message) for an overlap explosion or coincident centres.
-    GRANULAR_DEM_INLINE bool store(const Batch &b, std::size_t l, std::vector<std::string> &failures) const
+    /// Lane l's result into its pair's history and, if `keep_force`, its
+    /// slot; false (with a message) for an overlap explosion or coincident
+    /// centres.
+    GRANULAR_DEM_INLINE bool store(const Batch &b, std::size_t l, std::vector<std::string> &failures,
+                                   bool keep_force) const
     {
       const std::uint32_t k    = b.pair[l];
       PairResult         &slot = s.pair_results[k];
@@ -254,8 +256,11 @@ namespace granular::dem
         }
       double *h = pairs[k].history.data(), *f = slot.force.data(), *t = slot.n_cross_f.data();
       h[0] = b.hx[l], h[1] = b.hy[l], h[2] = b.hz[l];
-      f[0] = b.fx[l], f[1] = b.fy[l], f[2] = b.fz[l];
-      t[0] = b.tx[l], t[1] = b.ty[l], t[2] = b.tz[l];
+      if (keep_force)
+        {
+          f[0] = b.fx[l], f[1] = b.fy[l], f[2] = b.fz[l];
+          t[0] = b.tx[l], t[1] = b.ty[l], t[2] = b.tz[l];
+        }
       return true;
     }
 
@@ -275,7 +280,7 @@ namespace granular::dem
             ++next;
           compute(batch);
           for (std::size_t l = 0; l < batch.size; ++l)
-            store(batch, l, failures);
+            store(batch, l, failures, true); // read by both particles' owners
         }
     }
 
@@ -422,7 +427,7 @@ namespace granular::dem
                   const PairResult &r = s.pair_results[k];
                   add_to_i(pairs[k].i, r.force.data(), r.n_cross_f.data());
                 }
-              else if (store(batch, l, pair_failures))
+              else if (store(batch, l, pair_failures, s.keep_pair_forces))
                 {
                   const double f[3] = {batch.fx[l], batch.fy[l], batch.fz[l]};
                   const double t[3] = {batch.tx[l], batch.ty[l], batch.tz[l]};

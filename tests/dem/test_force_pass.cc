@@ -18,7 +18,7 @@ namespace
   /// A periodic hexagonal bed of 64 x 60 disks in contact (overlap 1e-5 m,
   /// as in bench/dem_throughput.cc) with random velocities and spins, 400
   /// steps: 11 520 contacts, several chunks of pairs on every thread.
-  ParticleSet shaken_bed(unsigned threads, std::size_t &n_contacts)
+  DemSystem shaken_bed_system(unsigned threads)
   {
     const double d = 5e-3, a = d - 1e-5, row = a * std::sqrt(3.0) / 2.0;
     const int    n_x = 64, n_y = 60;
@@ -40,6 +40,12 @@ namespace
       for (int c = 0; c < n_x; ++c)
         sys.add_particle(0, 0.5 * d, Vector3((c + 0.5 * (r % 2) + 0.25) * a, (r + 0.5) * row, 0.0),
                          Vector3(0.05 * u(rng), 0.05 * u(rng), 0.0), Vector3(0.0, 0.0, 20.0 * u(rng)));
+    return sys;
+  }
+
+  ParticleSet shaken_bed(unsigned threads, std::size_t &n_contacts)
+  {
+    DemSystem sys = shaken_bed_system(threads);
     sys.run(400);
     n_contacts = sys.contacts().size();
     return sys.particles();
@@ -68,4 +74,32 @@ TEST_CASE("The chunked force pass gives the same bits on 1, 2 and 3 threads", "[
       CHECK(max_dw == 0.0);
     }
   CHECK(contacts > 2000); // a dense bed, not a dispersed one
+}
+
+// run(n) writes the contacts' forces only in its last step (the only one an
+// observer can read); they must be those that n calls of step() leave.
+TEST_CASE("After run(n) the contact forces are those of n single steps", "[dem][threads]")
+{
+  for (const unsigned threads : {1u, 2u})
+    {
+      DemSystem by_run = shaken_bed_system(threads), by_step = shaken_bed_system(threads);
+      by_run.run(0); // nothing
+      by_run.run(399);
+      by_run.run(1);
+      by_run.run(100);
+      for (int s = 0; s < 500; ++s)
+        by_step.step();
+      const auto a = by_run.contacts(), b = by_step.contacts();
+      REQUIRE(a.size() == b.size());
+      double max_df = 0;
+      for (std::size_t c = 0; c < a.size(); ++c)
+        {
+          CHECK(a[c].id1 == b[c].id1);
+          CHECK(a[c].id2 == b[c].id2);
+          max_df = std::max(max_df, (a[c].force - b[c].force).norm());
+        }
+      INFO(threads << " thread(s), " << a.size() << " contacts: max |dF| " << max_df << " N");
+      CHECK(max_df == 0.0);
+      CHECK(a.size() > 2000);
+    }
 }

@@ -282,6 +282,11 @@ namespace granular::dem
       bool    touching;
     };
     std::vector<PairResult> pair_results;
+    /// Whether this evaluation writes the forces of the pairs one thread
+    /// sums alone into their slots (the cross pairs' slots are always
+    /// written: both owners read them). run() clears it for all but its
+    /// last step, whose forces are the only ones an observer can read.
+    bool keep_pair_forces = true;
 
     /**
      * Which thread sums which forces. Thread t owns the particles
