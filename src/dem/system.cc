@@ -403,8 +403,9 @@ namespace granular::dem
   void DemSystem::run(std::size_t n_steps)
   {
     // Only the last step's pair forces can be seen (contacts(), checkpoints):
-    // the steps before leave the own pairs' slots unwritten, which saves a
-    // store per contact (13 % of a step at 5e5 spheres: docs/bench/liggghts.md).
+    // the steps before leave the own pairs' slots unwritten, which saves two
+    // vector stores per contact (about 10 % of a step at 5e5 spheres:
+    // docs/bench/liggghts.md).
     struct KeepForcesAgain
     {
       bool &keep;

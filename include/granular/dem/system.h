@@ -273,8 +273,10 @@ namespace granular::dem
     std::unique_ptr<ThreadPool>   pool;
     ExternalForce                 external;
 
-    /// Result of one neighbour pair in the last force evaluation: one cache
-    /// line, read back by both particles. Torques are -r n × F on each side.
+    /// Result of one neighbour pair in the last force evaluation that wrote
+    /// it (every one for a cross pair; see keep_pair_forces), read back by
+    /// both particles' owners and by the observers. Torques are -r n × F on
+    /// each side.
     struct PairResult
     {
       Vector3 force;       ///< [N] on particle i
