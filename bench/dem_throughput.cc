@@ -34,7 +34,6 @@
 // d/2; velocities uniform in +-0.1 m/s, no spin), then STEPS steps of the
 // reference model under gravity over the wall at z = 0 (0.6 s for 60000).
 #include <filesystem>
-#include <granular/core/fnv1a.h>
 #include <granular/dem/lammps_data.h>
 #include <granular/dem/system.h>
 #include <granular/dem/wall.h>
@@ -117,21 +116,6 @@ namespace
     sys.add_wall(PlaneWall{});
     add_particles(sys, data);
     return sys;
-  }
-
-  /// FNV-1a over the bits of every particle's x, v, ω, force and torque:
-  /// two builds or thread counts that print the same hash computed the
-  /// same bits (the kinetic energies' 8 digits cannot say that).
-  std::uint64_t state_hash(const ParticleSet &p)
-  {
-    std::uint64_t h = granular::fnv1a_offset;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      for (const auto *field : {&p.x, &p.v, &p.omega, &p.force, &p.torque})
-        {
-          const double c[3] = {(*field)[i].x(), (*field)[i].y(), (*field)[i].z()};
-          h = granular::fnv1a(c, sizeof c, h);
-        }
-    return h;
   }
 
   Throughput run_ours(const LammpsData &data, unsigned threads, std::size_t n_steps)
@@ -297,14 +281,11 @@ namespace
       for (const unsigned threads : {1u, 2u})
         if (selection.wants("spheres", data.atoms.size() * std::size_t(t[0] * t[1]), threads))
           {
-            DemSystem    sys = sphere_bed(tiled(data, t[0], t[1]), threads);
-            const double us  = print_scaling("spheres", sys, particle_steps, threads);
-            if (threads == 1 && !selection.liggghts_deck.empty())
-              {
-                // The same bed for LIGGGHTS: the state before our timed steps.
-                DemSystem fresh = sphere_bed(tiled(data, t[0], t[1]), 1);
-                liggghts_scaling_point(selection.liggghts_deck, fresh, particle_steps, us);
-              }
+            const LammpsData bed = tiled(data, t[0], t[1]);
+            DemSystem        sys = sphere_bed(bed, threads);
+            const double     us  = print_scaling("spheres", sys, particle_steps, threads);
+            if (threads == 1 && !selection.liggghts_deck.empty()) // the bed before our steps
+              liggghts_scaling_point(selection.liggghts_deck, sphere_bed(bed, 1), particle_steps, us);
           }
     const int disks[3][2] = {{100, 80}, {320, 200}, {800, 640}};
     for (const auto &b : disks)

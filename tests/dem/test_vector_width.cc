@@ -12,7 +12,6 @@
 // purpose, the expected hash changes: record the new one with a baseline
 // build (configure with -DCMAKE_CXX_FLAGS=-DGRANULAR_DEM_NATIVE_BUILD, run
 // this test, take the hash it prints) and check the wide build against it.
-#include <granular/core/fnv1a.h>
 #include <granular/dem/system.h>
 #include <granular/dem/wall.h>
 
@@ -56,15 +55,6 @@ namespace
                            0.3 * Vector3(u(rng), u(rng), u(rng)), 30.0 * Vector3(u(rng), u(rng), u(rng)));
     sys.run(8000);
     return sys;
-  }
-
-  std::uint64_t state_hash(const ParticleSet &p)
-  {
-    std::uint64_t h = granular::fnv1a_offset;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      for (const Vector3 *v : {&p.x[i], &p.v[i], &p.omega[i], &p.force[i], &p.torque[i]})
-        h = granular::fnv1a(v->data(), 3 * sizeof(double), h);
-    return h;
   }
 } // namespace
 

@@ -9,6 +9,7 @@
  * of a system (no reordering), which the contact history relies on.
  */
 
+#include <granular/core/fnv1a.h>
 #include <granular/dem/contact_geometry.h>
 
 #include <cstdint>
@@ -60,6 +61,19 @@ namespace granular::dem
     double contact_mass(std::size_t i) const { return fixed[i] ? infinite : mass[i]; }
     bool   moving(std::size_t i) const { return active[i] && !fixed[i]; }
   };
+
+  /// FNV-1a over the bits of every particle's x, v, ω, force and torque (in
+  /// that order, particle by particle): two builds, vector widths or thread
+  /// counts that give the same hash computed the same bits, which a printed
+  /// energy's digits cannot say (the DEM benchmark and tests print it).
+  inline std::uint64_t state_hash(const ParticleSet &p)
+  {
+    std::uint64_t h = fnv1a_offset;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (const auto *field : {&p.x, &p.v, &p.omega, &p.force, &p.torque})
+        h = fnv1a((*field)[i].data(), 3 * sizeof(double), h);
+    return h;
+  }
 } // namespace granular::dem
 
 #endif
