@@ -5,7 +5,7 @@
 //
 //   bench_dem_throughput DATA_FILE [N_STEPS=2000] [LIGGGHTS_DECK_DIR]
 //   bench_dem_throughput --scaling DATA_FILE [PARTICLE_STEPS=4e6] [--only N] [--threads T] [--kind K]
-//                        [--liggghts DECK_DIR]
+//                        [--liggghts DECK_DIR] [--prefetch auto|on|off]
 //   bench_dem_throughput --make-bed OUT_FILE [N=8000] [SEED=12345] [STEPS=60000]
 //
 // The first form prints particle-timesteps per second on 1 and 2 threads.
@@ -14,8 +14,10 @@
 // ratio to it.
 //
 // --scaling prints the cost per particle-step on 1 and 2 threads against
-// the number of particles: the bed of DATA_FILE tiled 1, 2 x 4 and 8 x 8
-// times in x and y (8e3, 6.4e4, 5.12e5 spheres for the reference bed), and
+// the number of particles: the bed of DATA_FILE tiled 1, 2 x 4, 4 x 4, 6 x 6
+// and 8 x 8 times in x and y (8e3, 6.4e4, 1.28e5, 2.88e5, 5.12e5 spheres
+// for the reference bed: the two between show where the prefetch of the
+// pairs' particles starts to pay, DemSettings::prefetch), and
 // a static hexagonal bed of 2D disks (same material, d = 5 mm, periodic in x
 // and y, overlap 1e-5 m, no gravity) of about the same sizes. Each point runs
 // about PARTICLE_STEPS particle-steps after its neighbour list is built.
@@ -25,6 +27,7 @@
 // (1 rank, the deck's lig_bench.in) on each tiled sphere bed, written to a
 // temporary data file, for as many steps as our one-thread point, and
 // prints its cost beside ours: the peer's curve from the same run.
+// --prefetch sets DemSettings::prefetch for our points (default auto).
 //
 // --make-bed writes the settled bed of the reference case (the data file the
 // other two forms read; bench/liggghts/lig_settle.in is the same settling in
@@ -70,9 +73,13 @@ namespace
     double wall = 0, cpu = 0; ///< particle-timesteps per wall second and per CPU second
   };
 
+  /// --prefetch of the scaling run (the other forms keep the default).
+  DemSettings::Prefetch prefetch_mode = DemSettings::Prefetch::automatic;
+
   DemSettings reference_settings(unsigned threads)
   {
     DemSettings set;
+    set.prefetch  = prefetch_mode;
     set.time_step = 1e-5;
     set.skin      = 1e-3;
     set.threads   = threads;
@@ -229,9 +236,9 @@ namespace
     const Timing      time  = time_run(sys, steps);
     const double      work  = double(n) * double(steps);
     std::printf("  %-7s %7zu particles, %u thread(s): %5zu steps, %.3f us per particle-step "
-                "(%.3e particle-steps/s; per CPU second %.3e), %zu contacts\n",
+                "(%.3e particle-steps/s; per CPU second %.3e), %zu contacts, prefetch %s\n",
                 what, n, threads, steps, 1e6 * time.wall / work, work / time.wall,
-                work / time.cpu, sys.contacts().size());
+                work / time.cpu, sys.contacts().size(), sys.prefetching() ? "on" : "off");
     return 1e6 * time.wall / work;
   }
 
@@ -276,7 +283,7 @@ namespace
   {
     std::printf("DEM cost per particle-step against the number of particles "
                 "(load average %s)\n", load_average().c_str());
-    const int tiles[3][2] = {{1, 1}, {2, 4}, {8, 8}};
+    const int tiles[][2] = {{1, 1}, {2, 4}, {4, 4}, {6, 6}, {8, 8}};
     for (const auto &t : tiles)
       for (const unsigned threads : {1u, 2u})
         if (selection.wants("spheres", data.atoms.size() * std::size_t(t[0] * t[1]), threads))
@@ -354,7 +361,7 @@ int main(int argc, char **argv)
   if (argc < 2 + int(scale || bed))
     {
       std::cerr << "usage: " << argv[0] << " DATA_FILE [N_STEPS] [LIGGGHTS_DECK_DIR]\n"
-                << "       " << argv[0] << " --scaling DATA_FILE [PARTICLE_STEPS] [--only N] [--threads T] [--kind spheres|disks] [--liggghts DECK_DIR]\n"
+                << "       " << argv[0] << " --scaling DATA_FILE [PARTICLE_STEPS] [--only N] [--threads T] [--kind spheres|disks] [--liggghts DECK_DIR] [--prefetch auto|on|off]\n"
                 << "       " << argv[0] << " --make-bed OUT_FILE [N=8000] [SEED=12345] [STEPS=60000]\n";
       return 2;
     }
@@ -379,6 +386,15 @@ int main(int argc, char **argv)
                 selection.only_kind = argv[++a];
               else if (arg == "--liggghts" && a + 1 < argc)
                 selection.liggghts_deck = std::filesystem::absolute(argv[++a]).string();
+              else if (arg == "--prefetch" && a + 1 < argc)
+                {
+                  const std::string mode = argv[++a];
+                  if (mode != "auto" && mode != "on" && mode != "off")
+                    throw std::invalid_argument("--prefetch " + mode + ": must be auto, on or off");
+                  prefetch_mode = mode == "on"    ? DemSettings::Prefetch::on
+                                  : mode == "off" ? DemSettings::Prefetch::off
+                                                  : DemSettings::Prefetch::automatic;
+                }
               else
                 particle_steps = std::stod(arg);
             }

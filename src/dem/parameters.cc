@@ -58,6 +58,10 @@ namespace granular::dem
       prm.declare_entry("Skin", "1e-3", Double(1e-12, 1),
                         "[m] Verlet skin; default 1 mm as in the LIGGGHTS reference case.");
       prm.declare_entry("Threads", "1", Integer(1, 256), "[-] Number of std::threads.");
+      prm.declare_entry("Prefetch", "auto", Selection("auto|on|off"),
+                        "[-] Whether the force pass prefetches the particles of the pairs ahead: "
+                        "auto = when a step streams more than 64 MiB (about 2e5 spheres), where it "
+                        "is 10-15 % faster; below, it costs a few per cent. Same results either way.");
       prm.declare_entry("Rotation", "true", Bool(), "[-] Integrate angular velocities.");
       prm.declare_entry("Dimension", "3", Integer(2, 3),
                         "[-] 3, or 2 for particles confined to the plane z = 0 (LIGGGHTS enforce2d); "
@@ -143,6 +147,9 @@ namespace granular::dem
     settings.characteristic_velocity = prm.get_double("Characteristic velocity");
     settings.skin                    = prm.get_double("Skin");
     settings.threads                 = unsigned(prm.get_integer("Threads"));
+    settings.prefetch                = prm.get("Prefetch") == "on"    ? DemSettings::Prefetch::on
+                                       : prm.get("Prefetch") == "off" ? DemSettings::Prefetch::off
+                                                                      : DemSettings::Prefetch::automatic;
     settings.rotation                = prm.get_bool("Rotation");
     settings.dimension               = prm.get_integer("Dimension");
     settings.disks                   = prm.get("Two-dimensional particles") == "disks";

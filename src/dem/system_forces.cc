@@ -41,6 +41,7 @@ namespace granular::dem
     ParticleSet              &p;
     std::vector<NeighborPair> &pairs;
     const bool                walls = !s.wall_list.empty();
+    const bool                prefetch = s.prefetch_j;
 
     const bool                sheared = s.box.shear.active;
 
@@ -96,6 +97,27 @@ namespace granular::dem
       return separation(i, j, d, periodic);
     }
 
+    /// Asks for particle j's lines of everything a pair reads or adds to:
+    /// in a bed larger than the caches, a pair's j is mostly a miss, and
+    /// the hardware cannot guess it (it comes from the pair list).
+    GRANULAR_DEM_INLINE void prefetch_particle(std::uint32_t j) const
+    {
+      __builtin_prefetch(p.x[j].data());
+      __builtin_prefetch(p.v[j].data());
+      __builtin_prefetch(p.omega[j].data());
+      __builtin_prefetch(&p.radius[j]);
+      __builtin_prefetch(&p.species[j]);
+      __builtin_prefetch(&s.inverse_radius[j]);
+      __builtin_prefetch(&s.inverse_mass[j]);
+      __builtin_prefetch(p.force[j].data(), 1);
+      __builtin_prefetch(p.torque[j].data(), 1);
+    }
+
+    /// How many listed pairs ahead prefetch_particle() runs: far enough for
+    /// a miss to arrive (at 5.12e5 spheres 32 and 64 measured alike, 128
+    /// a little slower).
+    static constexpr std::size_t prefetch_distance = 32;
+
     /**
      * First pass over pairs ks[0 .. n): which touch (or have coincident
      * centres, reported in the second pass). Appends them to `touch` in
@@ -115,6 +137,8 @@ namespace granular::dem
       for (std::size_t c = 0; c < n; ++c)
         {
           const std::uint32_t k  = ks(c);
+          if (prefetch && c + prefetch_distance < n)
+            prefetch_particle(pairs[ks(c + prefetch_distance)].j);
           NeighborPair       &np = pairs[k];
           double              d[3];
           separation(np.i, np.j, d, box);
@@ -553,6 +577,12 @@ namespace granular::dem
     touching_flags.resize(neighbors.pairs.size());
     update_schedule();
     const std::size_t n = p.size();
+    // What a step streams: the particle arrays the passes read and write,
+    // and each listed pair with its flag.
+    const std::size_t streamed = n * (5 * sizeof(Vector3) + 4 * sizeof(double) + sizeof(int) + 2) +
+                                 neighbors.pairs.size() * (sizeof(NeighborPair) + 1);
+    prefetch_j = config.prefetch == DemSettings::Prefetch::on ||
+                 (config.prefetch == DemSettings::Prefetch::automatic && streamed > prefetch_threshold_bytes);
     if (!forces_valid || inverse_radius.size() != n) // the particles may have changed
       {
         inverse_radius.resize(n);

@@ -85,11 +85,12 @@ namespace granular
 
     /// Entries a resumed run may set otherwise than the run that wrote the
     /// checkpoint: how long it runs, how often it writes snapshots and
-    /// checkpoints, on how many threads (the same bits on any number) —
-    /// not what it computes up to the checkpoint.
+    /// checkpoints, on how many threads and whether it prefetches (the same
+    /// bits either way) — not what it computes up to the checkpoint.
     const std::vector<std::string> resumable_entries = {
       "DEM fingering/End time", "DEM fingering/Resume from checkpoint", "DEM fingering/Checkpoint interval",
-      "DEM fingering/Snapshot interval", "DEM fingering/Snapshots", "DEM/Threads", "Output directory"};
+      "DEM fingering/Snapshot interval", "DEM fingering/Snapshots", "DEM/Threads", "DEM/Prefetch",
+      "Output directory"};
 
     const char *state_file      = "dem-fingering-state.ckp";
     const char *parameters_file = "dem-fingering-state-parameters.txt";
@@ -209,7 +210,7 @@ namespace granular
       prm.declare_entry("Resume from checkpoint", "false", Bool(),
                         "[-] Continue the run whose checkpoint is in the output directory, to a later End time; "
                         "the result equals the uninterrupted run's. Only End time, the snapshot and checkpoint "
-                        "intervals and DEM/Threads may differ from the run that wrote it.");
+                        "intervals, DEM/Threads and DEM/Prefetch may differ from the run that wrote it.");
       declare_fingering_fit_parameters(prm);
       prm.declare_entry("Seed", "1", Integer(0, 1 << 30), "[-] Random seed of the insertion.");
       prm.declare_entry("Dump files", "", Patterns::Anything(),

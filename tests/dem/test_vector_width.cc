@@ -6,7 +6,8 @@
 // state's bits with the one a build without the wide code gave
 // (GRANULAR_DEM_NATIVE_BUILD defined, no -march: SSE2 only). On a machine
 // with AVX-512 it checks that path against the baseline, on one with AVX2
-// that one, on 1 and 2 threads.
+// that one, on 1 and 2 threads. The prefetch of the pairs' particles
+// (DemSettings::prefetch) must not change a bit either.
 //
 // If the arithmetic of the contact law or the integrator is changed on
 // purpose, the expected hash changes: record the new one with a baseline
@@ -29,7 +30,7 @@ namespace
   /// frictional wall, periodic in x and y, random velocities and spins,
   /// falling under gravity: 8000 steps of the reference model of
   /// bench/dem_throughput.cc (Hertz, Mindlin, Coulomb, e = 0.88).
-  DemSystem falling_bed(unsigned threads)
+  DemSystem falling_bed(unsigned threads, DemSettings::Prefetch prefetch = DemSettings::Prefetch::automatic)
   {
     const double d = 5e-3, a = d + 1e-4, L = 10 * a;
     Domain       box;
@@ -40,6 +41,7 @@ namespace
     set.time_step = 1e-5;
     set.skin      = 1e-3;
     set.threads   = threads;
+    set.prefetch  = prefetch;
     Material  glass; // rho = 2500, E = 5e7, nu = 0.3, e = 0.88, mu = 0.5 (the defaults)
     DemSystem sys(box, {glass}, SpringCoefficients{},
                   {"hertz/material", "hertz/liggghts", "mindlin", "coulomb"}, set);
@@ -70,4 +72,19 @@ TEST_CASE("The wide-vector force pass gives the baseline build's bits", "[dem][t
       CHECK(sys.contacts().size() > 1000); // the bed has come into contact
       CHECK(hash == 0xdf80ac3b16310d6dull);
     }
+}
+
+TEST_CASE("Prefetching the pairs' particles changes no bit", "[dem][threads]")
+{
+  using Prefetch = DemSettings::Prefetch;
+  // The bed is far below the automatic threshold: no prefetch unless asked.
+  CHECK_FALSE(falling_bed(1).prefetching());
+  for (const unsigned threads : {1u, 2u})
+    for (const Prefetch mode : {Prefetch::on, Prefetch::off})
+      {
+        const DemSystem sys = falling_bed(threads, mode);
+        INFO(threads << " thread(s), prefetch " << (mode == Prefetch::on ? "on" : "off"));
+        CHECK(sys.prefetching() == (mode == Prefetch::on));
+        CHECK(state_hash(sys.particles()) == 0xdf80ac3b16310d6dull);
+      }
 }

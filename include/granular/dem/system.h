@@ -58,6 +58,18 @@ namespace granular::dem
     int      gradient_direction = 2;        ///< g (2 = z)
     double   max_overlap_fraction = 0.25;   ///< of the smaller radius
     double   max_speed = 0.0;               ///< [m/s]; 0 = 0.2 r_min / dt (one step moves < r_min/5)
+    /// Whether the force pass prefetches the particles of the pairs ahead
+    /// of the one it computes. It pays once the particles and their pairs
+    /// outgrow the last-level cache, and costs a few per cent while they
+    /// fit; `automatic` turns it on above prefetch_threshold_bytes (an
+    /// estimate of what one step streams). Results are the same bits either way.
+    enum class Prefetch
+    {
+      automatic,
+      on,
+      off
+    };
+    Prefetch prefetch = Prefetch::automatic;
   };
 
   /// Force [N] on particle i at time t (e.g. gas drag). Called concurrently
@@ -163,6 +175,13 @@ namespace granular::dem
     const std::vector<Material> &species() const { return materials; }
     const DemSettings           &settings() const { return config; }
     std::size_t                  n_neighbor_builds() const { return neighbors.n_builds; }
+    /// Whether the last force evaluation prefetched (DemSettings::prefetch).
+    bool                         prefetching() const { return prefetch_j; }
+    /// Above this estimate of the bytes a step streams (particles and
+    /// pairs), Prefetch::automatic prefetches: twice the 32 MiB last-level
+    /// cache of a server core complex. Measured on such a machine, the
+    /// crossover lies between 1.3e5 and 2.9e5 spheres (docs/theory/dem.md §3).
+    static constexpr std::size_t prefetch_threshold_bytes = std::size_t(64) << 20;
 
     /// Ids of particles that left a non-periodic direction of the box (frozen since).
     const std::vector<std::int64_t> &lost_particles() const { return lost; }
@@ -337,6 +356,7 @@ namespace granular::dem
     double                    half_kick    = 0.0; ///< of the force evaluation in progress
     double                    kick_limit   = 0.0; ///< its speed limit
     double                    spring_dt    = 0.0; ///< of the force evaluation in progress
+    bool                      prefetch_j   = false; ///< DemSettings::prefetch, decided for this bed
   };
 } // namespace granular::dem
 
