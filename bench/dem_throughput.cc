@@ -387,14 +387,7 @@ int main(int argc, char **argv)
               else if (arg == "--liggghts" && a + 1 < argc)
                 selection.liggghts_deck = std::filesystem::absolute(argv[++a]).string();
               else if (arg == "--prefetch" && a + 1 < argc)
-                {
-                  const std::string mode = argv[++a];
-                  if (mode != "auto" && mode != "on" && mode != "off")
-                    throw std::invalid_argument("--prefetch " + mode + ": must be auto, on or off");
-                  prefetch_mode = mode == "on"    ? DemSettings::Prefetch::on
-                                  : mode == "off" ? DemSettings::Prefetch::off
-                                                  : DemSettings::Prefetch::automatic;
-                }
+                prefetch_mode = prefetch_from_name(argv[++a]);
               else
                 particle_steps = std::stod(arg);
             }

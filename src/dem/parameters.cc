@@ -147,9 +147,7 @@ namespace granular::dem
     settings.characteristic_velocity = prm.get_double("Characteristic velocity");
     settings.skin                    = prm.get_double("Skin");
     settings.threads                 = unsigned(prm.get_integer("Threads"));
-    settings.prefetch                = prm.get("Prefetch") == "on"    ? DemSettings::Prefetch::on
-                                       : prm.get("Prefetch") == "off" ? DemSettings::Prefetch::off
-                                                                      : DemSettings::Prefetch::automatic;
+    settings.prefetch                = prefetch_from_name(prm.get("Prefetch"));
     settings.rotation                = prm.get_bool("Rotation");
     settings.dimension               = prm.get_integer("Dimension");
     settings.disks                   = prm.get("Two-dimensional particles") == "disks";

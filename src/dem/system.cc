@@ -400,6 +400,17 @@ namespace granular::dem
     compute_forces(dt, 0.5 * dt); // with the closing half kick
   }
 
+  DemSettings::Prefetch prefetch_from_name(const std::string &name)
+  {
+    if (name == "auto")
+      return DemSettings::Prefetch::automatic;
+    if (name == "on")
+      return DemSettings::Prefetch::on;
+    if (name == "off")
+      return DemSettings::Prefetch::off;
+    throw InputError("DEM prefetch \"" + name + "\": must be auto, on or off");
+  }
+
   void DemSystem::run(std::size_t n_steps)
   {
     // Only the last step's pair forces can be seen (contacts(), checkpoints):

@@ -30,6 +30,9 @@ namespace
   /// frictional wall, periodic in x and y, random velocities and spins,
   /// falling under gravity: 8000 steps of the reference model of
   /// bench/dem_throughput.cc (Hertz, Mindlin, Coulomb, e = 0.88).
+  /// The hash a baseline-only build gave for falling_bed() (see above).
+  constexpr std::uint64_t baseline_hash = 0xdf80ac3b16310d6dull;
+
   DemSystem falling_bed(unsigned threads, DemSettings::Prefetch prefetch = DemSettings::Prefetch::automatic)
   {
     const double d = 5e-3, a = d + 1e-4, L = 10 * a;
@@ -70,7 +73,7 @@ TEST_CASE("The wide-vector force pass gives the baseline build's bits", "[dem][t
                   sys.contacts().size(), static_cast<unsigned long long>(hash));
       INFO(threads << " thread(s): state " << std::hex << hash);
       CHECK(sys.contacts().size() > 1000); // the bed has come into contact
-      CHECK(hash == 0xdf80ac3b16310d6dull);
+      CHECK(hash == baseline_hash);
     }
 }
 
@@ -85,6 +88,6 @@ TEST_CASE("Prefetching the pairs' particles changes no bit", "[dem][threads]")
         const DemSystem sys = falling_bed(threads, mode);
         INFO(threads << " thread(s), prefetch " << (mode == Prefetch::on ? "on" : "off"));
         CHECK(sys.prefetching() == (mode == Prefetch::on));
-        CHECK(state_hash(sys.particles()) == 0xdf80ac3b16310d6dull);
+        CHECK(state_hash(sys.particles()) == baseline_hash);
       }
 }

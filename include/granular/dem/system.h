@@ -72,6 +72,9 @@ namespace granular::dem
     Prefetch prefetch = Prefetch::automatic;
   };
 
+  /// DemSettings::Prefetch of its parameter name: auto, on or off (else InputError).
+  DemSettings::Prefetch prefetch_from_name(const std::string &name);
+
   /// Force [N] on particle i at time t (e.g. gas drag). Called concurrently
   /// from several threads: it must not modify shared state, nor read the
   /// particles' force or torque (they are being summed while it runs).
