@@ -296,31 +296,71 @@ namespace granular::dem
     const bool   built;
 
     /// Particles [b, e): whether one left the box (`outside`) or moved
-    /// beyond the list's displacement limit (`moved`).
+    /// beyond the list's displacement limit (`moved`). The box's tests
+    /// (Domain::needs_wrap, inside and, without Lees–Edwards, the minimum
+    /// image of the displacement) are written out on plain numbers in
+    /// locals, which the compiler keeps in registers: 4 % of a step at
+    /// 8·10³ spheres (docs/bench/liggghts.md).
     GRANULAR_DEM_HOT void run(std::size_t b, std::size_t e, std::vector<std::string> &offenders,
                               char &outside, char &moved) const
     {
       ParticleSet  &p   = s.p;
       const Domain &box = s.box;
+      double        lo[3], hi[3], length[3], half[3];
+      bool          periodic[3];
+      for (int k = 0; k < 3; ++k)
+        {
+          lo[k]       = box.lo[k];
+          hi[k]       = box.hi[k];
+          length[k]   = hi[k] - lo[k];
+          half[k]     = 0.5 * length[k];
+          periodic[k] = box.periodic[k];
+        }
+      const bool     sheared = box.shear.active;
+      const Vector3 *x_build = s.neighbors.positions_at_build().data();
       for (std::size_t i = b; i < e; ++i)
         {
           if (!s.kick_one(i, half_dt, limit, offenders))
             continue; // not moved: the step ends with the failure
           if (!p.active[i]) // glued particles move with their (group) velocity, 0 unless set
             continue;
+          double *x = p.x[i].data();
           for (int k = 0; k < 3; ++k) // x += dt v, on plain numbers (see kick_one())
-            p.x[i][k] += dt * p.v[i][k];
-          if (!box.needs_wrap(p.x[i])) // wrap() would change nothing
+            x[k] += dt * p.v[i][k];
+          bool wrap = false, out = false;
+          for (int k = 0; k < 3; ++k)
+            {
+              wrap |= periodic[k] && !(x[k] >= lo[k] && x[k] < hi[k]);
+              out |= !periodic[k] && (x[k] < lo[k] || x[k] > hi[k]);
+            }
+          if (!wrap) // wrap() would change nothing
             ;
           else if (p.fixed[i])
             box.wrap(p.x[i]); // a prescribed velocity is not remapped
           else
-            box.wrap(p.x[i], p.v[i]);
-          if (!box.inside(p.x[i]))
+            box.wrap(p.x[i], p.v[i]); // moves periodic coordinates only: `out` stands
+          if (out)
             outside = 1;
-          if (built && s.neighbors.moved_beyond(p, box, i, limit2))
+          if (!built)
+            continue;
+          if (sheared ? s.neighbors.moved_beyond(p, box, i, limit2) : moved_beyond(x, x_build[i].data(), length, half, periodic))
             moved = 1;
         }
+    }
+
+    /// NeighborList::moved_beyond() of an active particle without
+    /// Lees–Edwards: the same arithmetic (one periodic shift at most).
+    GRANULAR_DEM_INLINE bool moved_beyond(const double *x, const double *x_build, const double *length,
+                                          const double *half, const bool *periodic) const
+    {
+      double d[3];
+      for (int k = 0; k < 3; ++k)
+        {
+          d[k] = x[k] - x_build[k];
+          d[k] -= periodic[k] && d[k] > half[k] ? length[k] : 0.0;
+          d[k] += periodic[k] && d[k] < -half[k] ? length[k] : 0.0;
+        }
+      return (d[0] * d[0] + d[1] * d[1]) + d[2] * d[2] > limit2;
     }
   };
 
