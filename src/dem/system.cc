@@ -299,7 +299,7 @@ namespace granular::dem
     /// beyond the list's displacement limit (`moved`). The box's tests
     /// (Domain::needs_wrap, inside and, without Lees–Edwards, the minimum
     /// image of the displacement) are written out on plain numbers in
-    /// locals, which the compiler keeps in registers: 4 % of a step at
+    /// locals, which the compiler keeps in registers: 5 % of a step at
     /// 8·10³ spheres (docs/bench/liggghts.md).
     GRANULAR_DEM_HOT void run(std::size_t b, std::size_t e, std::vector<std::string> &offenders,
                               char &outside, char &moved) const
@@ -343,7 +343,9 @@ namespace granular::dem
             outside = 1;
           if (!built)
             continue;
-          if (sheared ? s.neighbors.moved_beyond(p, box, i, limit2) : moved_beyond(x, x_build[i].data(), length, half, periodic))
+          const bool far = sheared ? s.neighbors.moved_beyond(p, box, i, limit2)
+                                   : moved_beyond(x, x_build[i].data(), length, half, periodic);
+          if (far)
             moved = 1;
         }
     }
