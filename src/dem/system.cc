@@ -4,6 +4,7 @@
 #include <granular/core/errors.h>
 
 #include "hot_path.h"
+#include "periodic_box.h"
 
 #include <algorithm>
 #include <cmath>
@@ -298,25 +299,24 @@ namespace granular::dem
     /// Particles [b, e): whether one left the box (`outside`) or moved
     /// beyond the list's displacement limit (`moved`). The box's tests
     /// (Domain::needs_wrap, inside and, without Lees–Edwards, the minimum
-    /// image of the displacement) are written out on plain numbers in
-    /// locals, which the compiler keeps in registers: 5 % of a step at
-    /// 8·10³ spheres (docs/bench/liggghts.md).
+    /// image of the displacement: PeriodicBox) are written out on plain
+    /// numbers in locals, which the compiler keeps in registers: 5 % of a
+    /// step at 8·10³ spheres (docs/bench/liggghts.md).
     GRANULAR_DEM_HOT void run(std::size_t b, std::size_t e, std::vector<std::string> &offenders,
                               char &outside, char &moved) const
     {
       ParticleSet  &p   = s.p;
       const Domain &box = s.box;
-      double        lo[3], hi[3], length[3], half[3];
+      double        lo[3], hi[3];
       bool          periodic[3];
       for (int k = 0; k < 3; ++k)
         {
           lo[k]       = box.lo[k];
           hi[k]       = box.hi[k];
-          length[k]   = hi[k] - lo[k];
-          half[k]     = 0.5 * length[k];
           periodic[k] = box.periodic[k];
         }
-      const bool     sheared = box.shear.active;
+      const PeriodicBox image   = PeriodicBox::of(box);
+      const bool        sheared = box.shear.active;
       const Vector3 *x_build = s.neighbors.positions_at_build().data();
       for (std::size_t i = b; i < e; ++i)
         {
@@ -343,26 +343,15 @@ namespace granular::dem
             outside = 1;
           if (!built)
             continue;
+          // NeighborList::moved_beyond(), the same arithmetic ((d₀² + d₁²) + d₂²,
+          // as Eigen's squaredNorm sums); through the Domain with Lees–Edwards.
+          double d[3];
+          image.separation(x, x_build[i].data(), d);
           const bool far = sheared ? s.neighbors.moved_beyond(p, box, i, limit2)
-                                   : moved_beyond(x, x_build[i].data(), length, half, periodic);
+                                   : (d[0] * d[0] + d[1] * d[1]) + d[2] * d[2] > limit2;
           if (far)
             moved = 1;
         }
-    }
-
-    /// NeighborList::moved_beyond() of an active particle without
-    /// Lees–Edwards: the same arithmetic (one periodic shift at most).
-    GRANULAR_DEM_INLINE bool moved_beyond(const double *x, const double *x_build, const double *length,
-                                          const double *half, const bool *periodic) const
-    {
-      double d[3];
-      for (int k = 0; k < 3; ++k)
-        {
-          d[k] = x[k] - x_build[k];
-          d[k] -= periodic[k] && d[k] > half[k] ? length[k] : 0.0;
-          d[k] += periodic[k] && d[k] < -half[k] ? length[k] : 0.0;
-        }
-      return (d[0] * d[0] + d[1] * d[1]) + d[2] * d[2] > limit2;
     }
   };
 

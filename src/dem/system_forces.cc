@@ -11,6 +11,7 @@
 
 #include "contact_law.h"
 #include "hot_path.h"
+#include "periodic_box.h"
 
 #include <algorithm>
 #include <array>
@@ -45,36 +46,11 @@ namespace granular::dem
 
     const bool                sheared = s.box.shear.active;
 
-    /// The plain periodic box: Domain::minimum_image without Lees–Edwards,
-    /// written out on plain numbers to be inlined (one shift at most, as
-    /// there). A loop copies it into a local so that the compiler keeps it
-    /// in registers and turns the shifts into selects.
-    struct PeriodicBox
-    {
-      /// Periodic length and half of it; not periodic: 0 and +inf (no shift ever).
-      std::array<double, 3> length{}, half{{infinite, infinite, infinite}};
-
-      GRANULAR_DEM_INLINE void separation(const double *xi, const double *xj, double *d) const
-      {
-        for (int k = 0; k < 3; ++k)
-          {
-            d[k] = xi[k] - xj[k];
-            d[k] -= d[k] > half[k] ? length[k] : 0.0;
-            d[k] += d[k] < -half[k] ? length[k] : 0.0;
-          }
-      }
-    };
-    PeriodicBox periodic;
+    const PeriodicBox         periodic = PeriodicBox::of(s.box);
 
     ForceLoop(DemSystem &system, const Law &l)
       : s(system), law(l), p(system.p), pairs(system.neighbors.pairs)
     {
-      for (int k = 0; k < 3; ++k)
-        if (s.box.periodic[k])
-          {
-            periodic.length[k] = s.box.hi[k] - s.box.lo[k];
-            periodic.half[k]   = 0.5 * periodic.length[k];
-          }
     }
 
     /// d = x_i - x_j, minimum image (Domain::minimum_image). Returns the

@@ -26,13 +26,13 @@ using namespace granular::dem;
 
 namespace
 {
+  /// The hash a baseline-only build gave for falling_bed() (see above).
+  constexpr std::uint64_t baseline_hash = 0xdf80ac3b16310d6dull;
+
   /// 10 x 10 x 8 spheres of 5 mm on a jittered lattice 0.1 mm apart over a
   /// frictional wall, periodic in x and y, random velocities and spins,
   /// falling under gravity: 8000 steps of the reference model of
   /// bench/dem_throughput.cc (Hertz, Mindlin, Coulomb, e = 0.88).
-  /// The hash a baseline-only build gave for falling_bed() (see above).
-  constexpr std::uint64_t baseline_hash = 0xdf80ac3b16310d6dull;
-
   DemSystem falling_bed(unsigned threads, DemSettings::Prefetch prefetch = DemSettings::Prefetch::automatic)
   {
     const double d = 5e-3, a = d + 1e-4, L = 10 * a;

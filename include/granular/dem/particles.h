@@ -56,7 +56,11 @@ namespace granular::dem
       return x.size() - 1;
     }
 
-    double inertia(std::size_t i) const { return inertia_factor * mass[i] * radius[i] * radius[i]; }
+    /// Always inlined: the kick of the DEM's hot loops calls it per particle.
+    [[gnu::always_inline]] double inertia(std::size_t i) const
+    {
+      return inertia_factor * mass[i] * radius[i] * radius[i];
+    }
     /// The mass a contact sees: infinite for a fixed particle (like a wall).
     double contact_mass(std::size_t i) const { return fixed[i] ? infinite : mass[i]; }
     bool   moving(std::size_t i) const { return active[i] && !fixed[i]; }

@@ -256,8 +256,7 @@ namespace granular::dem
             v[k] += a * p.force[i][k];
           if (config.rotation)
             {
-              // p.inertia(i), written out: a call in a large loop otherwise.
-              const double b = half_dt / (p.inertia_factor * p.mass[i] * p.radius[i] * p.radius[i]);
+              const double b = half_dt / p.inertia(i);
               for (int k = 0; k < 3; ++k)
                 p.omega[i][k] += b * p.torque[i][k];
             }
