@@ -8,7 +8,9 @@
 //                        [--liggghts DECK_DIR] [--prefetch auto|on|off]
 //   bench_dem_throughput --make-bed OUT_FILE [N=8000] [SEED=12345] [STEPS=60000]
 //
-// The first form prints particle-timesteps per second on 1 and 2 threads.
+// The first form prints particle-timesteps per second on 1 and 2 threads,
+// and those of two independent one-thread runs at once (one per core,
+// nothing shared): the machine's own two-core figure in the same run.
 // With a deck directory (lig_bench.in, lig_common.in) and `liggghts` on PATH
 // it also runs LIGGGHTS on the same data file and prints our throughput as a
 // ratio to it.
@@ -42,12 +44,15 @@
 #include <granular/dem/wall.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <cstdio>
 #include <cstdint>
 #include <cstdlib>
+#include <exception>
 #include <fstream>
 #include <iostream>
 #include <random>
@@ -55,6 +60,7 @@
 #include <sstream>
 #include <string>
 #include <sys/resource.h>
+#include <thread>
 
 using namespace granular::dem;
 
@@ -137,6 +143,43 @@ namespace
                 static_cast<unsigned long long>(state_hash(sys.particles())));
     const double work = double(data.atoms.size()) * double(n_steps);
     return {work / time.wall, work / time.cpu};
+  }
+
+  /// Two independent one-thread runs of the bed at once, one per thread,
+  /// both timed from the same start: what the machine's two cores give when
+  /// nothing is shared between them. Our two-thread run shares the
+  /// particles at the threads' boundary; the ratio of the two says how much
+  /// of a two-thread shortfall is that sharing and how much the machine
+  /// (docs/bench/liggghts.md, "two independent runs").
+  std::array<double, 2> run_twins(const LammpsData &data, std::size_t n_steps)
+  {
+    std::array<double, 2>              wall{};
+    std::array<std::exception_ptr, 2>  error{};
+    std::atomic<int>                   ready{0};
+    const auto twin = [&](int k) {
+      try
+        {
+          DemSystem sys = sphere_bed(data, 1);
+          sys.prepare();
+          ready.fetch_add(1);
+          while (ready.load() < 2) // both built: start together
+            std::this_thread::yield();
+          wall[k] = time_run(sys, n_steps).wall;
+        }
+      catch (...)
+        {
+          error[k] = std::current_exception();
+          ready.fetch_add(2); // the other twin must not wait forever
+        }
+    };
+    std::thread other(twin, 1);
+    twin(0);
+    other.join();
+    for (const auto &e : error)
+      if (e)
+        std::rethrow_exception(e);
+    const double work = double(data.atoms.size()) * double(n_steps);
+    return {{work / wall[0], work / wall[1]}};
   }
 
   int make_bed(const std::string &out, std::size_t n, unsigned seed, std::size_t steps)
@@ -399,9 +442,16 @@ int main(int argc, char **argv)
                   data.atoms.size(), n_steps, load_average().c_str());
       const Throughput one = run_ours(data, 1, n_steps);
       const Throughput two = run_ours(data, 2, n_steps);
+      const std::array<double, 2> twins = run_twins(data, n_steps);
+      std::printf("  two independent 1-thread runs at once: %.3e and %.3e particle-steps/s\n", twins[0],
+                  twins[1]);
       std::printf("particle-timesteps/s (wall): 1 thread %.3e, 2 threads %.3e (speed-up %.2f); "
                   "per CPU second: %.3e and %.3e\n",
                   one.wall, two.wall, two.wall / one.wall, one.cpu, two.cpu);
+      std::printf("two independent runs together: %.3e particle-timesteps/s (%.2f x 1 thread: what two "
+                  "cores give with nothing shared; 2 threads reach %.2f of it)\n",
+                  twins[0] + twins[1], (twins[0] + twins[1]) / one.wall,
+                  two.wall / (twins[0] + twins[1]));
       if (argc > 3)
         {
           const Throughput lig = run_liggghts(argv[3], argv[1], n_steps, data.atoms.size());

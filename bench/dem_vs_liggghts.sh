@@ -16,7 +16,10 @@
 #                   it takes the data file as argv[1], the number of steps as argv[2], and prints
 #                   "particle-timesteps/s: 1 thread X, 2 threads Y (speed-up S)" or, newer,
 #                   "particle-timesteps/s (wall): 1 thread X, 2 threads Y (speed-up S); per CPU
-#                   second: A and B"; with the latter, ratios per CPU second are printed too)
+#                   second: A and B"; with the latter, ratios per CPU second are printed too;
+#                   a newer one also prints "two independent runs together: Z ...", two
+#                   one-thread runs at once that share nothing, and the script sets our
+#                   two-thread speed-up beside Z / 1 thread, the machine's two-core figure)
 #   LIGGGHTS        LIGGGHTS executable (default: liggghts on PATH)
 #   LIGGGHTS_NP2=1  also run LIGGGHTS on 2 MPI ranks each round (mpirun -np 2) and compare our
 #                   2-thread figure with it; by default LIGGGHTS runs serially (1 rank) only.
@@ -103,6 +106,11 @@ run_liggghts() {
      END { if (!found) exit 1 }' "$log" || die "no 'Loop time' in $log"
 }
 
+# twins_of TAG: the two independent one-thread runs' sum of round TAG ("-" if not printed)
+twins_of() {
+  sed -n -E 's/^two independent runs together: ([^ ]+) .*/\1/p' "$WORK/ours_$1.txt" | grep . || echo -
+}
+
 # run_ours TAG: prints "one_thread two_threads one_cpu two_cpu" (the last two "-" if not printed).
 # Accepts both output formats of bench/dem_throughput.cc:
 #   particle-timesteps/s: 1 thread X, 2 threads Y (speed-up S)
@@ -134,7 +142,23 @@ else
 fi
 echo
 
-lig=() lig2=() one=() two=() r1=() r2=() r2mpi=() rc1=() rc2=()
+lig=() lig2=() one=() two=() r1=() r2=() r2mpi=() rc1=() rc2=() sp=() ceil=()
+
+# note_speedup TAG ONE TWO: our two-thread speed-up of round TAG and, if the benchmark printed
+# it, the two independent one-thread runs' sum over our one thread (what two cores give with
+# nothing shared, in the same round)
+note_speedup() {
+  local tw
+  sp+=("$(awk -v a="$3" -v b="$2" 'BEGIN { printf "%.4f", a / b }')")
+  tw=$(twins_of "$1")
+  if [[ $tw != - ]]; then
+    ceil+=("$(awk -v a="$tw" -v b="$2" 'BEGIN { printf "%.4f", a / b }')")
+    printf '           2 threads / 1 thread %.2f; two independent 1-thread runs at once %.2f x 1 thread\n' \
+      "${sp[-1]}" "${ceil[-1]}"
+  else
+    printf '           2 threads / 1 thread %.2f\n' "${sp[-1]}"
+  fi
+}
 for ((k = 1; k <= ROUNDS; k++)); do
   if [[ $have_lig == 0 ]]; then # ours alone
     res=$(run_ours "$k")
@@ -143,6 +167,7 @@ for ((k = 1; k <= ROUNDS; k++)); do
     printf '  round %d  ours            : 1 thread %.3e, 2 threads %.3e particle-steps/s (load avg %s)\n' \
       "$k" "$o1" "$o2" "$(cut -d' ' -f1 /proc/loadavg)"
     grep -E '^  ours, ' "$WORK/ours_$k.txt" | sed 's/^/           /' || true
+    note_speedup "$k" "$o1" "$o2"
     continue
   fi
   res=$(run_liggghts "$k" 1)
@@ -173,6 +198,7 @@ for ((k = 1; k <= ROUNDS; k++)); do
     printf '  round %d  ours            : 1 thread %.3e, 2 threads %.3e particle-steps/s (ratio to LIGGGHTS %.2f, %.2f; load avg %s)\n' \
       "$k" "$o1" "$o2" "${r1[-1]}" "${r2[-1]}" "$(cut -d' ' -f1 /proc/loadavg)"
     grep -E '^  ours, ' "$WORK/ours_$k.txt" | sed 's/^/           /' || true
+    note_speedup "$k" "$o1" "$o2"
     if [[ ${#rc1[@]} -eq $k ]]; then
       printf '           per CPU second: ours 1 thread %.3e, 2 threads %.3e (ratio to LIGGGHTS per CPU second %.2f, %.2f)\n' \
         "$c1" "$c2" "${rc1[-1]}" "${rc2[-1]}"
@@ -180,11 +206,19 @@ for ((k = 1; k <= ROUNDS; k++)); do
   fi
 done
 
+print_speedups() {
+  [[ ${#sp[@]} -gt 0 ]] || return 0
+  printf 'median 2 threads / 1 thread: %.2f' "$(median "${sp[@]}")"
+  [[ ${#ceil[@]} -gt 0 ]] && printf '; two independent 1-thread runs at once: %.2f x 1 thread' "$(median "${ceil[@]}")"
+  echo
+}
+
 echo
 echo "  load avg : $(cut -d' ' -f1-3 /proc/loadavg) (after)"
 if [[ $have_lig == 0 ]]; then
   printf 'ours median: 1 thread %.3e, 2 threads %.3e particle-timesteps/s (LIGGGHTS not installed: no ratio)\n' \
     "$(median "${one[@]}")" "$(median "${two[@]}")"
+  print_speedups
   exit 0
 fi
 printf 'LIGGGHTS (1 rank) median: %.3e particle-timesteps/s\n' "$(median "${lig[@]}")"
@@ -194,6 +228,7 @@ fi
 if [[ $have_ours == 1 ]]; then
   printf 'ours median: 1 thread %.3e, 2 threads %.3e particle-timesteps/s\n' "$(median "${one[@]}")" "$(median "${two[@]}")"
   printf 'median ratio ours/LIGGGHTS(1 rank): 1 thread %.2f, 2 threads %.2f\n' "$(median "${r1[@]}")" "$(median "${r2[@]}")"
+  print_speedups
   if [[ ${#rc1[@]} -gt 0 ]]; then
     printf 'median ratio per CPU second (less load-sensitive estimate; LIGGGHTS CPU incl. set-up): 1 thread %.2f, 2 threads %.2f\n' \
       "$(median "${rc1[@]}")" "$(median "${rc2[@]}")"
