@@ -147,10 +147,9 @@ namespace
 
   /// Two independent one-thread runs of the bed at once, one per thread,
   /// both timed from the same start: what the machine's two cores give when
-  /// nothing is shared between them. Our two-thread run shares the
-  /// particles at the threads' boundary; the ratio of the two says how much
-  /// of a two-thread shortfall is that sharing and how much the machine
-  /// (docs/bench/liggghts.md, "two independent runs").
+  /// nothing is shared between them. Set beside our two-thread run of the
+  /// same round, it says how much of a two-thread shortfall is ours and how
+  /// much the machine's (docs/bench/liggghts.md, "Eighth round").
   std::array<double, 2> run_twins(const LammpsData &data, std::size_t n_steps)
   {
     std::array<double, 2>              wall{};
