@@ -82,6 +82,9 @@ NATOMS=$(awk '$2 == "atoms" { print $1; exit }' "$DATA")
 have_ours=0
 if [[ -x $BENCH_DEM ]]; then have_ours=1; fi
 
+# ratio A B: A / B to four decimals
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.4f", a / b }'; }
+
 # median of the numbers given as arguments
 median() { printf '%s\n' "$@" | sort -g | awk '{ a[NR] = $1 } END { if (NR % 2) print a[(NR + 1) / 2]; else printf "%.6g\n", (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
 
@@ -149,10 +152,10 @@ lig=() lig2=() one=() two=() r1=() r2=() r2mpi=() rc1=() rc2=() sp=() ceil=()
 # nothing shared, in the same round)
 note_speedup() {
   local tw
-  sp+=("$(awk -v a="$3" -v b="$2" 'BEGIN { printf "%.4f", a / b }')")
+  sp+=("$(ratio "$3" "$2")")
   tw=$(twins_of "$1")
   if [[ $tw != - ]]; then
-    ceil+=("$(awk -v a="$tw" -v b="$2" 'BEGIN { printf "%.4f", a / b }')")
+    ceil+=("$(ratio "$tw" "$2")")
     printf '           2 threads / 1 thread %.2f; two independent 1-thread runs at once %.2f x 1 thread\n' \
       "${sp[-1]}" "${ceil[-1]}"
   else
@@ -189,12 +192,12 @@ for ((k = 1; k <= ROUNDS; k++)); do
     one+=("$o1") two+=("$o2")
     if [[ $c1 != - && -n ${c2:-} && $c2 != - ]]; then
       ligcpu=$(awk -v n="$NATOMS" -v s="$N_STEPS" -v c="$cpu" 'BEGIN { print (c > 0 ? n * s / c : 0) }')
-      rc1+=("$(awk -v a="$c1" -v b="$ligcpu" 'BEGIN { printf "%.4f", a / b }')")
-      rc2+=("$(awk -v a="$c2" -v b="$ligcpu" 'BEGIN { printf "%.4f", a / b }')")
+      rc1+=("$(ratio "$c1" "$ligcpu")")
+      rc2+=("$(ratio "$c2" "$ligcpu")")
     fi
-    r1+=("$(awk -v a="$o1" -v b="$tp" 'BEGIN { printf "%.4f", a / b }')")
-    r2+=("$(awk -v a="$o2" -v b="$tp" 'BEGIN { printf "%.4f", a / b }')")
-    [[ $LIGGGHTS_NP2 == 1 ]] && r2mpi+=("$(awk -v a="$o2" -v b="$tp2" 'BEGIN { printf "%.4f", a / b }')")
+    r1+=("$(ratio "$o1" "$tp")")
+    r2+=("$(ratio "$o2" "$tp")")
+    [[ $LIGGGHTS_NP2 == 1 ]] && r2mpi+=("$(ratio "$o2" "$tp2")")
     printf '  round %d  ours            : 1 thread %.3e, 2 threads %.3e particle-steps/s (ratio to LIGGGHTS %.2f, %.2f; load avg %s)\n' \
       "$k" "$o1" "$o2" "${r1[-1]}" "${r2[-1]}" "$(cut -d' ' -f1 /proc/loadavg)"
     grep -E '^  ours, ' "$WORK/ours_$k.txt" | sed 's/^/           /' || true
