@@ -1,8 +1,10 @@
 // The force pass runs over a thread's pairs in chunks and closes (finishes
 // and kicks) each particle as soon as its sum is complete. Where the chunks
 // start depends on the thread split, so a bed with many chunks per thread
-// must still give the same bits on 1, 2 and 3 threads: a particle closed
-// before its last pair was added would not.
+// must still give the same bits on 1 to 4 threads: a particle closed
+// before its last pair was added would not. The bed is periodic, so with 3
+// and 4 threads the first thread also has cross pairs with the last; on a
+// 2-core machine 4 threads also run with fewer cores than threads.
 #include "dem_test_setup.h"
 
 #include <catch2/catch.hpp>
@@ -52,11 +54,11 @@ namespace
   }
 } // namespace
 
-TEST_CASE("The chunked force pass gives the same bits on 1, 2 and 3 threads", "[dem][threads]")
+TEST_CASE("The chunked force pass gives the same bits on 1 to 4 threads", "[dem][threads]")
 {
   std::size_t       contacts = 0, other = 0;
   const ParticleSet one      = shaken_bed(1, contacts);
-  for (const unsigned threads : {2u, 3u})
+  for (const unsigned threads : {2u, 3u, 4u})
     {
       const ParticleSet many = shaken_bed(threads, other);
       double            max_dx = 0, max_dv = 0, max_dw = 0;
