@@ -10,7 +10,10 @@
 //
 // The first form prints particle-timesteps per second on 1 and 2 threads,
 // and those of two independent one-thread runs at once (one per core,
-// nothing shared): the machine's own two-core figure in the same run.
+// nothing shared): the machine's own two-core figure in the same run. Beside
+// each two-thread figure it prints the round trip of a cache line between
+// two threads: on a virtual machine whose host moves its vCPUs it tells the
+// states apart (on ours ~100 ns or ~400 ns).
 // With a deck directory (lig_bench.in, lig_common.in) and `liggghts` on PATH
 // it also runs LIGGGHTS on the same data file and prints our throughput as a
 // ratio to it.
@@ -145,6 +148,36 @@ namespace
     return {work / time.wall, work / time.cpu};
   }
 
+  /// Round trip of one cache line between two threads, in ns: each writes
+  /// the line in turn and waits for the other's write. On this project's
+  /// 2-vCPU machine it is either ~100 ns or ~400 ns, switching within
+  /// minutes as the host places the vCPUs; in the ~400 ns state our two
+  /// threads on one bed run slower and two independent runs do not
+  /// (docs/bench/liggghts.md, "Ninth round"). Printed beside every
+  /// two-thread figure so that a run states which of the two it met.
+  double line_round_trip_ns(long round_trips = 200000)
+  {
+    alignas(64) std::atomic<long> line{0};
+    std::thread echo([&] {
+      for (long i = 1; i < 2 * round_trips; i += 2)
+        {
+          while (line.load(std::memory_order_acquire) != i)
+            ;
+          line.store(i + 1, std::memory_order_release);
+        }
+    });
+    const auto start = std::chrono::steady_clock::now();
+    for (long i = 0; i < 2 * round_trips; i += 2)
+      {
+        line.store(i + 1, std::memory_order_release);
+        while (line.load(std::memory_order_acquire) != i + 2)
+          ;
+      }
+    const auto end = std::chrono::steady_clock::now();
+    echo.join();
+    return std::chrono::duration<double, std::nano>(end - start).count() / double(round_trips);
+  }
+
   /// Two independent one-thread runs of the bed at once, one per thread,
   /// both timed from the same start: what the machine's two cores give when
   /// nothing is shared between them. Set beside our two-thread run of the
@@ -275,12 +308,16 @@ namespace
   {
     const std::size_t n     = sys.particles().size();
     const std::size_t steps = scaling_steps(n, particle_steps);
+    const double      trip  = threads > 1 ? line_round_trip_ns() : 0;
     const Timing      time  = time_run(sys, steps);
     const double      work  = double(n) * double(steps);
     std::printf("  %-7s %7zu particles, %u thread(s): %5zu steps, %.3f us per particle-step "
-                "(%.3e particle-steps/s; per CPU second %.3e), %zu contacts, prefetch %s\n",
+                "(%.3e particle-steps/s; per CPU second %.3e), %zu contacts, prefetch %s",
                 what, n, threads, steps, 1e6 * time.wall / work, work / time.wall,
                 work / time.cpu, sys.contacts().size(), sys.prefetching() ? "on" : "off");
+    if (threads > 1)
+      std::printf(", line round trip %.0f ns before, %.0f after", trip, line_round_trip_ns());
+    std::printf("\n");
     return 1e6 * time.wall / work;
   }
 
@@ -439,8 +476,12 @@ int main(int argc, char **argv)
       const std::size_t n_steps = argc > 2 ? std::stoul(argv[2]) : 2000;
       std::printf("DEM throughput, %zu spheres, %zu steps (dt = 1e-5 s), load average %s\n",
                   data.atoms.size(), n_steps, load_average().c_str());
-      const Throughput one = run_ours(data, 1, n_steps);
-      const Throughput two = run_ours(data, 2, n_steps);
+      const Throughput one         = run_ours(data, 1, n_steps);
+      const double     trip_before = line_round_trip_ns();
+      const Throughput two         = run_ours(data, 2, n_steps);
+      std::printf("  cache-line round trip between two threads: %.0f ns before, %.0f ns after the "
+                  "2-thread run\n",
+                  trip_before, line_round_trip_ns());
       const std::array<double, 2> twins = run_twins(data, n_steps);
       std::printf("  two independent 1-thread runs at once: %.3e and %.3e particle-steps/s\n", twins[0],
                   twins[1]);

@@ -19,7 +19,8 @@
 #                   second: A and B"; with the latter, ratios per CPU second are printed too;
 #                   a newer one also prints "two independent runs together: Z ...", two
 #                   one-thread runs at once that share nothing, and the script sets our
-#                   two-thread speed-up beside Z / 1 thread, the machine's two-core figure)
+#                   two-thread speed-up beside Z / 1 thread, the machine's two-core figure;
+#                   its "cache-line round trip" line is shown with each round)
 #   LIGGGHTS        LIGGGHTS executable (default: liggghts on PATH)
 #   LIGGGHTS_NP2=1  also run LIGGGHTS on 2 MPI ranks each round (mpirun -np 2) and compare our
 #                   2-thread figure with it; by default LIGGGHTS runs serially (1 rank) only.
@@ -147,6 +148,13 @@ echo
 
 lig=() lig2=() one=() two=() r1=() r2=() r2mpi=() rc1=() rc2=() sp=() ceil=()
 
+# show_runs TAG: our runs of round TAG as the benchmark printed them (steps, KE, state hash) and,
+# from a newer benchmark, the cache-line round trip between two threads before and after the
+# two-thread run (~100 ns or ~400 ns on the project's machine: which of its two states the run met)
+show_runs() {
+  grep -E '^  (ours, |cache-line round trip)' "$WORK/ours_$1.txt" | sed 's/^/           /' || true
+}
+
 # note_speedup TAG ONE TWO: our two-thread speed-up of round TAG and, if the benchmark printed
 # it, the two independent one-thread runs' sum over our one thread (what two cores give with
 # nothing shared, in the same round)
@@ -169,7 +177,7 @@ for ((k = 1; k <= ROUNDS; k++)); do
     one+=("$o1") two+=("$o2")
     printf '  round %d  ours            : 1 thread %.3e, 2 threads %.3e particle-steps/s (load avg %s)\n' \
       "$k" "$o1" "$o2" "$(cut -d' ' -f1 /proc/loadavg)"
-    grep -E '^  ours, ' "$WORK/ours_$k.txt" | sed 's/^/           /' || true
+    show_runs "$k"
     note_speedup "$k" "$o1" "$o2"
     continue
   fi
@@ -200,7 +208,7 @@ for ((k = 1; k <= ROUNDS; k++)); do
     [[ $LIGGGHTS_NP2 == 1 ]] && r2mpi+=("$(ratio "$o2" "$tp2")")
     printf '  round %d  ours            : 1 thread %.3e, 2 threads %.3e particle-steps/s (ratio to LIGGGHTS %.2f, %.2f; load avg %s)\n' \
       "$k" "$o1" "$o2" "${r1[-1]}" "${r2[-1]}" "$(cut -d' ' -f1 /proc/loadavg)"
-    grep -E '^  ours, ' "$WORK/ours_$k.txt" | sed 's/^/           /' || true
+    show_runs "$k"
     note_speedup "$k" "$o1" "$o2"
     if [[ ${#rc1[@]} -eq $k ]]; then
       printf '           per CPU second: ours 1 thread %.3e, 2 threads %.3e (ratio to LIGGGHTS per CPU second %.2f, %.2f)\n' \
