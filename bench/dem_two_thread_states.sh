@@ -46,20 +46,21 @@ while (($(date +%s) < end)); do
 done
 echo "  load avg $(cut -d' ' -f1-3 /proc/loadavg) (after)"
 awk '
-  function median(a, k,   i, j, t) { # insertion sort of a[1..k]
+  function sort(a, k,   i, j, t) { # insertion sort of a[1..k]
     for (i = 2; i <= k; i++) for (j = i; j > 1 && a[j - 1] > a[j]; j--) { t = a[j]; a[j] = a[j - 1]; a[j - 1] = t }
-    return k % 2 ? a[(k + 1) / 2] : (a[k / 2] + a[k / 2 + 1]) / 2
   }
-  function report(name, a, k, lo, hi) {
+  function median(a, k) { return k % 2 ? a[(k + 1) / 2] : (a[k / 2] + a[k / 2 + 1]) / 2 }
+  function report(name, a, k) {
     if (k == 0) { printf "%s: no sample\n", name; return }
-    printf "%s: %d samples, %.3e particle-steps/s median (%.3e to %.3e)\n", name, k, median(a, k), lo, hi
+    sort(a, k)
+    printf "%s: %d samples, %.3e particle-steps/s median (%.3e to %.3e)\n", name, k, median(a, k), a[1], a[k]
   }
-  $1 < 200 && $2 < 200 { f[++nf] = $3; flo = (nf == 1 || $3 < flo) ? $3 : flo; fhi = ($3 > fhi) ? $3 : fhi; next }
-  $1 > 300 && $2 > 300 { s[++ns] = $3; slo = (ns == 1 || $3 < slo) ? $3 : slo; shi = ($3 > shi) ? $3 : shi; next }
-  { nm++ }
+  $1 < 200 && $2 < 200 { fast[++n_fast] = $3; next }
+  $1 > 300 && $2 > 300 { slow[++n_slow] = $3; next }
+  { n_mixed++ }
   END {
-    report("round trip < 200 ns", f, nf, flo, fhi)
-    report("round trip > 300 ns", s, ns, slo, shi)
-    printf "level changed during the run: %d sample(s)\n", nm
-    if (nf && ns) printf "ratio of the medians: %.3f\n", median(s, ns) / median(f, nf)
+    report("round trip < 200 ns", fast, n_fast)
+    report("round trip > 300 ns", slow, n_slow)
+    printf "level changed during the run: %d sample(s)\n", n_mixed
+    if (n_fast && n_slow) printf "ratio of the medians: %.3f\n", median(slow, n_slow) / median(fast, n_fast)
   }' "$samples"
