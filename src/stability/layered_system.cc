@@ -25,7 +25,7 @@ namespace granular::stability
 
     struct Medium
     {
-      double            eta, rho; // viscosity, bulk density
+      double            eta, rho, beta; // viscosity, bulk density, drag per volume
       bool              viscous;
       double            sign;     // d/dz = sign · d/ds (+1 upper, −1 lower layer)
       std::vector<Mode> modes;
@@ -34,11 +34,13 @@ namespace granular::stability
     Medium make_medium(double eta, double rho, double sign, const Layer &layer, double K, double n,
                        Inertia inertia)
     {
-      Medium med{eta, rho, eta >= inviscid_threshold, sign, {}};
+      Medium med{eta, rho, layer.drag, eta >= inviscid_threshold, sign, {}};
       double m = K, delta = 0.0;
-      if (med.viscous && inertia == Inertia::included)
+      // ρ n + β: the drag enters where the inertia does (header).
+      const double resistance = (inertia == Inertia::included ? rho * n : 0.0) + layer.drag;
+      if (med.viscous && resistance > 0)
         {
-          const double q = rho * n / eta; // m² − K²
+          const double q = resistance / eta; // m² − K²
           m     = std::sqrt(K * K + q);
           delta = q / (m + K);
         }
@@ -52,10 +54,12 @@ namespace granular::stability
       return (k % 2 ? med.sign : 1.0) * mode.at_interface[k];
     }
 
-    // Perturbation normal stress σ_zz per mode: [−η w''' + (3ηK² + ρn) w']/K².
+    // Perturbation normal stress σ_zz per mode: [−η w''' + (3ηK² + ρn + β) w']/K²
+    // (the pressure from the x-momentum balance, where the drag −β u sits
+    // beside the inertia ρ n u).
     double normal_stress(const Medium &med, const Mode &mode, double K, double rho_n)
     {
-      return (-med.eta * dz(med, mode, 3) + (3.0 * med.eta * K * K + rho_n) * dz(med, mode, 1)) /
+      return (-med.eta * dz(med, mode, 3) + (3.0 * med.eta * K * K + rho_n + med.beta) * dz(med, mode, 1)) /
              (K * K);
     }
   } // namespace
@@ -132,17 +136,24 @@ namespace granular::stability
     if (!(K > 0) || !std::isfinite(K))
       throw InputError("wavenumber K = " + std::to_string(K) + " 1/m must be positive and finite");
     for (const Layer *layer : {&p.heavy, &p.light})
-      if (!(layer->thickness > 0))
-        throw InputError("layer thickness must be positive (got " +
-                         std::to_string(layer->thickness) + " m)");
+      {
+        if (!(layer->thickness > 0))
+          throw InputError("layer thickness must be positive (got " +
+                           std::to_string(layer->thickness) + " m)");
+        if (!(layer->drag >= 0) || !std::isfinite(layer->drag))
+          throw InputError("layer drag must be >= 0 and finite (got " + std::to_string(layer->drag) +
+                           " kg/(m^3 s))");
+      }
     if (!(p.media.rho_H > p.media.rho_L) || !(p.media.g > 0))
       return 0.0;
     auto G = [&](double n) { return layered_residual(p, K, n); };
 
     if (p.inertia == Inertia::creeping_flow)
       {
-        if (p.media.eta_H < inviscid_threshold || p.media.eta_L < inviscid_threshold)
-          throw InputError("creeping flow needs both viscosities > 0");
+        // Without inertia a medium needs viscosity or drag to resist.
+        if ((p.media.eta_H < inviscid_threshold && !(p.heavy.drag > 0)) ||
+            (p.media.eta_L < inviscid_threshold && !(p.light.drag > 0)))
+          throw InputError("creeping flow needs each medium viscous (eta > 0) or with drag (beta > 0)");
         // G is linear in n without inertia: G(n) = φΔρg − n Z.
         const double Z = p.media.density_difference() * p.media.g - G(1.0);
         if (!(Z > 0) || !std::isfinite(Z))
@@ -166,6 +177,21 @@ namespace granular::stability
     for (int i = 0; i < 100 && G(lo) <= 0.0; ++i)
       lo *= 1e-3;
     return find_root(G, lo, hi).root;
+  }
+
+  double growth_rate_darcy(const LayeredProblem &p, double K)
+  {
+    p.media.validate();
+    if (!(K > 0) || !std::isfinite(K))
+      throw InputError("wavenumber K = " + std::to_string(K) + " 1/m must be positive and finite");
+    if (!(p.heavy.drag > 0) || !(p.light.drag > 0))
+      throw InputError("the Darcy limit needs both drags > 0");
+    const auto resistance = [K](const Layer &layer) {
+      const double Kh = K * layer.thickness;
+      return layer.drag * (std::isfinite(Kh) ? 1.0 / std::tanh(Kh) : 1.0);
+    };
+    const double dw = p.media.density_difference() * p.media.g;
+    return dw > 0 ? dw * K / (resistance(p.heavy) + resistance(p.light)) : 0.0;
   }
 
   double growth_rate_interface_system(const TwoMedia &media, double K)

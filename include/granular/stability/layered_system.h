@@ -9,6 +9,20 @@
  *   (D² − K²)(D² − m²) w = 0,  m² = K² + φρ n / η,
  * for the vertical velocity w(z) e^{iKx + nt}.
  *
+ * Interphase drag: a layer may feel a linear friction −β u per unit bulk
+ * volume (the gas resisting the grains' motion through it, linearised
+ * about the fluidized base state; fluidization/fluidization_model.h). In
+ * the bulk equations ρ n u = −∇p + η∇²u − β u it enters exactly where ρ n
+ * does, so the layer's second exponent becomes
+ *   m² = K² + (φρ n + β)/η
+ * and the pressure of each mode (ρ n + β) instead of ρ n. In the
+ * creeping-flow limit the drag stays (m² = K² + β/η) and the residual is
+ * still linear in n; an inviscid layer with drag is a Darcy medium, and two
+ * of them give the Darcy limit
+ *   n = Δw K / (β_H coth K h_H + β_L coth K h_L),
+ * which grows with K without bound (n → Δw K/(β_H + β_L) for K h ≫ 1):
+ * drag alone selects no wavelength (docs/theory/stability.md).
+ *
  * - Two semi-infinite media: 2 modes per medium, a 4×4 system — an
  *   independent check of the closed form Eq. 6.8 (closed_form.h).
  * - Two finite layers between walls (no-slip or free-slip each): 4 modes per
@@ -45,12 +59,15 @@ namespace granular::stability
     double thickness = std::numeric_limits<double>::infinity();
     /// Condition at the wall that bounds the layer (ignored if semi-infinite).
     Wall wall = Wall::no_slip;
+    /// β [kg/(m^3 s)] ≥ 0: linear drag per unit bulk volume on the layer's
+    /// velocity (isotropic); 0 = none.
+    double drag = 0.0;
   };
 
   enum class Inertia
   {
     included,     ///< full linearised Navier–Stokes
-    creeping_flow ///< Stokes limit: ρ n terms dropped, m = K
+    creeping_flow ///< Stokes limit: ρ n terms dropped, m² = K² + β/η
   };
 
   struct LayeredProblem
@@ -60,6 +77,11 @@ namespace granular::stability
     Layer    light; ///< lower layer (light medium L), wall at the bottom
     Inertia  inertia = Inertia::included;
   };
+
+  /// The Darcy limit: two inviscid layers with drag and no inertia,
+  /// n = φΔρ g K / (β_H coth K h_H + β_L coth K h_L) (coth → 1 for a
+  /// semi-infinite layer). InputError unless both drags are > 0.
+  double growth_rate_darcy(const LayeredProblem &problem, double K);
 
   /**
    * Normal-stress residual G(n) = φ(ρ_H−ρ_L) g + n (σ_H − σ_L) at the
