@@ -3,86 +3,106 @@
 #include "layer_modes.h"
 
 #include <cmath>
+#include <complex>
 
 namespace granular::stability::internal
 {
   namespace
   {
-    double sinhc(double x) { return std::abs(x) < 1e-8 ? 1.0 + x * x / 6.0 : std::sinh(x) / x; }
+    template <class Scalar>
+    Scalar sinhc(Scalar x) { return std::abs(x) < 1e-8 ? 1.0 + x * x / 6.0 : std::sinh(x) / x; }
     // expm1(x)/x, → 1 as x → 0
     double phi1(double x) { return std::abs(x) < 1e-12 ? 1.0 + 0.5 * x : std::expm1(x) / x; }
+    // The same for complex x (no std::expm1): its Taylor series where
+    // exp(x) − 1 would cancel.
+    std::complex<double> phi1(std::complex<double> x)
+    {
+      if (std::abs(x) < 1e-3)
+        return 1.0 + x / 2.0 * (1.0 + x / 3.0 * (1.0 + x / 4.0 * (1.0 + x / 5.0 * (1.0 + x / 6.0))));
+      return (std::exp(x) - 1.0) / x;
+    }
 
     // (m^k − K^k)/(m − K) = Σ_{j<k} m^j K^{k−1−j}, exact without cancellation.
-    double divided_power(double m, double K, int k)
+    template <class Scalar>
+    Scalar divided_power(Scalar m, Scalar K, int k)
     {
-      double s = 0.0;
+      Scalar s = 0.0;
       for (int j = 0; j < k; ++j)
         s += std::pow(m, j) * std::pow(K, k - 1 - j);
       return s;
     }
 
     // e^{−α s}
-    Derivatives decaying(double alpha, double s)
+    template <class Scalar>
+    DerivativesT<Scalar> decaying(Scalar alpha, double s)
     {
-      const double e = std::exp(-alpha * s);
-      return Derivatives{{e, -alpha * e, alpha * alpha * e, -alpha * alpha * alpha * e}};
+      const Scalar e = std::exp(-alpha * s);
+      return DerivativesT<Scalar>{{e, -alpha * e, alpha * alpha * e, -alpha * alpha * alpha * e}};
     }
 
     // e^{−α (h − s)} as a function of s
-    Derivatives growing(double alpha, double h, double s)
+    template <class Scalar>
+    DerivativesT<Scalar> growing(Scalar alpha, double h, double s)
     {
-      const double e = std::exp(-alpha * (h - s));
-      return Derivatives{{e, alpha * e, alpha * alpha * e, alpha * alpha * alpha * e}};
+      const Scalar e = std::exp(-alpha * (h - s));
+      return DerivativesT<Scalar>{{e, alpha * e, alpha * alpha * e, alpha * alpha * alpha * e}};
     }
 
     // G(s) = (e^{−ms} − e^{−Ks})/δ and its derivatives:
     // G^{(k)} = (−1)^k [m^k G + e^{−Ks} (m^k − K^k)/δ].
-    Derivatives divided_decaying(double K, double m, double delta, double s)
+    template <class Scalar>
+    DerivativesT<Scalar> divided_decaying(Scalar K, Scalar m, Scalar delta, double s)
     {
-      const double eK = std::exp(-K * s);
-      const double G  = -s * eK * phi1(-delta * s);
-      Derivatives  d;
+      const Scalar eK = std::exp(-K * s);
+      const Scalar G  = -s * eK * phi1(-delta * s);
+      DerivativesT<Scalar> d;
       for (int k = 0; k < 4; ++k)
         d[k] = (k % 2 ? -1.0 : 1.0) * (std::pow(m, k) * G + eK * divided_power(m, K, k));
       return d;
     }
 
     // G(h − s): derivatives m^k G(t) + e^{−Kt} (m^k − K^k)/δ, t = h − s.
-    Derivatives divided_growing(double K, double m, double delta, double h, double s)
+    template <class Scalar>
+    DerivativesT<Scalar> divided_growing(Scalar K, Scalar m, Scalar delta, double h, double s)
     {
       const double t  = h - s;
-      const double eK = std::exp(-K * t);
-      const double G  = -t * eK * phi1(-delta * t);
-      Derivatives  d;
+      const Scalar eK = std::exp(-K * t);
+      const Scalar G  = -t * eK * phi1(-delta * t);
+      DerivativesT<Scalar> d;
       for (int k = 0; k < 4; ++k)
         d[k] = std::pow(m, k) * G + eK * divided_power(m, K, k);
       return d;
     }
 
     // cosh(Ks) and sinh(Ks)/K
-    Derivatives hyperbolic_even(double K, double s)
+    template <class Scalar>
+    DerivativesT<Scalar> hyperbolic_even(Scalar K, double s)
     {
-      const double c = std::cosh(K * s), sh = std::sinh(K * s);
-      return Derivatives{{c, K * sh, K * K * c, K * K * K * sh}};
+      const Scalar c = std::cosh(K * s), sh = std::sinh(K * s);
+      return DerivativesT<Scalar>{{c, K * sh, K * K * c, K * K * K * sh}};
     }
-    Derivatives hyperbolic_odd(double K, double s)
+    template <class Scalar>
+    DerivativesT<Scalar> hyperbolic_odd(Scalar K, double s)
     {
-      const double c = std::cosh(K * s), sh = std::sinh(K * s);
-      return Derivatives{{s * sinhc(K * s), c, K * sh, K * K * c}};
+      const Scalar c = std::cosh(K * s), sh = std::sinh(K * s);
+      return DerivativesT<Scalar>{{s * sinhc(K * s), c, K * sh, K * K * c}};
     }
 
     // Entire divided differences in α² of cosh(αs) and sinh(αs)/α:
     // D3 = [cosh ms − cosh Ks]/(m² − K²), D4 = [S_m − S_K]/(m² − K²),
     // with D4' = D3, D3' = S_m + K² D4, D3'' = C_m + K² D3.
     // Used for m h < 2 only, where the series for D4 converges fast.
-    void entire_pair(double K, double m, double delta, double s, Derivatives &d3, Derivatives &d4)
+    template <class Scalar>
+    void entire_pair(Scalar K, Scalar m, Scalar delta, double s, DerivativesT<Scalar> &d3,
+                     DerivativesT<Scalar> &d4)
     {
-      const double D3 = 0.5 * s * s * sinhc(0.5 * (m + K) * s) * sinhc(0.5 * delta * s);
+      const Scalar D3 = 0.5 * s * s * sinhc(0.5 * (m + K) * s) * sinhc(0.5 * delta * s);
       // D4 = Σ_{k≥1} c_k s^{2k+1}/(2k+1)!, c_1 = 1, c_{k+1} = m² c_k + K^{2k}
-      double c = 1.0, K2k = K * K, term = s * s * s / 6.0, D4 = 0.0;
+      Scalar c = 1.0, K2k = K * K, D4 = 0.0;
+      double term = s * s * s / 6.0;
       for (int k = 1; k < 60; ++k)
         {
-          const double add = c * term;
+          const Scalar add = c * term;
           D4 += add;
           if (std::abs(add) <= 1e-18 * std::abs(D4))
             break;
@@ -90,17 +110,21 @@ namespace granular::stability::internal
           K2k *= K * K;
           term *= s * s / ((2.0 * k + 2.0) * (2.0 * k + 3.0));
         }
-      const double Sm = s * sinhc(m * s), Cm = std::cosh(m * s);
-      const double D3p  = Sm + K * K * D4;
-      const double D3pp = Cm + K * K * D3;
-      const double D3ppp = m * m * Sm + K * K * D3p;
-      d3 = Derivatives{{D3, D3p, D3pp, D3ppp}};
-      d4 = Derivatives{{D4, D3, D3p, D3pp}};
+      const Scalar Sm = s * sinhc(m * s), Cm = std::cosh(m * s);
+      const Scalar D3p  = Sm + K * K * D4;
+      const Scalar D3pp = Cm + K * K * D3;
+      const Scalar D3ppp = m * m * Sm + K * K * D3p;
+      d3 = DerivativesT<Scalar>{{D3, D3p, D3pp, D3ppp}};
+      d4 = DerivativesT<Scalar>{{D4, D3, D3p, D3pp}};
     }
   } // namespace
 
-  std::vector<Mode> layer_modes(double K, double m, double delta, double h, bool viscous)
+  // K is the first exponent s₁ and m the second s₂ below (the names of
+  // the isotropic case, where s₁ is the potential modes' K).
+  template <class Scalar>
+  std::vector<ModeT<Scalar>> layer_modes(Scalar K, Scalar m, Scalar delta, double h, bool viscous)
   {
+    using Mode = ModeT<Scalar>;
     std::vector<Mode> modes;
     if (!std::isfinite(h))
       {
@@ -111,7 +135,7 @@ namespace granular::stability::internal
         return modes;
       }
 
-    const bool thick = K * h >= 1.0;
+    const bool thick = std::real(K) * h >= 1.0;
     if (thick)
       {
         modes.push_back({decaying(K, 0.0), decaying(K, h)});
@@ -125,7 +149,7 @@ namespace granular::stability::internal
     if (!viscous)
       return modes;
 
-    if (delta * h >= 1.0)
+    if (std::abs(delta) * h >= 1.0)
       {
         // Viscous boundary layers well separated from the potential modes.
         modes.push_back({decaying(m, 0.0), decaying(m, h)});
@@ -146,4 +170,8 @@ namespace granular::stability::internal
       }
     return modes;
   }
+
+  template std::vector<ModeT<double>> layer_modes(double, double, double, double, bool);
+  template std::vector<ModeT<std::complex<double>>> layer_modes(std::complex<double>, std::complex<double>,
+                                                                 std::complex<double>, double, bool);
 } // namespace granular::stability::internal

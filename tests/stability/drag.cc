@@ -135,3 +135,57 @@ TEST_CASE("Bad drag input gives a clear InputError")
   CHECK_THROWS_AS(growth_rate_darcy(bed(0.0, 1e4, 0, Inertia::creeping_flow), 94.2), InputError);
   CHECK_THROWS_AS(growth_rate_layered(bed(0.0, 1e4, 0, Inertia::creeping_flow), 94.2), InputError);
 }
+
+TEST_CASE("Anisotropic drag: the Darcy limit with sqrt(beta_x beta_z) and the stretched exponent")
+{
+  for (double K : {5.0, 94.2, 600.0})
+    {
+      auto p = bed(0.0, 4.0e3, 2.0e3, Inertia::creeping_flow);
+      p.heavy.vertical_drag = 1.6e4; // 4 times the lateral: s = 2K
+      p.light.vertical_drag = 2.0e3; // isotropic
+      const double dw = p.media.density_difference() * p.media.g;
+      const double n  = dw * K / (8.0e3 * coth(2 * K * 0.1) + 2.0e3 * coth(K * 0.1));
+      CHECK(growth_rate_darcy(p, K) == Approx(n).epsilon(1e-14));
+      CHECK(growth_rate_layered(p, K) == Approx(n).epsilon(1e-10));
+    }
+}
+
+TEST_CASE("Anisotropic drag is continuous with the isotropic relation and tends to its Darcy limit")
+{
+  for (Inertia inertia : {Inertia::included, Inertia::creeping_flow})
+    for (double K : {31.4, 94.2, 314.0})
+      {
+        // Complex exponents (β_z ≫ β_x) and the quadratic's real roots alike.
+        auto nearly = bed(1.95, 5.0e3, 5.0e3, inertia);
+        nearly.heavy.vertical_drag = nearly.light.vertical_drag = 5.0e3 * (1 + 1e-9);
+        CHECK(growth_rate_layered(nearly, K) == Approx(growth_rate_layered(bed(1.95, 5e3, 5e3, inertia), K)).epsilon(1e-7));
+      }
+  // Both of the quadratic's branches: β_z above β_x (complex s for the
+  // thesis' η K²) and below; with η → 0 each tends to its Darcy limit.
+  for (double ratio : {6.0, 0.3})
+    {
+      // The boundary layers' correction falls as sqrt(η): 3.6e-3 and 8e-4
+      // at η = 1e-6 Pa s for the two ratios, ten times less at 1e-8.
+      auto p = bed(1e-8, 4.0e3, 4.0e3, Inertia::creeping_flow);
+      p.heavy.vertical_drag = p.light.vertical_drag = 4.0e3 * ratio;
+      CHECK(std::abs(growth_rate_layered(p, 94.2) / growth_rate_darcy(p, 94.2) - 1) < 1e-3);
+    }
+}
+
+TEST_CASE("Drag along gravity slows the growth more than the same drag across it")
+{
+  // Both directions matter to an interface mode; in the box's cells the
+  // vertical motion dominates near the interface.
+  const double K = 94.2;
+  auto along  = bed(0.29, 0.0, 0.0, Inertia::included);
+  auto across = along;
+  along.heavy.vertical_drag = along.light.vertical_drag = 5e3;
+  across.heavy.drag = across.light.drag = 5e3;
+  across.heavy.vertical_drag = across.light.vertical_drag = 0.0;
+  const double free_n = growth_rate_layered(bed(0.29, 0, 0, Inertia::included), K);
+  const double both_n = growth_rate_layered(bed(0.29, 5e3, 5e3, Inertia::included), K);
+  CHECK(growth_rate_layered(along, K) < free_n);
+  CHECK(growth_rate_layered(across, K) < free_n);
+  CHECK(growth_rate_layered(along, K) > both_n);
+  CHECK(growth_rate_layered(across, K) > both_n);
+}

@@ -23,6 +23,16 @@
  * which grows with K without bound (n → Δw K/(β_H + β_L) for K h ≫ 1):
  * drag alone selects no wavelength (docs/theory/stability.md).
  *
+ * Anisotropic drag (β_x across, β_z along gravity, as the gas going
+ * straight up each column gives): the layer's modes are e^{±s₁z}, e^{±s₂z}
+ * with s² the roots of η(s² − K²)² − (ρn + β_x)s² + (ρn + β_z)K² = 0,
+ * which may be a complex-conjugate pair; the mode pressure has ρn + β_x.
+ * The residual is then evaluated in complex arithmetic (real at real n,
+ * to rounding). An inviscid anisotropic layer has s = K sqrt(B_z/B_x), and
+ * the Darcy limit becomes n = Δw K / Σ sqrt(β_x β_z) coth(s h).
+ * The complex residual also serves the Floquet analysis of a vibrated bed
+ * (floquet.h), which evaluates it at n = μ + i j ω.
+ *
  * - Two semi-infinite media: 2 modes per medium, a 4×4 system — an
  *   independent check of the closed form Eq. 6.8 (closed_form.h).
  * - Two finite layers between walls (no-slip or free-slip each): 4 modes per
@@ -43,7 +53,9 @@
 
 #include <granular/stability/two_media.h>
 
+#include <complex>
 #include <limits>
+#include <optional>
 
 namespace granular::stability
 {
@@ -60,8 +72,11 @@ namespace granular::stability
     /// Condition at the wall that bounds the layer (ignored if semi-infinite).
     Wall wall = Wall::no_slip;
     /// β [kg/(m^3 s)] ≥ 0: linear drag per unit bulk volume on the layer's
-    /// velocity (isotropic); 0 = none.
+    /// velocity, across gravity (and along it unless vertical_drag is set);
+    /// 0 = none.
     double drag = 0.0;
+    /// β_z [kg/(m^3 s)] ≥ 0 along gravity, if it differs from `drag`.
+    std::optional<double> vertical_drag = std::nullopt;
   };
 
   enum class Inertia
@@ -80,7 +95,8 @@ namespace granular::stability
 
   /// The Darcy limit: two inviscid layers with drag and no inertia,
   /// n = φΔρ g K / (β_H coth K h_H + β_L coth K h_L) (coth → 1 for a
-  /// semi-infinite layer). InputError unless both drags are > 0.
+  /// semi-infinite layer; with anisotropic drag β → sqrt(β_x β_z) and
+  /// K h → K sqrt(β_z/β_x) h). InputError unless every drag is > 0.
   double growth_rate_darcy(const LayeredProblem &problem, double K);
 
   /**
@@ -89,6 +105,8 @@ namespace granular::stability
    * Decreasing in n, G(0) = φΔρ g > 0.
    */
   double layered_residual(const LayeredProblem &problem, double K, double n);
+  /// The same at a complex growth rate n (a Floquet harmonic μ + i j ω).
+  std::complex<double> layered_residual(const LayeredProblem &problem, double K, std::complex<double> n);
 
   /// The growing root n > 0 [1/s]; 0 if the configuration is stable.
   double growth_rate_layered(const LayeredProblem &problem, double K);
