@@ -18,6 +18,13 @@
 //   R_u(v) += ∫ ρ (a u − b)·v + [inertia] ∫ ρ ((u·∇)u)·v,
 //
 // and to the operator ∫ ρ a w·v + [inertia] ∫ ρ ((u·∇)w + [Newton] (w·∇)u)·v.
+//
+// A material with drag (MaterialOutputs::drag, a friction β_k per
+// component) adds R_u(v) += ∫ Σ_k β_k u_k v_k and the same to the operator
+// and to the Picard velocity preconditioner: a mass-like term, linear in u.
+// The Cahouet–Chabard Laplacian of the Schur preconditioner is then
+// weighted by 1/(ρ a + max_k β_k): for ρ a + β ≫ η/h² the velocity block
+// is that mass term, whose Schur complement is this Laplacian.
 #include "stokes_data.h"
 
 #include <granular/core/errors.h>
@@ -43,6 +50,7 @@ namespace granular::continuum
     fe_values[velocities].get_function_symmetric_gradients(solution, in.strain_rate);
     fe_values[pressure].get_function_values(solution, in.pressure);
     in.regularisation_shear_rate = regularisation_shear_rate;
+    in.time                      = operator_time;
     if (composition_at)
       composition_at(fe_values.get_cell(), fe_values, in.composition);
     material->evaluate(in, out);
@@ -160,6 +168,29 @@ namespace granular::continuum
           }
       }
 
+      /// The drag −β_k u_k of one point (β ≠ 0).
+      void add_drag(const Tensor<1, dim> &beta, const Tensor<1, dim> &u, bool with_matrix, double JxW)
+      {
+        Tensor<1, dim> force;
+        for (unsigned int k = 0; k < dim; ++k)
+          force[k] = beta[k] * u[k];
+        for (const unsigned int i : velocity_dofs)
+          {
+            rhs(i) -= (force * phi_u[i]) * JxW;
+            if (!with_matrix)
+              continue;
+            for (const unsigned int j : velocity_dofs)
+              {
+                double m = 0;
+                for (unsigned int k = 0; k < dim; ++k)
+                  m += beta[k] * phi_u[j][k] * phi_u[i][k];
+                matrix(i, j) += m * JxW;
+                if (picard_velocity)
+                  prec(i, j) += m * JxW;
+              }
+          }
+      }
+
       /// Adds one quadrature point: −R to rhs and, if with_matrix, the operator.
       void add_point(const SymmetricTensor<2, dim> &D, double p, const Tensor<1, dim> &f,
                      const Coefficients &c, bool with_matrix, double JxW)
@@ -211,15 +242,17 @@ namespace granular::continuum
     // The Cahouet–Chabard Laplacian comes with the transient terms; a
     // shift of 1e-8/diameter² keeps it invertible when no boundary fixes
     // the pressure (pure Neumann), without changing it where it matters.
-    const bool with_laplacian = assemble_matrix && transient.active && transient.mass_coefficient > 0;
+    // It is assembled wherever the velocity block has a mass-like part
+    // (transient terms or drag); whether any point had drag is known only
+    // after the loop.
+    const bool transient_mass = transient.active && transient.mass_coefficient > 0;
+    bool       any_drag       = false;
     if (assemble_matrix)
       {
         system_matrix         = 0;
         preconditioner_matrix = 0;
+        schur_laplacian       = 0;
       }
-    if (with_laplacian)
-      schur_laplacian = 0;
-    schur_laplacian_assembled = with_laplacian;
     double diameter2 = 0;
     for (unsigned int k = 0; k < geometry.lower.size(); ++k)
       diameter2 += (geometry.upper[k] - geometry.lower[k]) * (geometry.upper[k] - geometry.lower[k]);
@@ -277,6 +310,14 @@ namespace granular::continuum
               local.cache_shape_functions(fe_values, q);
               local.add_point(in.strain_rate[q], in.pressure[q], out.body_force[q], c, assemble_matrix,
                               fe_values.JxW(q));
+              double beta_max = 0;
+              for (unsigned int k = 0; k < dim; ++k)
+                beta_max = std::max(beta_max, out.drag[q][k]);
+              if (beta_max > 0)
+                {
+                  local.add_drag(out.drag[q], in.velocity[q], assemble_matrix, fe_values.JxW(q));
+                  any_drag = true;
+                }
               if (transient.active)
                 {
                   tr.rho    = out.density[q];
@@ -285,9 +326,10 @@ namespace granular::continuum
                   tr.u      = in.velocity[q];
                   tr.grad_u = grad_u[q];
                   local.add_transient(tr, assemble_matrix, fe_values.JxW(q));
-                  if (with_laplacian)
-                    local.add_schur_laplacian(1.0 / out.density[q], laplacian_shift, fe_values.JxW(q));
                 }
+              const double mass_like = (transient_mass ? tr.rho_a : 0.0) + beta_max;
+              if (assemble_matrix && mass_like > 0)
+                local.add_schur_laplacian(1.0 / mass_like, laplacian_shift, fe_values.JxW(q));
             }
           cell->get_dof_indices(dof_indices);
           if (assemble_matrix)
@@ -295,8 +337,7 @@ namespace granular::continuum
               zero_constraints.distribute_local_to_global(local.matrix, local.rhs, dof_indices,
                                                           system_matrix, system_rhs);
               zero_constraints.distribute_local_to_global(local.prec, dof_indices, preconditioner_matrix);
-              if (with_laplacian)
-                zero_constraints.distribute_local_to_global(local.lap, dof_indices, schur_laplacian);
+              zero_constraints.distribute_local_to_global(local.lap, dof_indices, schur_laplacian);
             }
           else
             zero_constraints.distribute_local_to_global(local.rhs, dof_indices, system_rhs);
@@ -312,9 +353,10 @@ namespace granular::continuum
       {
         system_matrix.compress(VectorOperation::add);
         preconditioner_matrix.compress(VectorOperation::add);
+        schur_laplacian.compress(VectorOperation::add);
+        schur_laplacian_assembled =
+          transient_mass || Utilities::MPI::max(any_drag ? 1 : 0, comm) > 0;
       }
-    if (with_laplacian)
-      schur_laplacian.compress(VectorOperation::add);
     system_rhs.compress(VectorOperation::add);
     const double norm = system_rhs.l2_norm();
     if (!std::isfinite(norm))

@@ -45,8 +45,9 @@ namespace granular::continuum
    * vector; only its velocity is read). The convective term is linearised
    * about the current iterate: Newton adds (w·∇)u + (u·∇)w, Picard (Oseen)
    * only (u·∇)w, for the increment w. The Schur preconditioner then gets
-   * the Cahouet–Chabard part a L_p(1/ρ)⁻¹ next to the 1/η mass matrix, so
-   * it stays good when ρ a h²/η ≫ 1 (stokes_linear_solver.cc).
+   * the Cahouet–Chabard part L_p(1/(ρ a + β))⁻¹ next to the 1/η mass
+   * matrix (β the material's drag, if any), so it stays good when
+   * (ρ a + β) h²/η ≫ 1 (stokes_linear_solver.cc).
    */
   template <class BlockVector>
   struct TransientTerms
@@ -122,9 +123,10 @@ namespace granular::continuum
 
     dealii::TrilinosWrappers::BlockSparseMatrix system_matrix;
     dealii::TrilinosWrappers::BlockSparseMatrix preconditioner_matrix; ///< (1,1): M_p/η
-    /// (1,1): the pressure Laplacian ∫ (1/ρ) ∇q·∇p (+ a tiny mass shift),
-    /// the Cahouet–Chabard part of the Schur preconditioner; assembled
-    /// with the transient terms only (stokes_linear_solver.cc).
+    /// (1,1): the pressure Laplacian ∫ 1/(ρ a + β) ∇q·∇p (+ a tiny mass
+    /// shift), the Cahouet–Chabard part of the Schur preconditioner; used
+    /// only where the velocity block has a mass-like part, transient terms
+    /// or drag (stokes_linear_solver.cc).
     dealii::TrilinosWrappers::BlockSparseMatrix schur_laplacian;
     bool schur_laplacian_assembled = false;
     BlockVector solution;     ///< ghosted, satisfies nonzero_constraints
@@ -137,6 +139,7 @@ namespace granular::continuum
     /// pressure vanishes at the top of the bed); −1: zero domain mean.
     int    pressure_reference_boundary = -1;
     double regularisation_shear_rate  = 0.0;   ///< current continuation δ
+    double operator_time              = 0.0;   ///< [s] MaterialInputs::time of the next assembly
     TransientTerms<BlockVector> transient;     ///< off for a steady solve
     /// output_results' .pvd series, by file (stokes_output.cc).
     mutable std::map<std::string, std::vector<io::PvdFrame>> pvd_frames;

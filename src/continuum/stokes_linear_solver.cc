@@ -47,10 +47,8 @@ namespace granular::continuum
                                     const TrilinosWrappers::SparseMatrix      &schur_mass,
                                     const TrilinosWrappers::PreconditionAMG   &amg,
                                     const TrilinosWrappers::PreconditionJacobi &jacobi,
-                                    const TrilinosWrappers::PreconditionAMG   *laplacian_amg = nullptr,
-                                    double                                     mass_coefficient = 0.0)
+                                    const TrilinosWrappers::PreconditionAMG   *laplacian_amg = nullptr)
         : system(system), schur_mass(schur_mass), amg(amg), jacobi(jacobi), laplacian_amg(laplacian_amg)
-        , mass_coefficient(mass_coefficient)
       {}
 
       void vmult(BlockVector &dst, const BlockVector &src) const
@@ -63,10 +61,11 @@ namespace granular::continuum
           cg.solve(schur_mass, dst.block(1), src.block(1), jacobi);
           if (laplacian_amg)
             {
-              // Cahouet–Chabard: + a L_p(1/ρ)⁻¹ src_p, one V-cycle.
+              // Cahouet–Chabard: + L_p(1/(ρ a + β))⁻¹ src_p, one V-cycle
+              // (the weight carries the mass coefficient a and the drag β).
               Vector inertial(src.block(1));
               laplacian_amg->vmult(inertial, src.block(1));
-              dst.block(1).add(mass_coefficient, inertial);
+              dst.block(1) += inertial;
             }
           dst.block(1) *= -1.0;
         }
@@ -84,7 +83,6 @@ namespace granular::continuum
       const TrilinosWrappers::PreconditionAMG    &amg;
       const TrilinosWrappers::PreconditionJacobi &jacobi;
       const TrilinosWrappers::PreconditionAMG    *laplacian_amg;
-      double                                      mass_coefficient;
     };
   } // namespace
 
@@ -120,7 +118,7 @@ namespace granular::continuum
         laplacian_amg->initialize(schur_laplacian.block(1, 1), lap_data);
       }
     const BlockTriangularPreconditioner preconditioner(system_matrix, preconditioner_matrix.block(1, 1), amg,
-                                                       jacobi, laplacian_amg.get(), transient.mass_coefficient);
+                                                       jacobi, laplacian_amg.get());
     SolverControl control(settings.max_linear_iterations, tolerance);
     SolverFGMRES<BlockVector> solver(control, SolverFGMRES<BlockVector>::AdditionalData(100));
     update = 0;

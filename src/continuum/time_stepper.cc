@@ -151,6 +151,7 @@ namespace granular::continuum
       P.transient.mass_coefficient = alpha / h;
       P.transient.history          = &D.history;
       P.transient.inertia          = s.inertia;
+      P.operator_time              = D.time + h; // BDF: the operator at t^{n+1}
 
       Attempt a;
       try

@@ -174,6 +174,7 @@ namespace granular::continuum
             throw NumericalFailure(m.str());
           }
         d->phase->extrapolate(d->previous_step > 0 ? h / d->previous_step : 0.0);
+        P.operator_time = d->time + h;
         SolveReport sr;
         if (!d->solved_once)
           sr = d->problem.solve();

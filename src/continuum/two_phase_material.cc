@@ -62,6 +62,10 @@ namespace granular::continuum
       if (!(m.support_fraction >= 0) || !std::isfinite(m.support_fraction))
         throw InputError(name + " medium: gas support fraction must be >= 0, got " +
                          std::to_string(m.support_fraction));
+      if (!(m.drag_lateral >= 0) || !(m.drag_vertical >= 0) || !std::isfinite(m.drag_lateral) ||
+          !std::isfinite(m.drag_vertical))
+        throw InputError(name + " medium: drag coefficients must be >= 0 [kg/(m^3 s)], got " +
+                         std::to_string(m.drag_lateral) + " and " + std::to_string(m.drag_vertical));
       if (m.grain_diameter < 0 || !(m.particle_density > 0))
         throw InputError(name + " medium: grain diameter must be >= 0 [m] and particle density > 0 [kg/m^3]");
     }
@@ -72,6 +76,11 @@ namespace granular::continuum
   {
     validate(prm.heavy, "Heavy");
     validate(prm.light, "Light");
+    if (!(prm.vibration_amplitude >= 0) || !(prm.vibration_frequency >= 0) ||
+        !std::isfinite(prm.vibration_amplitude * prm.vibration_frequency))
+      throw InputError("Vibration amplitude and frequency must be >= 0 and finite, got " +
+                       std::to_string(prm.vibration_amplitude) + " m, " + std::to_string(prm.vibration_frequency) +
+                       " Hz");
     if (!(prm.minimum_pressure > 0))
       throw InputError("Minimum pressure must be > 0 [Pa], got " + std::to_string(prm.minimum_pressure));
   }
@@ -83,6 +92,16 @@ namespace granular::continuum
       throw NumericalFailure("TwoPhaseMaterial: no phase values at the evaluation points (phase field not attached)");
     out.resize(in.size());
     const Medium &H = prm.heavy, &L = prm.light;
+    // The vertical is along gravity (the box's last axis when g = 0).
+    dealii::Tensor<1, dim> up;
+    up[dim - 1] = 1.0;
+    if (prm.gravity.norm() > 0)
+      up = -prm.gravity / prm.gravity.norm();
+    const bool has_drag = H.drag_lateral > 0 || H.drag_vertical > 0 || L.drag_lateral > 0 || L.drag_vertical > 0;
+    // −ẍ_c of the container x_c = A sin(ω t): A ω² sin(ω t) along up.
+    const double omega = 2 * M_PI * prm.vibration_frequency;
+    const double container_frame_acceleration =
+      prm.vibration_amplitude * omega * omega * std::sin(omega * in.time);
     for (unsigned int q = 0; q < in.size(); ++q)
       {
         const double   c = std::clamp(in.composition[q], 0.0, 1.0);
@@ -101,6 +120,17 @@ namespace granular::continuum
         const double w_H = (1 - H.support_fraction) * H.bulk_density;
         const double w_L = (1 - L.support_fraction) * L.bulk_density;
         out.body_force[q] = (c * w_H + (1 - c) * w_L) * prm.gravity;
+        if (container_frame_acceleration != 0)
+          out.body_force[q] += out.density[q] * container_frame_acceleration * up; // the inertia's density
+        if (has_drag)
+          {
+            // Drag adds by volume, like the weights. Only a vertical
+            // gravity along an axis is supported (the drag is diagonal).
+            const double lateral  = c * H.drag_lateral + (1 - c) * L.drag_lateral;
+            const double vertical = c * H.drag_vertical + (1 - c) * L.drag_vertical;
+            for (unsigned int k = 0; k < dim; ++k)
+              out.drag[q][k] = lateral + (vertical - lateral) * up[k] * up[k];
+          }
         const double d   = c * H.grain_diameter + (1 - c) * L.grain_diameter;
         const double rho = c * H.particle_density + (1 - c) * L.particle_density;
         out.inertial_number[q] = d > 0 ? point.rate * d / std::sqrt(point.pressure_law / rho) : 0.0;

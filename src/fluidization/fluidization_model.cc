@@ -5,6 +5,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace granular::fluidization
@@ -22,6 +24,20 @@ namespace granular::fluidization
           return "prescribed";
         case Model::drag:
           return "drag";
+      }
+    return "?";
+  }
+
+  std::string to_string(const MotionDrag drag)
+  {
+    switch (drag)
+      {
+        case MotionDrag::none:
+          return "none";
+        case MotionDrag::prescribed:
+          return "prescribed";
+        case MotionDrag::koch_hill:
+          return "koch-hill";
       }
     return "?";
   }
@@ -49,6 +65,25 @@ namespace granular::fluidization
                       "[m/s] drag: upward gas volume flux per bed area (thesis: 1.13 m/s).");
     prm.declare_entry("Gas viscosity", "1.8e-5", Patterns::Double(1e-300, 1e3), "[Pa s] drag: gas viscosity.");
     prm.declare_entry("Gas density", "1.2", Patterns::Double(0, 1e5), "[kg/m^3] drag: gas density.");
+    prm.declare_entry("Drag on grain motion", "none", Patterns::Selection("none|prescribed|koch-hill"),
+                      "[-] The gas' resistance to the grains' motion through it, a linear friction -beta u per "
+                      "bulk volume in the momentum balance (implicit, exact in Newton's Jacobian): none; "
+                      "prescribed (Heavy and Light drag coefficient, the same in every direction); koch-hill "
+                      "(the Koch-Hill drag at Superficial gas velocity linearised about grains at rest, with the "
+                      "gas going straight up each column: phi (a + b w0) across gravity and phi (a + 2 b w0)/eps "
+                      "along it, w0 = U/eps). Independent of Model, which sets the weight the gas carries.");
+    prm.declare_entry("Heavy drag coefficient", "0", Patterns::Double(0, 1e12),
+                      "[kg/(m^3 s)] Drag on grain motion = prescribed: beta of the heavy medium.");
+    prm.declare_entry("Light drag coefficient", "0", Patterns::Double(0, 1e12),
+                      "[kg/(m^3 s)] Drag on grain motion = prescribed: beta of the light medium.");
+    prm.declare_entry("Vibration amplitude", "0", Patterns::Double(0, 1),
+                      "[m] A of the container's vertical vibration A sin(2 pi f t) (thesis: 1 mm); 0: none. The "
+                      "media feel it as the container-frame force rho A (2 pi f)^2 sin(2 pi f t) upward on their "
+                      "whole density, while the gas carries the same share of the weight as at rest.");
+    prm.declare_entry("Vibration frequency", "10", Patterns::Double(0, 1e4),
+                      "[Hz] f of the vibration (thesis: 10 Hz); > 0 when Vibration amplitude > 0.");
+    prm.declare_entry("Vibration steps per period", "20", Patterns::Integer(4, 100000),
+                      "[-] The time step is at most 1/(f N) while the container vibrates.");
     prm.leave_subsection();
   }
 
@@ -65,7 +100,20 @@ namespace granular::fluidization
     superficial_velocity = prm.get_double("Superficial gas velocity");
     gas.viscosity        = prm.get_double("Gas viscosity");
     gas.density          = prm.get_double("Gas density");
+    const std::string d  = prm.get("Drag on grain motion");
+    motion_drag = d == "none" ? MotionDrag::none : d == "prescribed" ? MotionDrag::prescribed : MotionDrag::koch_hill;
+    heavy_drag  = prm.get_double("Heavy drag coefficient");
+    light_drag  = prm.get_double("Light drag coefficient");
+    vibration_amplitude        = prm.get_double("Vibration amplitude");
+    vibration_frequency        = prm.get_double("Vibration frequency");
+    vibration_steps_per_period = unsigned(prm.get_integer("Vibration steps per period"));
     prm.leave_subsection();
+    if (vibration_amplitude > 0 && !(vibration_frequency > 0))
+      throw InputError("Fluidization/Vibration frequency: must be > 0 Hz when Vibration amplitude > 0 (" +
+                       std::to_string(vibration_amplitude) + " m), got " + std::to_string(vibration_frequency));
+    if (motion_drag == MotionDrag::koch_hill && !(superficial_velocity > 0))
+      throw InputError("Fluidization/Drag on grain motion = koch-hill needs Superficial gas velocity > 0 m/s "
+                       "(the slip the drag is linearised about), got " + std::to_string(superficial_velocity));
     if (model == Model::prescribed && effective_gravity > gravity)
       throw InputError("Fluidization/Effective gravity: must be <= Gravity (" + std::to_string(gravity) +
                        " m/s^2), got " + std::to_string(effective_gravity));
@@ -95,6 +143,31 @@ namespace granular::fluidization
     return {};
   }
 
+  DragFriction FluidizationModel::drag_friction(const Grains &grains, const bool heavy) const
+  {
+    switch (motion_drag)
+      {
+        case MotionDrag::none:
+          return {};
+        case MotionDrag::prescribed:
+          return {heavy ? heavy_drag : light_drag, heavy ? heavy_drag : light_drag};
+        case MotionDrag::koch_hill:
+          {
+            const double phi = grains.solid_fraction, eps = 1 - phi;
+            const double w0  = superficial_velocity / eps;
+            const DragCoefficients c = koch_hill_coefficients(grains.diameter, phi, gas);
+            return {phi * (c.a + c.b * w0), phi * (c.a + 2 * c.b * w0) / eps};
+          }
+      }
+    return {};
+  }
+
+  double FluidizationModel::vibration_time_step() const
+  {
+    return vibration_amplitude > 0 ? 1.0 / (vibration_frequency * vibration_steps_per_period) :
+                                     std::numeric_limits<double>::infinity();
+  }
+
   std::string FluidizationModel::describe() const
   {
     std::ostringstream s;
@@ -111,6 +184,13 @@ namespace granular::fluidization
     else if (model == Model::drag)
       s << ": Koch-Hill, U = " << superficial_velocity << " m/s, gas viscosity " << gas.viscosity
         << " Pa s, density " << gas.density << " kg/m^3";
+    if (motion_drag == MotionDrag::prescribed)
+      s << "; drag on grain motion: heavy " << heavy_drag << ", light " << light_drag << " kg/(m^3 s)";
+    else if (motion_drag == MotionDrag::koch_hill)
+      s << "; drag on grain motion: Koch-Hill at U = " << superficial_velocity << " m/s, gas straight up";
+    if (vibration_amplitude > 0)
+      s << "; vibration " << vibration_amplitude << " m at " << vibration_frequency << " Hz (Gamma = "
+        << vibration_amplitude * std::pow(2 * M_PI * vibration_frequency, 2) / gravity << ")";
     return s.str();
   }
 } // namespace granular::fluidization

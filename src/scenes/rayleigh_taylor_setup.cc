@@ -7,12 +7,14 @@
 #include <granular/core/errors.h>
 #include <granular/core/parameter_file.h>
 #include <granular/rheology/rheology_factory.h>
+#include <granular/stability/floquet.h>
 #include <granular/stability/layered_system.h>
 
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -334,6 +336,16 @@ namespace granular
 
     stokes.parse_parameters(prm);
     stepping.parse_parameters(prm);
+    // A vibrated box: every step resolves the period.
+    const double vibration_step = fluidization.vibration_time_step();
+    if (stepping.minimum_time_step > vibration_step)
+      throw InputError("Time stepping/Minimum time step = " + std::to_string(stepping.minimum_time_step) +
+                       " s cannot resolve the vibration: Fluidization/Vibration steps per period = " +
+                       std::to_string(fluidization.vibration_steps_per_period) + " at " +
+                       std::to_string(fluidization.vibration_frequency) + " Hz needs steps <= " +
+                       std::to_string(vibration_step) + " s");
+    stepping.maximum_time_step = std::min(stepping.maximum_time_step, vibration_step);
+    stepping.initial_time_step = std::min(stepping.initial_time_step, vibration_step);
     two_phase.validate(stepping);
     if (output_interval > stepping.end_time)
       throw InputError(std::string(section) + "/Output interval: must be <= Time stepping/End time (" +
@@ -366,17 +378,25 @@ namespace granular
     return (1 - s) * m.bulk_density() * fluidization.gravity;
   }
 
+  fluidization::DragFriction RayleighTaylorSetup::drag(const RtMedium &m) const
+  {
+    return fluidization.drag_friction({m.grain_diameter, m.particle_density, m.solid_fraction}, &m == &heavy);
+  }
+
   template <int dim>
   std::shared_ptr<continuum::TwoPhaseMaterial<dim>> RayleighTaylorSetup::make_material() const
   {
     typename continuum::TwoPhaseMaterial<dim>::Parameters p;
-    const auto medium = [](const RtMedium &m, double s) {
+    const auto medium = [this](const RtMedium &m, double s) {
       continuum::Medium c;
       c.law              = m.law;
       c.bulk_density     = m.bulk_density();
       c.support_fraction = s;
       c.grain_diameter   = m.grain_diameter;
       c.particle_density = m.particle_density;
+      const fluidization::DragFriction beta = drag(m);
+      c.drag_lateral     = beta.lateral;
+      c.drag_vertical    = beta.vertical;
       return c;
     };
     p.heavy                = medium(heavy, support.heavy);
@@ -385,6 +405,8 @@ namespace granular
     p.viscosity_mixing     = viscosity_mixing;
     p.density_mixing       = density_mixing;
     p.minimum_pressure     = minimum_pressure;
+    p.vibration_amplitude  = fluidization.vibration_amplitude;
+    p.vibration_frequency  = fluidization.vibration_frequency;
     return std::make_shared<continuum::TwoPhaseMaterial<dim>>(p);
   }
 
@@ -460,13 +482,22 @@ namespace granular
                                                                                   stability::Wall::free_slip;
     };
     const unsigned int top = 2 * dimension - 1, bottom = 2 * dimension - 2;
-    lp.heavy   = {heavy_thickness, wall(top)};
-    lp.light   = {light_thickness, wall(bottom)};
+    // The gas' drag, across and along gravity, and the container's vibration.
+    const fluidization::DragFriction beta_H = drag(heavy), beta_L = drag(light);
+    lp.heavy   = {heavy_thickness, wall(top), beta_H.lateral, beta_H.vertical};
+    lp.light   = {light_thickness, wall(bottom), beta_L.lateral, beta_L.vertical};
     lp.inertia = stepping.inertia ? stability::Inertia::included : stability::Inertia::creeping_flow;
     for (unsigned int m = 1; m <= theory_modes; ++m)
       {
         const double k = periodic_sides() ? m / width : m / (2 * width);
-        const double n = stability::growth_rate_layered(lp, 2 * M_PI * k);
+        // Vibrated: the Floquet exponent (in creeping flow the same as the
+        // unvibrated rate, which the modulation averages to).
+        const bool   floquet = fluidization.vibration_amplitude > 0 && lp.inertia == stability::Inertia::included;
+        const double n       = floquet ? stability::floquet_exponent(lp, 2 * M_PI * k,
+                                                                     {fluidization.vibration_amplitude,
+                                                                      fluidization.vibration_frequency})
+                                           .exponent :
+                                         stability::growth_rate_layered(lp, 2 * M_PI * k);
         r.k_per_m.push_back(k);
         r.n_per_s.push_back(n);
         if (n > r.n_c_per_s)

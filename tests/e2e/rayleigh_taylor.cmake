@@ -206,3 +206,72 @@ granular_e2e(rayleigh_taylor_rejected_steps_continue
   --same ${work}/rayleigh_taylor_no_rejection ${work}/rayleigh_taylor_rejected_steps_continue seeded_mode_n_per_s 1e-2
   --same ${work}/rayleigh_taylor_no_rejection ${work}/rayleigh_taylor_rejected_steps_continue interface_amplitude_final_m 5e-3
   -- sh -c "'${granular}' '${rt}/single-mode.prm' '${rt_yielding_args}' --output '${work}/rayleigh_taylor_no_rejection' > /dev/null && '${granular}' '${rt}/single-mode.prm' '${rt_yielding_args}' --set 'Stokes solver/Maximum nonlinear iterations=4' --output '${work}/rayleigh_taylor_rejected_steps_continue'")
+
+# Interphase drag (Fluidization/Drag on grain motion): the single mode with
+# an isotropic drag beta = 5000 kg/(m^3 s) in both media, against the
+# stability module's layered theory with the same drag (tests/stability/drag.cc
+# checks that theory against its Darcy and inviscid limits). The drag more
+# than halves the creeping-flow rate (3.5504 -> 1.5249 1/s), so a solver that
+# dropped it, or applied it twice, misses by far more than the band.
+# Measured at level 3, w 1 mm: -1.56 % (no drag: -1.73 %); with inertia at
+# level 2: -4.71 % (no drag: -4.35 %). Bands as for the drag-free tests.
+granular_e2e(rayleigh_taylor_stokes_drag_single_mode
+  --exit 0
+  --figure ${work}/rayleigh_taylor_stokes_drag_single_mode seeded_mode_n_theory_per_s 1.5248588021671132 1e-9
+  --above ${work}/rayleigh_taylor_stokes_drag_single_mode seeded_mode_relative_error -0.025
+  --below ${work}/rayleigh_taylor_stokes_drag_single_mode seeded_mode_relative_error 0.025
+  --figure ${work}/rayleigh_taylor_stokes_drag_single_mode drag_heavy_vertical_kg_per_m3_s 5000 1e-12
+  -- ${granular} ${rt}/single-mode.prm --set "Adaptive refinement/Maximum level=3"
+     --set "Initial interface/Width=0.001" --set "Fluidization/Drag on grain motion=prescribed"
+     --set "Fluidization/Heavy drag coefficient=5000" --set "Fluidization/Light drag coefficient=5000"
+     --output ${work}/rayleigh_taylor_stokes_drag_single_mode)
+granular_e2e(rayleigh_taylor_inertia_drag_single_mode
+  --exit 0
+  --figure ${work}/rayleigh_taylor_inertia_drag_single_mode seeded_mode_n_theory_per_s 1.1625676042392405 1e-9
+  --above ${work}/rayleigh_taylor_inertia_drag_single_mode seeded_mode_relative_error -0.06
+  --below ${work}/rayleigh_taylor_inertia_drag_single_mode seeded_mode_relative_error 0.02
+  -- ${granular} ${rt}/single-mode.prm --set "Time stepping/Inertia=true" --set "Time stepping/End time=1.5"
+     --set "Rayleigh-Taylor/Fit start time=0.8" --set "Rayleigh-Taylor/Fit amplitude limit=0.05"
+     --set "Rayleigh-Taylor/Output interval=0.1" --set "Fluidization/Drag on grain motion=prescribed"
+     --set "Fluidization/Heavy drag coefficient=5000" --set "Fluidization/Light drag coefficient=5000"
+     --output ${work}/rayleigh_taylor_inertia_drag_single_mode)
+
+# The vibrated container (Fluidization/Vibration amplitude, 1 mm at 10 Hz,
+# Gamma = 0.40): in creeping flow the interface responds at once to the
+# driving weight, which the container-frame force modulates by -Delta rho
+# A omega^2 sin(omega t) (21 times the mean net-weight contrast here), so
+# the amplitude is exp(n0 t) times a periodic factor and its Floquet
+# exponent is the unvibrated rate n0 exactly. Sampled at whole periods
+# (Output interval 0.1 s), the fit measures it. Measured error against n0
+# (level 2): 20 steps per period -18.3 %, 40 -7.1 %, 80 -4.5 %, against
+# -3.65 % without vibration: the vibration's share falls 14.6 -> 3.5 -> 0.9
+# points, second order in the step (Richardson from 20 and 40: -3.39 %).
+# The band at 40 steps holds the measured -7.1 % and excludes the 20-step
+# result and a lost or doubled force (which would not average out).
+granular_e2e(rayleigh_taylor_stokes_vibrated_single_mode
+  --exit 0
+  --figure ${work}/rayleigh_taylor_stokes_vibrated_single_mode seeded_mode_n_theory_per_s 3.550371716745188 1e-9
+  --above ${work}/rayleigh_taylor_stokes_vibrated_single_mode seeded_mode_relative_error -0.09
+  --below ${work}/rayleigh_taylor_stokes_vibrated_single_mode seeded_mode_relative_error -0.05
+  -- ${granular} ${rt}/single-mode.prm --set "Fluidization/Vibration amplitude=0.001"
+     --set "Fluidization/Vibration steps per period=40" --set "Rayleigh-Taylor/Output interval=0.1"
+     --output ${work}/rayleigh_taylor_stokes_vibrated_single_mode)
+
+# Bad gas and vibration input: exit 2, nothing written.
+granular_e2e(rayleigh_taylor_vibration_zero_frequency
+  --exit 2 --stderr "Vibration frequency" --absent ${work}/rayleigh_taylor_vibration_zero_frequency
+  -- ${granular} ${rt}/single-mode.prm --set "Fluidization/Vibration amplitude=0.001"
+     --set "Fluidization/Vibration frequency=0" --output ${work}/rayleigh_taylor_vibration_zero_frequency)
+granular_e2e(rayleigh_taylor_vibration_unresolved
+  --exit 2 --stderr "cannot resolve the vibration" --absent ${work}/rayleigh_taylor_vibration_unresolved
+  -- ${granular} ${rt}/single-mode.prm --set "Fluidization/Vibration amplitude=0.001"
+     --set "Fluidization/Vibration steps per period=100" --set "Time stepping/Minimum time step=0.004"
+     --output ${work}/rayleigh_taylor_vibration_unresolved)
+granular_e2e(rayleigh_taylor_negative_drag
+  --exit 2 --stderr "Heavy drag coefficient" --absent ${work}/rayleigh_taylor_negative_drag
+  -- ${granular} ${rt}/single-mode.prm --set "Fluidization/Drag on grain motion=prescribed"
+     --set "Fluidization/Heavy drag coefficient=-1" --output ${work}/rayleigh_taylor_negative_drag)
+granular_e2e(rayleigh_taylor_koch_hill_drag_without_gas
+  --exit 2 --stderr "Superficial gas velocity" --absent ${work}/rayleigh_taylor_koch_hill_drag_without_gas
+  -- ${granular} ${rt}/single-mode.prm --set "Fluidization/Drag on grain motion=koch-hill"
+     --set "Fluidization/Superficial gas velocity=0" --output ${work}/rayleigh_taylor_koch_hill_drag_without_gas)

@@ -54,6 +54,10 @@ namespace granular::continuum
      * leaves the law's own regularisation alone.
      */
     double regularisation_shear_rate = 0.0;
+    /// [s] the time the operator is evaluated at (t^{n+1} in a time step,
+    /// 0 for a steady solve): for time-dependent body forces such as the
+    /// container-frame force of a vibrated box.
+    double time = 0.0;
   };
 
   /// Material response at the same points.
@@ -68,6 +72,7 @@ namespace granular::continuum
       d_viscosity_d_shear_rate.assign(n, 0.0);
       d_viscosity_d_pressure.assign(n, 0.0);
       body_force.assign(n, dealii::Tensor<1, dim>());
+      drag.assign(n, dealii::Tensor<1, dim>());
       inertial_number.assign(n, 0.0);
     }
 
@@ -78,6 +83,12 @@ namespace granular::continuum
     /// ∂η/∂p [s]; zero where the pressure floor is active.
     std::vector<double> d_viscosity_d_pressure;
     std::vector<dealii::Tensor<1, dim>> body_force; ///< f [N/m^3], e.g. ρ g
+    /**
+     * β [kg/(m^3 s)] ≥ 0 per component: a linear friction −β_k u_k on the
+     * velocity (the gas resisting the grains' motion through it; zero for
+     * a dry medium). It does not depend on u, so the Jacobian is exact.
+     */
+    std::vector<dealii::Tensor<1, dim>> drag;
     /// Diagnostic only (output): I = |γ̇| d / sqrt(P/ρ_p), 0 if not granular.
     std::vector<double> inertial_number;
   };

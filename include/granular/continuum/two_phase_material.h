@@ -14,6 +14,13 @@
  *   η   = mix(c; η_H, η_L)            viscosity, each law at the same (γ̇_δ, P)
  *   ρ   = mix(c; φρ_H, φρ_L)          inertia
  *   f   = [c (1−s_H)φρ_H + (1−c)(1−s_L)φρ_L] g   body force (the net weight)
+ *   β   = c β_H + (1−c) β_L           drag per bulk volume on the velocity,
+ *                                     lateral and vertical (along −g) apart
+ *   f  += ρ A ω² sin(ω t) e_up       a vibrated container (x_c = A sin ωt
+ *                                     along up) in the container's frame:
+ *                                     −ρ ẍ_c on the density of the inertia
+ *                                     above: the whole mass, not the net
+ *                                     weight
  *
  * with the mixing rule a parameter for η and ρ (the net weight mixes
  * arithmetically: it may vanish or change sign): arithmetic c a + (1−c) b, harmonic
@@ -60,6 +67,9 @@ namespace granular::continuum
     std::shared_ptr<const rheology::ViscosityLaw> law;
     double bulk_density     = 1500.0; ///< φ ρ_p [kg/m^3]
     double support_fraction = 0.0;    ///< s ≥ 0: share of the weight carried by the gas
+    /// β [kg/(m^3 s)] ≥ 0: the gas' linear drag per bulk volume on the
+    /// medium's velocity across and along gravity (fluidization_model.h).
+    double drag_lateral = 0.0, drag_vertical = 0.0;
     /// For the inertial-number output: d [m] and ρ_p [kg/m^3]; 0 = not granular.
     double grain_diameter   = 0.0;
     double particle_density = 2500.0;
@@ -76,6 +86,9 @@ namespace granular::continuum
       MixingRule             viscosity_mixing = MixingRule::arithmetic;
       MixingRule             density_mixing   = MixingRule::arithmetic;
       double                 minimum_pressure = 1e-6; ///< P_min [Pa]
+      /// Vertical vibration of the container, A sin(2π f t) along −g:
+      /// amplitude A [m] ≥ 0 (0: none) and frequency f [Hz].
+      double                 vibration_amplitude = 0.0, vibration_frequency = 0.0;
     };
 
     /// Throws InputError if a parameter is out of range.

@@ -22,6 +22,14 @@
  *     set Superficial gas velocity = 1.13  # [m/s]
  *     set Gas viscosity = 1.8e-5           # [Pa s]
  *     set Gas density   = 1.2              # [kg/m^3]
+ *     # the gas' resistance to the grains' motion (drag_friction below):
+ *     set Drag on grain motion = none | prescribed | koch-hill
+ *     set Heavy drag coefficient = 0       # [kg/(m^3 s)] prescribed
+ *     set Light drag coefficient = 0
+ *     # the container's vertical vibration A sin(2π f t):
+ *     set Vibration amplitude = 0          # [m]; 0: none
+ *     set Vibration frequency = 10         # [Hz]
+ *     set Vibration steps per period = 20  # the time step resolves the period
  *   end
  *
  * The stability module's (η, g_eff) calibration is a `prescribed` model
@@ -53,6 +61,41 @@ namespace granular::fluidization
 
   std::string to_string(Model model);
 
+  /// The gas' resistance to the grains' motion through it.
+  enum class MotionDrag
+  {
+    none,       ///< the support only (the grains move through the gas freely)
+    prescribed, ///< an isotropic β per medium
+    koch_hill   ///< Koch–Hill linearised about the base state, gas straight up
+  };
+
+  std::string to_string(MotionDrag drag);
+
+  /**
+   * A linear friction per bulk volume on a medium's velocity u: −β u,
+   * apart across and along gravity [kg/(m^3 s)].
+   *
+   * koch-hill: the grains at rest see the interstitial slip w0 = U/ε
+   * (ε = 1 − φ). Moving with u, each grain's slip changes; with the gas
+   * going straight up each column, as the DEM's `Gas flow = columns`
+   * (u_f = (U − φ u_z)/ε, no lateral gas flow), a region moving together
+   * changes its slip by −u_z/ε along and −u_x across. The drag per bulk
+   * volume φ (a + b|w|) w (koch_hill.h) then changes by
+   *
+   *   across:  −φ (a + b w0) u_x,    along:  −φ (a + 2 b w0) u_z / ε.
+   *
+   * The gas pressure gradient that goes with it is the same for the grains
+   * (−φ ∇p_g, a gradient where φ is uniform): it shifts the pressure, not the
+   * motion, and is left out of the contact pressure's perturbation. (With a
+   * gas that can redistribute through the bed, as the DEM's `darcy`, a
+   * solenoidal motion at constant φ carries the gas along and feels no such
+   * drag; docs/theory/two_phase.md.)
+   */
+  struct DragFriction
+  {
+    double lateral = 0, vertical = 0;
+  };
+
   /// What the drag model needs of a medium's grains.
   struct Grains
   {
@@ -74,8 +117,16 @@ namespace granular::fluidization
     double        pressure_gradient = 0.0;  ///< [Pa/m], prescribed; 0: use the fractions
     double        heavy_support     = 0.0;
     double        light_support     = 0.0;
-    double        superficial_velocity = 1.13; ///< [m/s], drag
+    double        superficial_velocity = 1.13; ///< [m/s], drag (and koch-hill motion drag)
     GasProperties gas;
+    MotionDrag    motion_drag = MotionDrag::none;
+    double        heavy_drag = 0.0, light_drag = 0.0; ///< [kg/(m^3 s)], prescribed motion drag
+    double        vibration_amplitude = 0.0;  ///< A [m]; 0: no vibration
+    double        vibration_frequency = 10.0; ///< f [Hz]
+    unsigned int  vibration_steps_per_period = 20;
+    /// [s] the longest time step that resolves the vibration (1/(f N));
+    /// infinity without vibration.
+    double        vibration_time_step() const;
 
     /// Declares subsection "Fluidization" at the current level.
     static void declare_parameters(dealii::ParameterHandler &prm);
@@ -84,6 +135,8 @@ namespace granular::fluidization
 
     /// s_H, s_L for the two media.
     SupportFractions support_fractions(const Grains &heavy, const Grains &light) const;
+    /// β of one medium (`heavy` picks the prescribed coefficient).
+    DragFriction drag_friction(const Grains &grains, bool heavy) const;
     /// One line for logs and summary.json, e.g. "drag: U = 1.13 m/s".
     std::string describe() const;
   };
