@@ -15,6 +15,8 @@
  *   ρ_1/ρ_0 = exp(−ΔT/T_0 + ΔP/P_0)                              (Eq. 5.18)
  * and the bed outside pushes on it with the difference
  *   F_nb = (1 − e^{−ΔT/T_0 + ΔP/P_0}) φ ρ_p g V_I.              (Eq. 5.20, 5.28)
+ * (Eq. 5.28 and 5.30 print +ΔT/T_0 in the exponent; 5.18, 5.20 and
+ * 5.31–5.33 have the −ΔT/T_0 that the integration gives, used here.)
  * The spring force measured in DEM is F_nb/a with a = 0.55 ± 0.035 ≈ φ
  * (Eq. 5.29), so φ drops out, and adding the weight of a bed-particle-dense
  * intruder gives the lift
