@@ -23,6 +23,11 @@ TEST_CASE("At the returned density ratio lift and weight balance")
           }
         CHECK(std::abs(net_thermal_lift(p, *ratio)) <= 1e-10);
         CHECK(std::abs(normalised_thermal_lift(p, *ratio) - 1.0) <= 1e-10);
+        // The same in newtons: the lift on an intruder of that density holds
+        // up its weight (a 2·5 mm intruder in a 5 mm, 2500 kg/m³ bed).
+        const Bed      bed{0.55, 2500.0, 5e-3, 9.81};
+        const Intruder i{1e-2, *ratio * bed.particle_density};
+        CHECK(std::abs(thermal_lift(p, bed, i) - i.weight(bed)) <= 1e-10 * i.weight(bed));
         // Lighter rises, heavier sinks.
         CHECK(net_thermal_lift(p, 0.9 * *ratio) > 0);
         CHECK(net_thermal_lift(p, 1.1 * *ratio) < 0);
