@@ -33,6 +33,7 @@ find_package(SUNDIALS REQUIRED)
 set(HDF5_PREFER_PARALLEL TRUE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(FFTW REQUIRED)
+find_package(VoroPlusPlus REQUIRED)
 find_package(Threads REQUIRED)
 
 include(GranularVersion)              # generates version.cc with the git hash

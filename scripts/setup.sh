@@ -11,7 +11,7 @@ packages=(
   g++ cmake ninja-build git pkg-config
   libdeal.ii-dev          # brings Trilinos, p4est, PETSc, MPI, HDF5-MPI, SUNDIALS
   libsundials-dev libhdf5-openmpi-dev openmpi-bin
-  libeigen3-dev catch2 libfftw3-dev
+  libeigen3-dev catch2 libfftw3-dev voro++-dev
   python3 python3-matplotlib   # PNG plots of every scene's key figures
 )
 
