@@ -306,13 +306,13 @@ namespace granular
     catch (const InputError &e)
       {
         if (rank == 0)
-          err << "granular: error: " << e.what() << std::endl;
+          err << "granular: error: " << long_values_cut(e.what()) << std::endl;
         return exit_bad_input;
       }
     catch (const NumericalFailure &e)
       {
         if (rank == 0)
-          err << "granular: numerical failure: " << e.what()
+          err << "granular: numerical failure: " << long_values_cut(e.what())
               << "\n(output written so far is kept)" << std::endl;
         return exit_numerical_failure;
       }

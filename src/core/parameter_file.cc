@@ -10,7 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
-#include <regex>
+#include <cctype>
 #include <sstream>
 
 namespace granular
@@ -25,6 +25,30 @@ namespace granular
     prm.declare_entry("Output directory", "", Patterns::Anything(),
                       "[-] Where the run writes its files; empty: output/<scene>. "
                       "Overridden by the --output command-line option.");
+  }
+
+  std::string value_for_message(const std::string &value, std::size_t keep)
+  {
+    if (value.size() <= keep + 20)
+      return value;
+    std::size_t cut = keep;
+    while (cut > 0 && (static_cast<unsigned char>(value[cut]) & 0xC0) == 0x80) // not inside a UTF-8 character
+      --cut;
+    return value.substr(0, cut) + "\u2026 (" + std::to_string(value.size()) + " characters)";
+  }
+
+  std::string long_values_cut(const std::string &message)
+  {
+    constexpr std::size_t longest_word = 400; // longer than any path a message names
+    std::string           out;
+    for (std::size_t a = 0; a <= message.size();)
+      {
+        const std::size_t b    = std::min(message.find(' ', a), message.size());
+        const std::string word = message.substr(a, b - a);
+        out += (a ? " " : "") + (word.size() > longest_word ? value_for_message(word) : word);
+        a = b + 1;
+      }
+    return out;
   }
 
   std::string clean_exception_message(const std::exception &e)
@@ -54,7 +78,7 @@ namespace granular
       }
     while (!out.empty() && (out.back() == '-' || out.back() == ' '))
       out.pop_back();
-    return out;
+    return long_values_cut(out);
   }
 
   namespace
@@ -108,6 +132,35 @@ namespace granular
       const char *space = " \t\r\n\f\v"; // std::isspace, as deal.II trims
       const auto  a = s.find_first_not_of(space), b = s.find_last_not_of(space);
       return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+    }
+
+    // The parsing below is by hand, not with std::regex: libstdc++'s regex
+    // recurses once per character and overflowed the stack (exit 139) on a
+    // value of ~30,000 characters.
+
+    bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+
+    // True if `line` is `word` followed by a space and more.
+    bool starts_with_word(const std::string &line, const std::string &word)
+    {
+      return line.size() > word.size() && line.compare(0, word.size(), word) == 0 && is_space(line[word.size()]);
+    }
+
+    // The value of `line` if it is "set NAME = value" (trimmed, tabs made spaces).
+    std::optional<std::string> set_value(const std::string &line, const std::string &name)
+    {
+      if (!starts_with_word(line, "set"))
+        return std::nullopt;
+      std::size_t i = 3;
+      while (i < line.size() && is_space(line[i]))
+        ++i;
+      if (line.compare(i, name.size(), name) != 0)
+        return std::nullopt;
+      for (i += name.size(); i < line.size() && is_space(line[i]);)
+        ++i;
+      if (i == line.size() || line[i] != '=')
+        return std::nullopt;
+      return trim(line.substr(i + 1));
     }
 
     // The whole text of a parameter file (`what`: "parameter file" or
@@ -222,9 +275,22 @@ namespace granular
     }
   } // namespace
 
+  namespace
+  {
+    // "--set 'Section/Entry=value'" for messages, a long value cut.
+    std::string override_for_message(const std::string &assignment)
+    {
+      const auto eq = assignment.find('=');
+      return "--set '" +
+             (eq == std::string::npos ? value_for_message(assignment)
+                                      : assignment.substr(0, eq + 1) + value_for_message(assignment.substr(eq + 1))) +
+             "'";
+    }
+  } // namespace
+
   Assignment parse_assignment(const std::string &assignment)
   {
-    const std::string usage = "--set '" + assignment + "': expected \"Section/Entry=value\"";
+    const std::string usage = override_for_message(assignment) + ": expected \"Section/Entry=value\"";
     const auto        eq    = assignment.find('=');
     if (eq == std::string::npos)
       throw InputError(usage);
@@ -252,34 +318,32 @@ namespace granular
       if (const Assignment a = parse_assignment(o); a.sections.empty() && a.entry == "Scene")
         {
           if (a.value.empty())
-            throw InputError("--set '" + o + "': no scene named (see `granular --list-scenes`)");
+            throw InputError(override_for_message(o) + ": no scene named (see `granular --list-scenes`)");
           from_overrides = a.value; // the last one wins, as when they are applied
         }
     const std::string text = read_parameter_text(file, "parameter file");
     if (from_overrides)
       return *from_overrides;
-    const std::regex set_scene(R"(^set\s+Scene\s*=\s*(.*)$)");
-    const std::regex subsection(R"(^subsection\s)");
     int              depth = 0, scene_line = 0;
     std::string      scene;
-    std::smatch      m;
     for (const auto &[line_no, line] : logical_lines(text))
       {
-        if (std::regex_search(line, subsection))
+        if (starts_with_word(line, "subsection"))
           ++depth;
         else if (line == "end")
           --depth;
-        else if (depth == 0 && std::regex_match(line, m, set_scene))
+        else if (const auto value = set_value(line, "Scene"); depth == 0 && value)
           {
             if (scene_line == 0)
               {
-                scene      = m[1];
+                scene      = *value;
                 scene_line = line_no;
               }
-            else if (m[1] != scene)
+            else if (*value != scene)
               throw InputError(file.string() + " line " + std::to_string(line_no) + ": a second 'set Scene = " +
-                               m[1].str() + "' after 'set Scene = " + scene + "' in line " +
-                               std::to_string(scene_line) + "; a file runs one scene, keep one of the lines");
+                               value_for_message(*value) + "' after 'set Scene = " + value_for_message(scene) +
+                               "' in line " + std::to_string(scene_line) +
+                               "; a file runs one scene, keep one of the lines");
           }
       }
     if (scene.empty())
@@ -290,8 +354,9 @@ namespace granular
 
   void apply_override(ParameterHandler &prm, const std::string &assignment)
   {
-    const Assignment a       = parse_assignment(assignment);
-    int              entered = 0;
+    const Assignment  a       = parse_assignment(assignment);
+    const std::string shown   = override_for_message(assignment);
+    int               entered = 0;
     try
       {
         for (const auto &section : a.sections)
@@ -302,7 +367,7 @@ namespace granular
         prm.get(a.entry); // throws if undeclared
         const std::string target = alias_target(prm, a);
         if (!target.empty())
-          std::cerr << "granular: warning: --set '" << assignment << "': '" << a.entry
+          std::cerr << "granular: warning: " << shown << ": '" << a.entry
                     << "' is the old spelling of '" << target
                     << "'; it is still read in this release and will be removed in the next"
                     << std::endl;
@@ -312,11 +377,11 @@ namespace granular
       {
         for (; entered > 0; --entered)
           prm.leave_subsection();
-        throw InputError("--set '" + assignment + "': " + clean_exception_message(e));
+        throw InputError(shown + ": " + clean_exception_message(e));
       }
     for (; entered > 0; --entered)
       prm.leave_subsection();
-    check_parameter_values(prm, "--set '" + assignment + "'");
+    check_parameter_values(prm, shown);
   }
 
   namespace
@@ -424,18 +489,52 @@ namespace granular
 
   namespace
   {
-    // A number written in a value: "1e-310", "-.5", "3".
-    const std::regex &number_token()
+    // The length of the number written at value[i] ([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?,
+    // as in "1e-310", "-.5", "3"), 0 if none starts there.
+    std::size_t number_length(const std::string &value, std::size_t i)
     {
-      static const std::regex r(R"([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)");
-      return r;
+      const auto digits = [&](std::size_t j) {
+        while (j < value.size() && std::isdigit(static_cast<unsigned char>(value[j])))
+          ++j;
+        return j;
+      };
+      const std::size_t start = i;
+      if (i < value.size() && (value[i] == '-' || value[i] == '+'))
+        ++i;
+      std::size_t j = digits(i);
+      if (j > i)
+        j = j < value.size() && value[j] == '.' ? digits(j + 1) : j;
+      else if (i < value.size() && value[i] == '.' && digits(i + 1) > i + 1)
+        j = digits(i + 1);
+      else
+        return 0;
+      if (j < value.size() && (value[j] == 'e' || value[j] == 'E'))
+        {
+          std::size_t k = j + 1;
+          if (k < value.size() && (value[k] == '-' || value[k] == '+'))
+            ++k;
+          if (digits(k) > k)
+            j = digits(k);
+        }
+      return j - start;
     }
 
-    // True for a value made of numbers and separators only ("0, 0, -9.81").
-    bool looks_numeric(const std::string &value)
+    // The numbers written in `value`, and whether it holds nothing else
+    // but separators (" ,;:", as in "0, 0, -9.81").
+    std::vector<std::string> numbers_in(const std::string &value, bool &numbers_only)
     {
-      static const std::regex list(R"(^[\s,;:]*([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?[\s,;:]*)+$)");
-      return std::regex_match(value, list);
+      std::vector<std::string> numbers;
+      numbers_only = true;
+      for (std::size_t i = 0; i < value.size();)
+        if (const std::size_t n = number_length(value, i); n > 0)
+          numbers.push_back(value.substr(i, n)), i += n;
+        else
+          {
+            numbers_only = numbers_only && (is_space(value[i]) || value[i] == ',' || value[i] == ';' || value[i] == ':');
+            ++i;
+          }
+      numbers_only = numbers_only && !numbers.empty();
+      return numbers;
     }
   } // namespace
 
@@ -448,18 +547,24 @@ namespace granular
            std::string name;
            for (const auto &p : entry)
              name += (name.empty() ? "" : "/") + p;
-           const std::string where = source + ": " + name + " = '" + e.value + "': ";
+           const std::string where = source + ": " + name + " = '" + value_for_message(e.value) + "': ";
            // deal.II does not check a value with '{' against the pattern
            // (its syntax for parameter loops, which granular does not use).
            if (e.value.find('{') != std::string::npos)
              throw InputError(where + "'{' is not allowed in a value; allowed values: " + e.pattern);
-           if (e.pattern.find("Double") == std::string::npos && !looks_numeric(e.value))
+           bool       numbers_only = false;
+           const auto numbers      = numbers_in(e.value, numbers_only);
+           if (e.pattern.find("Double") == std::string::npos && !numbers_only)
              return;
-           for (std::sregex_iterator t(e.value.begin(), e.value.end(), number_token()), end; t != end; ++t)
+           for (const std::string &token : numbers)
              {
-               const std::string token = t->str();
-               errno                   = 0;
-               const double x          = std::strtod(token.c_str(), nullptr);
+               if (token.size() > max_number_characters)
+                 throw InputError(where + "a number of " + std::to_string(token.size()) +
+                                  " characters is too long to be a number here (at most " +
+                                  std::to_string(max_number_characters) + "; a double holds 17 significant "
+                                  "digits); allowed values: " + e.pattern);
+               errno          = 0;
+               const double x = std::strtod(token.c_str(), nullptr);
                if (errno == ERANGE)
                  throw InputError(where + token + (std::abs(x) < 1 ? " is below" : " is beyond") +
                                   " the range of a double (nonzero magnitudes 2.2e-308 to "

@@ -147,6 +147,26 @@ TEST_CASE("Values below the smallest normal double are refused, naming the entry
   CHECK_THAT(parse_error(brace), Catch::Contains("Media/Solid fraction") && Catch::Contains("'{'"));
 }
 
+TEST_CASE("A number of 100,000 characters is refused, the message quoting 40 of them")
+{
+  // Was a stack overflow (exit 139) in std::regex from ~30,000 characters on.
+  const fs::path    dir  = scratch("long-number");
+  const std::string long_number = "0." + std::string(100000, '2');
+  const auto file = write(dir / "long.prm", "set Scene = s\nsubsection Media\n  set Solid fraction = " + long_number + "\nend\n");
+  const std::string shown = "'0." + std::string(38, '2') + "\u2026 (100002 characters)'";
+  CHECK_THAT(parse_error(file), Catch::Contains("Media/Solid fraction = " + shown) && Catch::Contains("too long"));
+  const auto ok = write(dir / "ok.prm", "set Scene = s\n");
+  const std::string over = parse_error(ok, {"Media/Gravity=0, 0, " + long_number});
+  CHECK_THAT(over, Catch::Contains("--set 'Media/Gravity=0, 0, 0.222") && Catch::Contains("(100008 characters)"));
+  CHECK(over.size() < 1000);
+  CHECK_THAT(parse_error(ok, {"Media/Label=" + long_number}), Catch::Contains("too long"));
+  CHECK(parse_error(ok, {"Media/Solid fraction=0." + std::string(98, '2')}).empty());
+  // A value deal.II refuses is quoted cut as well.
+  CHECK(parse_error(ok, {"Media/Solid fraction=" + std::string(100000, 'x')}).size() < 1000);
+  CHECK(value_for_message("short") == "short");
+  CHECK(long_values_cut("a " + std::string(500, 'b') + " c") == "a " + std::string(40, 'b') + "\u2026 (500 characters) c");
+}
+
 TEST_CASE("A stop request ends a loop at its next progress update, on every rank")
 {
   clear_interrupt();

@@ -6,7 +6,7 @@ usage: check_run.py --exit N [--absent DIR] [--stderr TEXT] [--stdout TEXT]
                     [--above DIR KEY BOUND]... [--same DIR_A DIR_B KEY RELTOL]...
                     [--ratio DIR KEY_A KEY_B LOW HIGH]... [--status DIR STATUS] [--file DIR NAME]...
                     [--parameter DIR SECTION/ENTRY VALUE]...
-                    [--once TEXT] -- COMMAND...
+                    [--once TEXT] [--stderr-below BYTES] -- COMMAND...
 
 Runs COMMAND, then checks the exit code, that DIR does not exist (nothing
 written on bad input), that stderr/stdout contain TEXT, that
@@ -15,7 +15,8 @@ exist, that key_figures[KEY_A] / key_figures[KEY_B] lies in [LOW, HIGH],
 that DIR/summary.json records parameter SECTION/ENTRY as VALUE (None: not at all),
 that two runs' key_figures[KEY] agree within RELTOL (--same: a
 resumed run against the uninterrupted one, two ranks against one), and that
-TEXT is printed exactly once (MPI runs print on rank 0).
+TEXT is printed exactly once (MPI runs print on rank 0), and that stderr
+is shorter than BYTES (a refused value of megabytes is not printed back).
 """
 import json, os, subprocess, sys
 
@@ -44,6 +45,10 @@ def main(argv):
             stream = err if o == "--stderr" else out
             if text not in stream:
                 failures.append(f"{o[2:]} lacks {text!r}")
+        elif o == "--stderr-below":
+            limit = int(opts[i + 1]); i += 2
+            if len(err) >= limit:
+                failures.append(f"stderr has {len(err)} characters, expected fewer than {limit}")
         elif o == "--once":
             text = opts[i + 1]; i += 2
             n = out.count(text) + err.count(text)

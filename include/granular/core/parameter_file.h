@@ -24,6 +24,20 @@ namespace granular
   constexpr std::uintmax_t max_parameter_file_bytes = std::uintmax_t(4) << 20;
   /// Most `include` statements followed in one parse (all files together).
   constexpr int max_includes = 1000;
+  /// Longest number accepted in a value, in characters (a double holds 17
+  /// significant digits; longer ones are refused as bad input).
+  constexpr std::size_t max_number_characters = 100;
+
+  /// `value` as a message shows it: whole if short, else its first `keep`
+  /// characters and "… (N characters)". Every message that quotes a value
+  /// the user gave goes through it, so a refused value of megabytes is not
+  /// printed back.
+  std::string value_for_message(const std::string &value, std::size_t keep = 40);
+  /// `message` with every word (text between spaces) of more than 400
+  /// characters, longer than any path, cut by value_for_message(): for
+  /// messages that quote a value whole (deal.II's, a scene's), before they
+  /// are printed.
+  std::string long_values_cut(const std::string &message);
 
   /// One command-line override "Section/Sub/Entry=value", split and trimmed.
   struct Assignment
@@ -68,7 +82,8 @@ namespace granular
   void apply_override(dealii::ParameterHandler &prm, const std::string &assignment);
 
   /// Checks what deal.II's patterns let through but its conversions refuse:
-  /// a number whose magnitude is below the smallest normal double (e.g.
+  /// a number of more than max_number_characters characters; a number whose
+  /// magnitude is below the smallest normal double (e.g.
   /// 1e-310, which Patterns::Double accepts and get_double() cannot
   /// convert) or beyond the largest, in an entry of Double pattern or a
   /// value made of numbers only; and a value with '{' (deal.II skips the
@@ -76,7 +91,8 @@ namespace granular
   /// or the override), the entry and its allowed values.
   void check_parameter_values(const dealii::ParameterHandler &prm, const std::string &source);
 
-  /// The human part of a deal.II exception message ("Additional information").
+  /// The human part of a deal.II exception message ("Additional information"),
+  /// the values it quotes cut by long_values_cut().
   std::string clean_exception_message(const std::exception &e);
 
   /// The parameter values in use, as a compact JSON text (deal.II ShortJSON).

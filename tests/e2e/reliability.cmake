@@ -1,0 +1,22 @@
+# Reliability findings of the hostile-user probe (issue 27). Included at the
+# end of tests/e2e/CMakeLists.txt (uses granular_e2e, check, granular,
+# params, e2e, work from there). Each case failed before its fix.
+set(rt_newtonian ${params}/rayleigh-taylor-newtonian.prm)
+set(df_ci ${CMAKE_CURRENT_SOURCE_DIR}/dem_fingering/ci.prm)
+
+# A number of 100,000 characters, with --set or in a file, was a segfault
+# (exit 139, nothing printed: std::regex recursed once per character); a
+# non-number of that length was refused with the whole value printed
+# back. Now exit 2 naming the entry, the value cut to 40 characters.
+granular_e2e(reliability_long_number_override
+  --exit 2 --stderr "Rayleigh-Taylor/Width = '0.22222" --stderr "(100002 characters)" --stderr "too long"
+  --stderr-below 2000 --absent ${work}/reliability_long_number_override
+  -- sh -c "exec '${granular}' '${rt_newtonian}' --set \"Rayleigh-Taylor/Width=0.$(printf '%0100000d' 0 | tr 0 2)\" --output '${work}/reliability_long_number_override'")
+granular_e2e(reliability_long_number_file
+  --exit 2 --stderr "reliability_long_number_file.prm: DEM fingering/Width = '0.22222" --stderr "too long"
+  --stderr-below 2000 --absent ${work}/reliability_long_number_file
+  -- sh -c "printf 'set Scene = dem_fingering\\ninclude %s\\nsubsection DEM fingering\\n  set Width = 0.%s\\nend\\n' '${df_ci}' $(printf '%0100000d' 0 | tr 0 2) > '${work}/reliability_long_number_file.prm' && exec '${granular}' '${work}/reliability_long_number_file.prm' --output '${work}/reliability_long_number_file'")
+granular_e2e(reliability_long_non_number
+  --exit 2 --stderr "--set 'Rayleigh-Taylor/Width=xxxxx" --stderr "(100000 characters)" --stderr "Double"
+  --stderr-below 2000 --absent ${work}/reliability_long_non_number
+  -- sh -c "exec '${granular}' '${rt_newtonian}' --set \"Rayleigh-Taylor/Width=$(printf '%0100000d' 0 | tr 0 x)\" --output '${work}/reliability_long_non_number'")
