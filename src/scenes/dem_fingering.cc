@@ -226,9 +226,10 @@ namespace granular
                         "field whose 0.5 contour is the interface).");
       prm.leave_subsection();
       prm.enter_subsection("Yield criterion");
-      prm.declare_entry("Static friction", "0.38", Double(0, 10),
-                        "[-] mu_s of tau_y = mu_s P in Y = phi (rho_H - rho_L) g lambda_c / tau_y (thesis: 0.38).");
-      prm.declare_entry("Critical value", "15.7", Double(0, 1e12), "[-] Y_c (thesis: 15.7 +- 1.98).");
+      // Both > 0: Y divides by mu_s, and the report divides by Y_c.
+      prm.declare_entry("Static friction", "0.38", Double(1e-6, 10),
+                        "[-] mu_s > 0 of tau_y = mu_s P in Y = phi (rho_H - rho_L) g lambda_c / tau_y (thesis: 0.38).");
+      prm.declare_entry("Critical value", "15.7", Double(1e-6, 1e12), "[-] Y_c > 0 (thesis: 15.7 +- 1.98).");
       prm.leave_subsection();
       dem::DemParameters::declare_parameters(prm);
     }

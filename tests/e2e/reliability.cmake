@@ -20,3 +20,15 @@ granular_e2e(reliability_long_non_number
   --exit 2 --stderr "--set 'Rayleigh-Taylor/Width=xxxxx" --stderr "(100000 characters)" --stderr "Double"
   --stderr-below 2000 --absent ${work}/reliability_long_non_number
   -- sh -c "exec '${granular}' '${rt_newtonian}' --set \"Rayleigh-Taylor/Width=$(printf '%0100000d' 0 | tr 0 x)\" --output '${work}/reliability_long_non_number'")
+
+# dem_fingering's Yield criterion/Static friction and Critical value = 0
+# were inside the declared ranges [0, ...]; the run settled the bed, then
+# exited 2 with "yield criterion needs mu_s, Y_c, lambda_c and phi > 0",
+# naming no entry. The ranges now exclude 0: refused while parsing, the
+# entry named, nothing written.
+foreach(entry "Static friction" "Critical value")
+  string(REPLACE " " "_" id "${entry}")
+  granular_e2e(reliability_dem_fingering_yield_${id}_zero
+    --exit 2 --stderr "Yield criterion/${entry}=0" --stderr "Double 1e-06" --absent ${work}/reliability_dem_fingering_yield_${id}_zero
+    -- ${granular} ${df_ci} --set "Yield criterion/${entry}=0" --output ${work}/reliability_dem_fingering_yield_${id}_zero)
+endforeach()
