@@ -126,6 +126,14 @@ namespace granular
       {
         return c.fit.minimum_wavelength > 0 ? c.fit.minimum_wavelength : 8 * largest_diameter();
       }
+      /// Fill solid fraction, or its default for disks or spheres.
+      double fill_fraction() const
+      {
+        return c.fill_fraction > 0 ? c.fill_fraction : dem_prm.settings.dimension == 2 ? 0.82 : 0.6;
+      }
+      /// [m or m^2] The floor's extent: the width, times the depth in 3D.
+      double floor_extent() const { return dem_prm.settings.dimension == 2 ? c.width : c.width * c.depth; }
+      void          check_container_holds_grains() const;
       FingeringGrid grid(double x_lo, double x_hi, double z_lo, double z_hi, int upper_type) const;
       void          simulate(RunContext &ctx, Record &r);
       void          analyse_dumps(RunContext &ctx, Record &r);
@@ -305,6 +313,8 @@ namespace granular
       if (c.output_interval > c.end_time)
         throw InputError("DEM fingering/Output interval (" + fmt(c.output_interval) + " s) must not exceed End time (" +
                          fmt(c.end_time) + " s)");
+      if (!c.dump_mode)
+        check_container_holds_grains();
       if (2 * c.wall_margin >= c.width)
         throw InputError("DEM fingering/Wall margin: must be < Width/2 (" + fmt(c.width / 2) + " m)");
       if (c.dump_mode)
@@ -317,6 +327,31 @@ namespace granular
                 throw InputError("DEM fingering/" + std::string(list == &c.dump_files ? "Dump files" : "Contact dump files") +
                                  ": no such file '" + f + "'");
         }
+    }
+
+    // A container narrower than a grain failed as numerically (exit 3, a
+    // grain overlapping both side walls), one without a grain at the
+    // time-step estimate: both are bad input, refused before the run.
+    void DemFingeringScene::check_container_holds_grains() const
+    {
+      const double d = largest_diameter();
+      const auto   two_grains = [&](const char *entry, double size) {
+        if (size < 2 * d)
+          throw InputError(std::string("DEM fingering/") + entry + " = " + fmt(size) + " m: the container must hold "
+                           "at least two grain diameters of the largest species, 2 x " + fmt(d) + " m = " +
+                           fmt(2 * d) + " m (DEM/Species i/Diameter x (1 + Polydispersity))");
+      };
+      two_grains("Width", c.width);
+      if (dem_prm.settings.dimension == 3)
+        two_grains("Depth", c.depth);
+      const char  *entry[2]  = {"Light layer height", "Heavy layer height"};
+      const double height[2] = {c.light_height, c.heavy_height};
+      for (int s = 0; s < 2; ++s)
+        if (dem::layer_count(fill_fraction(), floor_extent(), height[s], dem_prm.sizes[s], dem_prm.settings.dimension) == 0)
+          throw InputError("DEM fingering/" + std::string(entry[s]) + " = " + fmt(height[s]) + " m holds no grain of "
+                           "DEM/Species " + std::to_string(s + 1) + " (diameter " + fmt(dem_prm.sizes[s].diameter) +
+                           " m) at the Fill solid fraction " + fmt(fill_fraction()) +
+                           ": make the layer or the Fill solid fraction larger");
     }
 
     FingeringGrid DemFingeringScene::grid(double x_lo, double x_hi, double z_lo, double z_hi, int upper_type) const
@@ -535,8 +570,7 @@ namespace granular
       if (dim == 2)
         lo[2] = box.lo[2], hi[2] = box.hi[2];
       dem::add_box_walls(sys, lo, hi, 0);
-      const double phi_fill = c.fill_fraction > 0 ? c.fill_fraction : dim == 2 ? 0.82 : 0.6;
-      const double extent   = dim == 2 ? c.width : c.width * c.depth;
+      const double phi_fill = fill_fraction(), extent = floor_extent();
       dem::LayeredBed layered;
       layered.lo = lo, layered.hi = hi;
       layered.speed = 0.01;

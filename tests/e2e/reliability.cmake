@@ -32,3 +32,20 @@ foreach(entry "Static friction" "Critical value")
     --exit 2 --stderr "Yield criterion/${entry}=0" --stderr "Double 1e-06" --absent ${work}/reliability_dem_fingering_yield_${id}_zero
     -- ${granular} ${df_ci} --set "Yield criterion/${entry}=0" --output ${work}/reliability_dem_fingering_yield_${id}_zero)
 endforeach()
+
+# A dem_fingering container narrower than a grain (Width = 0.001 m; the
+# grains of ci.prm reach 1.87 mm) or far narrower (0.0001 m) exited 3 as a
+# numerical failure (a grain overlapping both side walls); layers that hold
+# no grain (Fill solid fraction = 1e-6) exited 2 with "DEM: automatic time
+# step needs at least one particle". Bad input: exit 2 before anything is
+# written, naming the entry and what would be valid.
+foreach(width 0.0001 0.001)
+  granular_e2e(reliability_dem_fingering_width_${width}
+    --exit 2 --stderr "DEM fingering/Width = ${width} m" --stderr "at least two grain diameters"
+    --stderr "0.00374 m" --absent ${work}/reliability_dem_fingering_width_${width}
+    -- ${granular} ${df_ci} --set "DEM fingering/Width=${width}" --output ${work}/reliability_dem_fingering_width_${width})
+endforeach()
+granular_e2e(reliability_dem_fingering_no_grain
+  --exit 2 --stderr "DEM fingering/Light layer height = 0.015 m holds no grain" --stderr "Fill solid fraction 1e-06"
+  --absent ${work}/reliability_dem_fingering_no_grain
+  -- ${granular} ${df_ci} --set "DEM fingering/Fill solid fraction=1e-6" --output ${work}/reliability_dem_fingering_no_grain)
