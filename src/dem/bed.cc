@@ -2,6 +2,7 @@
 // their settling (bed.h).
 #include <granular/dem/bed.h>
 #include <granular/core/errors.h>
+#include <granular/core/interrupt.h>
 
 #include <algorithm>
 #include <cmath>
@@ -167,6 +168,17 @@ namespace granular::dem
     return scale > 0.0 ? ke / scale : 0.0;
   }
 
+  void run_interruptibly(DemSystem &system, std::size_t n_steps)
+  {
+    for (std::size_t done = 0; done < n_steps;)
+      {
+        throw_if_interrupted();
+        const std::size_t n = std::min(interrupt_poll_steps, n_steps - done);
+        system.run(n);
+        done += n;
+      }
+  }
+
   SettleResult settle(DemSystem &system, const SettleOptions &o)
   {
     if (!(o.drag_rate >= 0.0 && o.kinetic_threshold > 0.0 && o.check_interval > 0.0 &&
@@ -189,7 +201,7 @@ namespace granular::dem
     SettleResult      r;
     while (system.time() - t0 < o.maximum_time)
       {
-        system.run(chunk);
+        run_interruptibly(system, chunk);
         const double ratio = kinetic_ratio(system);
         if (o.on_check)
           o.on_check(system.time() - t0, ratio);
@@ -201,7 +213,7 @@ namespace granular::dem
       }
     r.time = system.time() - t0;
     system.set_external_force(before);
-    system.run(std::size_t(std::ceil(o.relax_time / dt)));
+    run_interruptibly(system, std::size_t(std::ceil(o.relax_time / dt)));
     r.kinetic_ratio = kinetic_ratio(system);
     return r;
   }

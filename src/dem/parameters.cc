@@ -6,6 +6,10 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/utilities.h>
 
+#include <atomic>
+#include <iostream>
+#include <thread>
+
 namespace granular::dem
 {
   using dealii::Patterns::Bool;
@@ -16,6 +20,20 @@ namespace granular::dem
 
   namespace
   {
+    /// `requested`, at most the machine's cores (once per process a warning
+    /// when it caps).
+    unsigned capped_threads(unsigned requested)
+    {
+      const unsigned cores = std::thread::hardware_concurrency();
+      if (cores == 0 || requested <= cores)
+        return requested;
+      static std::atomic<bool> warned{false};
+      if (!warned.exchange(true))
+        std::cerr << "granular: warning: DEM/Threads = " << requested << " is more than the " << cores
+                  << " cores of this machine; using " << cores << std::endl;
+      return cores;
+    }
+
     /// [s] Shortest fixed Time step accepted (the messages say 1e-10).
     constexpr double minimum_time_step = 1e-10;
 
@@ -57,7 +75,11 @@ namespace granular::dem
                         "[m/s] Impact speed at which the Hertz contact time is evaluated.");
       prm.declare_entry("Skin", "1e-3", Double(1e-12, 1),
                         "[m] Verlet skin; default 1 mm as in the LIGGGHTS reference case.");
-      prm.declare_entry("Threads", "1", Integer(1, 256), "[-] Number of std::threads.");
+      prm.declare_entry("Threads", "1", Integer(1, 256),
+                        "[-] Number of std::threads; more than the machine's cores "
+                        "(std::thread::hardware_concurrency) are capped at them with a warning, since "
+                        "threads beyond the cores only wait for each other (256 on 2 cores crawled). "
+                        "Same results with any number.");
       prm.declare_entry("Prefetch", "auto", Selection("auto|on|off"),
                         "[-] Whether the force pass prefetches the particles of the pairs ahead: "
                         "auto = when a step streams more than 64 MiB (about 2e5 spheres), where it "
@@ -146,7 +168,7 @@ namespace granular::dem
     settings.time_step_fraction      = prm.get_double("Time step fraction");
     settings.characteristic_velocity = prm.get_double("Characteristic velocity");
     settings.skin                    = prm.get_double("Skin");
-    settings.threads                 = unsigned(prm.get_integer("Threads"));
+    settings.threads                 = capped_threads(unsigned(prm.get_integer("Threads")));
     settings.prefetch                = prefetch_from_name(prm.get("Prefetch"));
     settings.rotation                = prm.get_bool("Rotation");
     settings.dimension               = prm.get_integer("Dimension");

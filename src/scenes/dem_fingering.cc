@@ -649,7 +649,7 @@ namespace granular
           if (period > 0)
             {
               const double t_start = std::ceil(sys.time() / period) * period;
-              sys.run(std::size_t(std::max(0.0, std::ceil((t_start - sys.time()) / dt))));
+              dem::run_interruptibly(sys, std::size_t(std::max(0.0, std::ceil((t_start - sys.time()) / dt))));
             }
           run.t0 = sys.time();
           if (c.amplitude > 0 && c.frequency > 0)

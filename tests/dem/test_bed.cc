@@ -2,10 +2,13 @@
 // lattices, box walls, layered insertion without overlaps, layer counts.
 #include <granular/dem/bed.h>
 #include <granular/core/errors.h>
+#include <granular/core/interrupt.h>
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <csignal>
+#include <memory>
 #include <random>
 
 using namespace granular::dem;
@@ -125,4 +128,33 @@ TEST_CASE("settle keeps an external force the system already had", "[dem][bed]")
   CHECK(sys.external_force()(sys.particles(), 0, 0.0).z() == Approx(0.5 * m * 9.81));
   const double k_n = SpringCoefficients{}.k_n;
   CHECK(2.5e-3 - sys.particles().x[0].z() == Approx(0.5 * m * 9.81 / k_n).epsilon(1e-3));
+}
+
+TEST_CASE("run_interruptibly gives the bits of one run and stops within its poll interval", "[dem][bed]")
+{
+  Domain box;
+  box.lo       = Vector3(0, 0, 0);
+  box.hi       = Vector3(0.02, 0.02, 0.05);
+  box.periodic = {{true, true, false}};
+  const auto make = [&] {
+    auto sys = std::make_unique<DemSystem>(box, std::vector<Material>{Material{}}, SpringCoefficients{},
+                                           ContactModelKeywords{"hooke", "restitution", "none", "coulomb"});
+    add_box_walls(*sys, box.lo, box.hi);
+    sys->add_particle(0, 2.5e-3, Vector3(0.01, 0.01, 0.02));
+    sys->add_particle(0, 2.5e-3, Vector3(0.0105, 0.01, 0.03));
+    return sys;
+  };
+  auto a = make(), b = make();
+  a->run(1234);
+  run_interruptibly(*b, 1234);
+  CHECK(a->step_count() == b->step_count());
+  CHECK(a->particles().x[1] == b->particles().x[1]);
+  CHECK(a->particles().v[1] == b->particles().v[1]);
+  // A stop request (as from SIGTERM) ends a long run and a settling at once.
+  granular::request_interrupt(SIGTERM);
+  const auto before = b->step_count();
+  CHECK_THROWS_AS(run_interruptibly(*b, 1000000), granular::Interrupted);
+  CHECK_THROWS_AS(settle(*b), granular::Interrupted);
+  CHECK(b->step_count() == before);
+  granular::clear_interrupt();
 }

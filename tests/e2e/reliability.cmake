@@ -49,3 +49,21 @@ granular_e2e(reliability_dem_fingering_no_grain
   --exit 2 --stderr "DEM fingering/Light layer height = 0.015 m holds no grain" --stderr "Fill solid fraction 1e-06"
   --absent ${work}/reliability_dem_fingering_no_grain
   -- ${granular} ${df_ci} --set "DEM fingering/Fill solid fraction=1e-6" --output ${work}/reliability_dem_fingering_no_grain)
+
+# DEM/Threads = 256 (inside Integer(1, 256)) on the CI dem_fingering box
+# crawled: settling a 4 s run had not ended after 53 s, and a SIGTERM was
+# answered 45 s (on a loaded machine more than 90 s) later, the settling
+# polling only between its 0.02 s checks. Now the threads are capped at the
+# cores with a warning, and settling polls every 10 steps: the short run
+# ends well within the time limit, a signal is answered within seconds.
+granular_e2e(reliability_dem_threads_256
+  --exit 0 --stderr "DEM/Threads = 256 is more than the"
+  -- ${granular} ${df_ci} --set "DEM/Threads=256" --set "DEM fingering/End time=0.2"
+     --output ${work}/reliability_dem_threads_256)
+set_tests_properties(e2e:reliability_dem_threads_256 PROPERTIES TIMEOUT 150)
+granular_e2e(reliability_dem_threads_256_sigterm
+  --exit 143 --status ${work}/reliability_dem_threads_256_sigterm interrupted --stderr "stopped by SIGTERM"
+  -- ${GRANULAR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/probe/interrupt.py --signal TERM --after 1 --within 10
+     --dir ${work}/reliability_dem_threads_256_sigterm
+     -- ${granular} ${df_ci} --set "DEM/Threads=256" --set "DEM fingering/Settling time=100"
+        --output ${work}/reliability_dem_threads_256_sigterm)

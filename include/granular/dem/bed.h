@@ -139,7 +139,16 @@ namespace granular::dem
   /// Kinetic energy of translation over Σ m_i |g| d_i of the moving particles.
   double kinetic_ratio(const DemSystem &system);
 
+  /// Stops a settling within a few steps of a SIGINT/SIGTERM (throws
+  /// Interrupted, core/interrupt.h), not only at its next check.
   SettleResult settle(DemSystem &system, const SettleOptions &options = {});
+
+  /// `system.run(n_steps)` in pieces of interrupt_poll_steps, polling for
+  /// a stop request (throw_if_interrupted) between them: a long run of a
+  /// large system answers a signal within about a second. The same bits as
+  /// one run(n_steps).
+  void run_interruptibly(DemSystem &system, std::size_t n_steps);
+  constexpr std::size_t interrupt_poll_steps = 10;
 } // namespace granular::dem
 
 #endif

@@ -2,12 +2,12 @@
 """Start a granular run, send it a signal once it has run for a while, and
 return its exit code (for check_run.py, which then checks it and summary.json).
 
-usage: interrupt.py --signal TERM|INT --after SECONDS --dir DIR [--file NAME] -- COMMAND...
+usage: interrupt.py --signal TERM|INT --after SECONDS --dir DIR [--file NAME] [--within SECONDS] -- COMMAND...
 
 Waits until DIR exists (the run has passed its input checks and started),
 or with --file until DIR/NAME exists (the run has reached a stage that
 writes it, however loaded the machine), then SECONDS more, sends the
-signal, and waits at most 120 s for the exit.
+signal, and waits at most 120 s (or --within SECONDS) for the exit.
 A process killed by the signal (instead of catching it and exiting with
 128 + its number) or one that does not end is reported as failure (exit 1).
 """
@@ -28,13 +28,16 @@ def main(argv):
     if proc.poll() is not None:
         print(f"interrupt.py: the run ended (exit {proc.returncode}) before the signal", file=sys.stderr)
         return 1
+    within = float(opts.get("--within", 120))
     proc.send_signal(sig)
+    sent = time.monotonic()
     try:
-        rc = proc.wait(timeout=120)
+        rc = proc.wait(timeout=within)
     except subprocess.TimeoutExpired:
         proc.kill()
-        print("interrupt.py: no exit within 120 s of the signal", file=sys.stderr)
+        print(f"interrupt.py: no exit within {within:g} s of the signal", file=sys.stderr)
         return 1
+    print(f"interrupt.py: the run exited {time.monotonic() - sent:.2f} s after the signal")
     if rc < 0:
         print(f"interrupt.py: killed by signal {-rc}, the signal was not caught", file=sys.stderr)
         return 1
