@@ -22,6 +22,7 @@
 #include <granular/calibration/dem_snapshot.h>
 #include <granular/cg/lammps_dump.h>
 #include <granular/core/errors.h>
+#include <granular/core/fnv1a.h>
 #include <granular/core/interrupt.h>
 #include <granular/core/progress.h>
 #include <granular/core/run_context.h>
@@ -94,6 +95,15 @@ namespace granular
 
     const char *state_file      = "dem-fingering-state.ckp";
     const char *parameters_file = "dem-fingering-state-parameters.txt";
+
+    /// The FNV-1a checksum of the parameters file's text as the state's
+    /// extras hold it (two exact 32-bit halves).
+    const char         *parameters_checksum_key = "parameters/fnv1a";
+    std::vector<double> checksum_of(const std::string &text)
+    {
+      const std::uint64_t h = fnv1a(text.data(), text.size());
+      return {double(h >> 32), double(h & 0xffffffffu)};
+    }
 
     std::string fmt(double x, int precision = 4)
     {
@@ -578,6 +588,9 @@ namespace granular
       const dem::BedLayer heavy{1, dem_prm.sizes[1], dem::layer_count(phi_fill, extent, c.heavy_height, dem_prm.sizes[1], dim)};
       layered.layers = c.heavy_on_top ? std::vector<dem::BedLayer>{light, heavy} : std::vector<dem::BedLayer>{heavy, light};
       const std::filesystem::path state_path = ctx.path(state_file);
+      // The text of the parameters file beside the state: this run's, or
+      // on a resume the checkpoint's (kept as it is, its checksum in the state).
+      std::string parameters_text = scene_checkpoint::as_lines(parameters);
       if (c.resume)
         {
           // Before anything is written: a checkpoint of this scene, written
@@ -590,6 +603,14 @@ namespace granular
           const std::string then((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
           scene_checkpoint::require_same_parameters(parameters, then, prm_path, resumable_entries);
           const dem::CheckpointExtras x = sys.load_checkpoint(state_path);
+          // The state's own checksum covers the parameters file's: an
+          // edited file (a Seed changed there and on the command line)
+          // would resume the old state as if made with the new value.
+          if (const auto it = x.find(parameters_checksum_key); it == x.end() || it->second != checksum_of(then))
+            throw InputError("DEM fingering/Resume from checkpoint: " + prm_path.string() + " is not the parameters "
+                             "file the checkpoint " + state_path.string() + " was written with (its checksum differs: "
+                             "edited or replaced?); a checkpoint resumes only with the parameters that made it");
+          parameters_text = then;
           run.restore(x, state_path);
           r.restore(x, state_path);
           if (!(sys.time() - run.t0 < c.end_time * (1 - 1e-12)))
@@ -732,19 +753,21 @@ namespace granular
                    gas.pressure_drop(), gas.weight_per_area(), sys.lost_particles().size(), wall());
       };
       // The parameters beside the state (both written atomically), once per
-      // run before its first state: they are the same all run long.
-      bool       parameters_written = false;
+      // run before its first state: they are the same all run long. A
+      // resumed run keeps the checkpoint's file.
+      bool       parameters_written = c.resume;
       const auto write_checkpoint   = [&](RunState now) {
         if (!ctx.is_root())
           return;
         if (!parameters_written)
           {
             io::AtomicFile out(ctx.path(parameters_file));
-            out.stream() << scene_checkpoint::as_lines(parameters);
+            out.stream() << parameters_text;
             out.commit();
             parameters_written = true;
           }
         dem::CheckpointExtras x;
+        x[parameters_checksum_key] = checksum_of(parameters_text);
         now.wall_before = wall();
         now.save(x);
         r.save(x);

@@ -67,3 +67,23 @@ granular_e2e(reliability_dem_threads_256_sigterm
      --dir ${work}/reliability_dem_threads_256_sigterm
      -- ${granular} ${df_ci} --set "DEM/Threads=256" --set "DEM fingering/Settling time=100"
         --output ${work}/reliability_dem_threads_256_sigterm)
+
+# A DEM checkpoint whose dem-fingering-state-parameters.txt was edited (a
+# Seed or Vibration amplitude changed there and passed the same on the
+# command line) resumed the old state as if made with the new value. The
+# state now carries the checksum of the parameters file: refused, exit 2.
+foreach(edit "Seed=2" "Vibration amplitude=2e-3")
+  string(REGEX REPLACE "=.*" "" entry "${edit}")
+  string(REGEX REPLACE ".*=" "" value "${edit}")
+  string(REPLACE " " "_" id "${entry}")
+  set(dir ${work}/reliability_dem_fingering_forged_${id})
+  granular_e2e(reliability_dem_fingering_forged_${id}
+    --exit 2 --stderr "dem-fingering-state-parameters.txt is not the parameters file the checkpoint"
+    --stderr "edited or replaced?"
+    -- sh -c "'${granular}' '${df_ci}' --set 'DEM fingering/End time=0.2' --output '${dir}' > /dev/null && sed -i 's|^DEM fingering/${entry} = .*|DEM fingering/${entry} = ${value}|' '${dir}/dem-fingering-state-parameters.txt' && grep -q '^DEM fingering/${entry} = ${value}$' '${dir}/dem-fingering-state-parameters.txt' && exec '${granular}' '${df_ci}' --set 'DEM fingering/Resume from checkpoint=true' --set 'DEM fingering/End time=0.4' --set 'DEM fingering/${edit}' --output '${dir}'")
+endforeach()
+# The same resume without the edit runs on.
+set(dir ${work}/reliability_dem_fingering_unforged)
+granular_e2e(reliability_dem_fingering_unforged
+  --exit 0 --stdout "dem_fingering: resumed from dem-fingering-state.ckp at t = 0.2"
+  -- sh -c "'${granular}' '${df_ci}' --set 'DEM fingering/End time=0.2' --output '${dir}' > /dev/null && exec '${granular}' '${df_ci}' --set 'DEM fingering/Resume from checkpoint=true' --set 'DEM fingering/End time=0.4' --output '${dir}'")
