@@ -22,6 +22,7 @@
 #include <granular/calibration/dem_snapshot.h>
 #include <granular/cg/lammps_dump.h>
 #include <granular/core/errors.h>
+#include <granular/core/fnv1a.h>
 #include <granular/core/interrupt.h>
 #include <granular/core/progress.h>
 #include <granular/core/run_context.h>
@@ -95,6 +96,15 @@ namespace granular
     const char *state_file      = "dem-fingering-state.ckp";
     const char *parameters_file = "dem-fingering-state-parameters.txt";
 
+    /// The FNV-1a checksum of the parameters file's text as the state's
+    /// extras hold it (two exact 32-bit halves).
+    const char         *parameters_checksum_key = "parameters/fnv1a";
+    std::vector<double> checksum_of(const std::string &text)
+    {
+      const std::uint64_t h = fnv1a(text.data(), text.size());
+      return {double(h >> 32), double(h & 0xffffffffu)};
+    }
+
     std::string fmt(double x, int precision = 4)
     {
       std::ostringstream s;
@@ -126,6 +136,14 @@ namespace granular
       {
         return c.fit.minimum_wavelength > 0 ? c.fit.minimum_wavelength : 8 * largest_diameter();
       }
+      /// Fill solid fraction, or its default for disks or spheres.
+      double fill_fraction() const
+      {
+        return c.fill_fraction > 0 ? c.fill_fraction : dem_prm.settings.dimension == 2 ? 0.82 : 0.6;
+      }
+      /// [m or m^2] The floor's extent: the width, times the depth in 3D.
+      double floor_extent() const { return dem_prm.settings.dimension == 2 ? c.width : c.width * c.depth; }
+      void          check_container_holds_grains() const;
       FingeringGrid grid(double x_lo, double x_hi, double z_lo, double z_hi, int upper_type) const;
       void          simulate(RunContext &ctx, Record &r);
       void          analyse_dumps(RunContext &ctx, Record &r);
@@ -226,9 +244,10 @@ namespace granular
                         "field whose 0.5 contour is the interface).");
       prm.leave_subsection();
       prm.enter_subsection("Yield criterion");
-      prm.declare_entry("Static friction", "0.38", Double(0, 10),
-                        "[-] mu_s of tau_y = mu_s P in Y = phi (rho_H - rho_L) g lambda_c / tau_y (thesis: 0.38).");
-      prm.declare_entry("Critical value", "15.7", Double(0, 1e12), "[-] Y_c (thesis: 15.7 +- 1.98).");
+      // Both > 0: Y divides by mu_s, and the report divides by Y_c.
+      prm.declare_entry("Static friction", "0.38", Double(1e-6, 10),
+                        "[-] mu_s > 0 of tau_y = mu_s P in Y = phi (rho_H - rho_L) g lambda_c / tau_y (thesis: 0.38).");
+      prm.declare_entry("Critical value", "15.7", Double(1e-6, 1e12), "[-] Y_c > 0 (thesis: 15.7 +- 1.98).");
       prm.leave_subsection();
       dem::DemParameters::declare_parameters(prm);
     }
@@ -304,6 +323,8 @@ namespace granular
       if (c.output_interval > c.end_time)
         throw InputError("DEM fingering/Output interval (" + fmt(c.output_interval) + " s) must not exceed End time (" +
                          fmt(c.end_time) + " s)");
+      if (!c.dump_mode)
+        check_container_holds_grains();
       if (2 * c.wall_margin >= c.width)
         throw InputError("DEM fingering/Wall margin: must be < Width/2 (" + fmt(c.width / 2) + " m)");
       if (c.dump_mode)
@@ -316,6 +337,31 @@ namespace granular
                 throw InputError("DEM fingering/" + std::string(list == &c.dump_files ? "Dump files" : "Contact dump files") +
                                  ": no such file '" + f + "'");
         }
+    }
+
+    // A container narrower than a grain failed as numerically (exit 3, a
+    // grain overlapping both side walls), one without a grain at the
+    // time-step estimate: both are bad input, refused before the run.
+    void DemFingeringScene::check_container_holds_grains() const
+    {
+      const double d = largest_diameter();
+      const auto   two_grains = [&](const char *entry, double size) {
+        if (size < 2 * d)
+          throw InputError(std::string("DEM fingering/") + entry + " = " + fmt(size) + " m: the container must hold "
+                           "at least two grain diameters of the largest species, 2 x " + fmt(d) + " m = " +
+                           fmt(2 * d) + " m (DEM/Species i/Diameter x (1 + Polydispersity))");
+      };
+      two_grains("Width", c.width);
+      if (dem_prm.settings.dimension == 3)
+        two_grains("Depth", c.depth);
+      const char  *entry[2]  = {"Light layer height", "Heavy layer height"};
+      const double height[2] = {c.light_height, c.heavy_height};
+      for (int s = 0; s < 2; ++s)
+        if (dem::layer_count(fill_fraction(), floor_extent(), height[s], dem_prm.sizes[s], dem_prm.settings.dimension) == 0)
+          throw InputError("DEM fingering/" + std::string(entry[s]) + " = " + fmt(height[s]) + " m holds no grain of "
+                           "DEM/Species " + std::to_string(s + 1) + " (diameter " + fmt(dem_prm.sizes[s].diameter) +
+                           " m) at the Fill solid fraction " + fmt(fill_fraction()) +
+                           ": make the layer or the Fill solid fraction larger");
     }
 
     FingeringGrid DemFingeringScene::grid(double x_lo, double x_hi, double z_lo, double z_hi, int upper_type) const
@@ -534,8 +580,7 @@ namespace granular
       if (dim == 2)
         lo[2] = box.lo[2], hi[2] = box.hi[2];
       dem::add_box_walls(sys, lo, hi, 0);
-      const double phi_fill = c.fill_fraction > 0 ? c.fill_fraction : dim == 2 ? 0.82 : 0.6;
-      const double extent   = dim == 2 ? c.width : c.width * c.depth;
+      const double phi_fill = fill_fraction(), extent = floor_extent();
       dem::LayeredBed layered;
       layered.lo = lo, layered.hi = hi;
       layered.speed = 0.01;
@@ -543,6 +588,9 @@ namespace granular
       const dem::BedLayer heavy{1, dem_prm.sizes[1], dem::layer_count(phi_fill, extent, c.heavy_height, dem_prm.sizes[1], dim)};
       layered.layers = c.heavy_on_top ? std::vector<dem::BedLayer>{light, heavy} : std::vector<dem::BedLayer>{heavy, light};
       const std::filesystem::path state_path = ctx.path(state_file);
+      // The text of the parameters file beside the state: this run's, or
+      // on a resume the checkpoint's (kept as it is, its checksum in the state).
+      std::string parameters_text = scene_checkpoint::as_lines(parameters);
       if (c.resume)
         {
           // Before anything is written: a checkpoint of this scene, written
@@ -555,6 +603,14 @@ namespace granular
           const std::string then((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
           scene_checkpoint::require_same_parameters(parameters, then, prm_path, resumable_entries);
           const dem::CheckpointExtras x = sys.load_checkpoint(state_path);
+          // The state's own checksum covers the parameters file's: an
+          // edited file (a Seed changed there and on the command line)
+          // would resume the old state as if made with the new value.
+          if (const auto it = x.find(parameters_checksum_key); it == x.end() || it->second != checksum_of(then))
+            throw InputError("DEM fingering/Resume from checkpoint: " + prm_path.string() + " is not the parameters "
+                             "file the checkpoint " + state_path.string() + " was written with (its checksum differs: "
+                             "edited or replaced?); a checkpoint resumes only with the parameters that made it");
+          parameters_text = then;
           run.restore(x, state_path);
           r.restore(x, state_path);
           if (!(sys.time() - run.t0 < c.end_time * (1 - 1e-12)))
@@ -614,7 +670,7 @@ namespace granular
           if (period > 0)
             {
               const double t_start = std::ceil(sys.time() / period) * period;
-              sys.run(std::size_t(std::max(0.0, std::ceil((t_start - sys.time()) / dt))));
+              dem::run_interruptibly(sys, std::size_t(std::max(0.0, std::ceil((t_start - sys.time()) / dt))));
             }
           run.t0 = sys.time();
           if (c.amplitude > 0 && c.frequency > 0)
@@ -697,19 +753,21 @@ namespace granular
                    gas.pressure_drop(), gas.weight_per_area(), sys.lost_particles().size(), wall());
       };
       // The parameters beside the state (both written atomically), once per
-      // run before its first state: they are the same all run long.
-      bool       parameters_written = false;
+      // run before its first state: they are the same all run long. A
+      // resumed run keeps the checkpoint's file.
+      bool       parameters_written = c.resume;
       const auto write_checkpoint   = [&](RunState now) {
         if (!ctx.is_root())
           return;
         if (!parameters_written)
           {
             io::AtomicFile out(ctx.path(parameters_file));
-            out.stream() << scene_checkpoint::as_lines(parameters);
+            out.stream() << parameters_text;
             out.commit();
             parameters_written = true;
           }
         dem::CheckpointExtras x;
+        x[parameters_checksum_key] = checksum_of(parameters_text);
         now.wall_before = wall();
         now.save(x);
         r.save(x);
