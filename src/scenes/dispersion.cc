@@ -9,8 +9,10 @@
 #include <granular/io/csv.h>
 #include <granular/io/plot.h>
 #include <granular/stability/closed_form.h>
+#include <granular/stability/floquet.h>
 #include <granular/stability/inversion.h>
 #include <granular/stability/layered_system.h>
+#include <granular/stability/root_finding.h>
 #include <granular/stability/viscosity_correlation.h>
 #include <granular/stability/wavenumbers.h>
 #include <granular/stability/yield_criterion.h>
@@ -47,6 +49,20 @@ namespace granular
       unsigned int        n_points = 0;
       bool                finite_box = false;
       Layer               heavy_layer, light_layer;
+      Vibration           vibration;
+
+      bool has_drag() const
+      {
+        return heavy_layer.drag > 0 || light_layer.drag > 0 || heavy_layer.vertical_drag.value_or(0) > 0 ||
+               light_layer.vertical_drag.value_or(0) > 0;
+      }
+      /// The finite box's curve: Floquet exponents when vibrated (with inertia).
+      double box_rate(const LayeredProblem &box, double K) const
+      {
+        return vibration.amplitude > 0 && box.inertia == Inertia::included ?
+                 floquet_exponent(box, K, vibration).exponent :
+                 growth_rate_layered(box, K);
+      }
       YieldInput          yield;
       double              interface_pressure = -1;
       std::vector<double> reference_k, reference_n, reference_error;
@@ -113,6 +129,23 @@ namespace granular
                         "closest to free-slip).");
       prm.declare_entry("Bottom wall", "no-slip", Patterns::Selection("no-slip|free-slip"),
                         "[-] Condition at the bottom of the light layer (gas distributor).");
+      prm.declare_entry("Heavy drag coefficient", "0", Patterns::Double(0, 1e12),
+                        "[kg/(m^3 s)] The gas' drag on the heavy medium's motion across gravity (a friction "
+                        "-beta u per bulk volume; the rayleigh_taylor scene's Fluidization/Drag on grain motion "
+                        "gives it, 4652 for the thesis' heavy grains at 1.13 m/s).");
+      prm.declare_entry("Light drag coefficient", "0", Patterns::Double(0, 1e12),
+                        "[kg/(m^3 s)] The same for the light medium (2704).");
+      prm.declare_entry("Heavy vertical drag coefficient", "-1", Patterns::Double(-1, 1e12),
+                        "[kg/(m^3 s)] Along gravity, if it differs (17841 for the thesis' heavy grains, gas "
+                        "straight up each column); -1: the same as across.");
+      prm.declare_entry("Light vertical drag coefficient", "-1", Patterns::Double(-1, 1e12),
+                        "[kg/(m^3 s)] The same for the light medium (11000); -1: as across.");
+      prm.declare_entry("Vibration amplitude", "0", Patterns::Double(0, 1),
+                        "[m] The container's vertical vibration A sin(2 pi f t) (thesis: 1 mm); 0: none. With "
+                        "it the finite-box curve is the Floquet exponent of each mode (inertia only; the "
+                        "vibration averages out in creeping flow).");
+      prm.declare_entry("Vibration frequency", "10", Patterns::Double(0, 1e4),
+                        "[Hz] f of the vibration (thesis: 10 Hz); > 0 when the amplitude is.");
       prm.leave_subsection();
 
       prm.enter_subsection("Yield criterion");
@@ -174,7 +207,20 @@ namespace granular
       light_layer.thickness   = prm.get_double("Light layer thickness");
       heavy_layer.wall        = wall_from(prm.get("Top wall"));
       light_layer.wall        = wall_from(prm.get("Bottom wall"));
+      heavy_layer.drag        = prm.get_double("Heavy drag coefficient");
+      light_layer.drag        = prm.get_double("Light drag coefficient");
+      for (auto [layer, entry] : {std::pair{&heavy_layer, "Heavy vertical drag coefficient"},
+                                  std::pair{&light_layer, "Light vertical drag coefficient"}})
+        if (const double beta_z = prm.get_double(entry); beta_z >= 0)
+          layer->vertical_drag = beta_z;
+      vibration.amplitude     = prm.get_double("Vibration amplitude");
+      vibration.frequency     = prm.get_double("Vibration frequency");
       prm.leave_subsection();
+      if (vibration.amplitude > 0 && !(vibration.frequency > 0))
+        throw InputError("Finite box/Vibration frequency: must be > 0 Hz when Vibration amplitude > 0, got " +
+                         std::to_string(vibration.frequency));
+      if (!finite_box && (has_drag() || vibration.amplitude > 0))
+        throw InputError("Finite box: drag and vibration are properties of the finite box: set Enabled = true");
 
       prm.enter_subsection("Yield criterion");
       yield.mu_s         = prm.get_double("Static friction coefficient");
@@ -214,12 +260,25 @@ namespace granular
         }
       else if (source == ViscositySource::calibrate)
         {
-          const Calibration cal =
-            calibrate_viscosity_and_gravity(media, measured_wavelength, measured_growth_rate);
+          Calibration cal = calibrate_viscosity_and_gravity(media, measured_wavelength, measured_growth_rate);
           const double ratio = media.eta_H > 0 ? media.eta_L / media.eta_H : 1.0;
+          summary["viscosity_source"] = "fitted with g_eff to (lambda_c, n(k_c)) by Eq. 6.8";
+          if (has_drag() || vibration.amplitude > 0)
+            {
+              // The same fit for the box with its drag and vibration (the
+              // drag-free Eq. 6.8 fit is the start, and is reported beside).
+              summary["eta_drag_free_Pa_s"]   = cal.eta;
+              summary["g_eff_drag_free_m_per_s2"] = cal.g_eff;
+              const LayeredProblem box{media, heavy_layer, light_layer, Inertia::included};
+              const BoxCalibration c = calibrate_box(box, measured_wavelength, measured_growth_rate, vibration, cal);
+              cal.eta = c.eta, cal.g_eff = c.g_eff;
+              summary["viscosity_source"] = std::string("fitted with g_eff to (lambda_c, n(k_c)) of the finite box") +
+                                            (has_drag() ? " with drag" : "") +
+                                            (vibration.amplitude > 0 ? " and vibration (Floquet)" : "");
+              summary["calibration_iterations"] = int(c.iterations);
+            }
           media.eta_H = cal.eta;
           media.eta_L = cal.eta * ratio;
-          summary["viscosity_source"] = "fitted with g_eff to (lambda_c, n(k_c)) by Eq. 6.8";
           summary["g_hydrostatic_m_per_s2"] = 9.81;
           summary["weight_fraction_driving"] = cal.g_eff / 9.81;
           media.g = cal.g_eff;
@@ -269,7 +328,28 @@ namespace granular
       LayeredProblem box_creeping = box;
       box_creeping.inertia        = Inertia::creeping_flow;
       if (finite_box)
-        summary["n_finite_box_at_k_c_per_s"] = growth_rate_layered(box, K_c);
+        summary["n_finite_box_at_k_c_per_s"] = box_rate(box, K_c);
+      // The box with the gas' drag and the vibration: its own fastest mode
+      // (the closed-form figures above know neither).
+      LayeredProblem box_bare = box;
+      box_bare.heavy.drag = box_bare.light.drag = 0;
+      box_bare.heavy.vertical_drag = box_bare.light.vertical_drag = std::nullopt;
+      const bool with_gas = has_drag() || vibration.amplitude > 0;
+      const bool darcy_ok = heavy_layer.drag > 0 && light_layer.drag > 0 &&
+                            heavy_layer.vertical_drag.value_or(1) > 0 && light_layer.vertical_drag.value_or(1) > 0;
+      if (with_gas)
+        {
+          const MaximumResult fastest = maximise_log([&](double K) { return box_rate(box, K); },
+                                                     2 * M_PI * k_min * 1e3, 2 * M_PI * k_max * 1e3, 1e-8);
+          summary["box_k_c_per_mm"]    = 1e-3 / wavelength(fastest.argmax);
+          summary["box_lambda_c_mm"]   = wavelength(fastest.argmax) * 1e3;
+          summary["box_n_c_per_s"]     = fastest.value;
+          summary["box_vibrated"]      = vibration.amplitude > 0;
+          summary["drag_heavy_per_m3_s"] = heavy_layer.drag;
+          summary["drag_light_per_m3_s"] = light_layer.drag;
+          ctx.log() << "  finite box with the gas: lambda_c = " << wavelength(fastest.argmax) * 1e3
+                    << " mm, n(k_c) = " << fastest.value << " 1/s\n";
+        }
 
       // n(k) of every model. Columns: the thesis' k = 1/lambda in 1/mm, then K.
       std::vector<std::string> columns = {"k_per_mm", "K_per_m", "n_eq6_8_per_s",
@@ -280,6 +360,10 @@ namespace granular
           columns.push_back("n_finite_box_per_s");
           columns.push_back("n_finite_box_creeping_per_s");
         }
+      if (with_gas)
+        columns.push_back("n_finite_box_without_gas_per_s"); // no drag, no vibration
+      if (darcy_ok)
+        columns.push_back("n_darcy_per_s");
       io::Table table(columns);
       const bool creeping_ok = media.eta_H > 0 && media.eta_L > 0;
       for (unsigned int i = 0; i < n_points; ++i)
@@ -292,9 +376,13 @@ namespace granular
                                      growth_rate_creeping(media, K)};
           if (finite_box)
             {
-              row.push_back(growth_rate_layered(box, K));
-              row.push_back(creeping_ok ? growth_rate_layered(box_creeping, K) : NAN);
+              row.push_back(box_rate(box, K));
+              row.push_back(creeping_ok || has_drag() ? growth_rate_layered(box_creeping, K) : NAN);
             }
+          if (with_gas)
+            row.push_back(growth_rate_layered(box_bare, K));
+          if (darcy_ok)
+            row.push_back(growth_rate_darcy(box, K));
           table.add_row(row);
         }
       if (!ctx.is_root())
@@ -310,12 +398,19 @@ namespace granular
         .add({"inviscid sqrt(A g K)", k, table.column("n_inviscid_per_s"), ":"})
         .add({"creeping flow", k, table.column("n_creeping_per_s"), "-."});
       if (finite_box)
-        plot.add({"finite box (8x8, walls)", k, table.column("n_finite_box_per_s"), "-"});
+        plot.add({with_gas ? std::string("finite box with gas drag") +
+                               (vibration.amplitude > 0 ? " and vibration (Floquet)" : "") :
+                             std::string("finite box (8x8, walls)"),
+                  k, table.column("n_finite_box_per_s"), "-"});
+      if (with_gas)
+        plot.add({"finite box without the gas", k, table.column("n_finite_box_without_gas_per_s"), "--"});
+      if (darcy_ok)
+        plot.add({"Darcy limit (drag only, no viscosity)", k, table.column("n_darcy_per_s"), ":"});
       for (std::size_t i = 0; i < reference_k.size(); ++i)
         plot.add({reference_labels[i], {reference_k[i]}, {reference_n[i]}, i ? "s" : "o",
                   reference_error.empty() ? std::vector<double>{} : std::vector<double>{reference_error[i]}});
       double n_top = 0;
-      for (double n : table.column("n_eq6_8_per_s"))
+      for (double n : table.column(with_gas ? "n_finite_box_per_s" : "n_eq6_8_per_s"))
         n_top = std::max(n_top, n);
       for (double n : reference_n)
         n_top = std::max(n_top, n);

@@ -3,7 +3,10 @@
 #include <granular/stability/inversion.h>
 #include <granular/stability/root_finding.h>
 
+#include <Eigen/Dense>
+
 #include <cmath>
+#include <string>
 
 namespace granular::stability
 {
@@ -61,5 +64,74 @@ namespace granular::stability
     fitted.g     = c.g_eff;
     c.check      = fastest_mode_closed_form(fitted);
     return c;
+  }
+} // namespace granular::stability
+
+namespace granular::stability
+{
+  namespace
+  {
+    // n(K) of the box: growth rate, or the Floquet exponent when vibrated.
+    double box_rate(const LayeredProblem &p, double K, const Vibration &v)
+    {
+      return v.amplitude > 0 && p.inertia == Inertia::included ? floquet_exponent(p, K, v).exponent :
+                                                                 growth_rate_layered(p, K);
+    }
+
+    LayeredProblem with(const LayeredProblem &p, double eta, double g)
+    {
+      const double   ratio = p.media.eta_H > 0 ? p.media.eta_L / p.media.eta_H : 1.0;
+      LayeredProblem q     = p;
+      q.media.eta_H = eta, q.media.eta_L = eta * ratio, q.media.g = g;
+      return q;
+    }
+  } // namespace
+
+  BoxCalibration calibrate_box(const LayeredProblem &p, double lambda_c, double n_c, const Vibration &v,
+                               Calibration guess)
+  {
+    if (!(lambda_c > 0) || !(n_c > 0) || !std::isfinite(lambda_c) || !std::isfinite(n_c))
+      throw InputError("calibration needs a positive wavelength and growth rate");
+    if (!(guess.eta > 0) || !(guess.g_eff > 0))
+      guess = calibrate_viscosity_and_gravity(p.media, lambda_c, n_c);
+    const double K_c = 2 * M_PI / lambda_c, h = 1e-3; // h: the step in ln K
+    // F(x) = (ln n(K_c) − ln n_c, ∂ln n/∂ln K at K_c), x = (ln η, ln g).
+    const auto F = [&](const Eigen::Vector2d &x) {
+      const LayeredProblem q = with(p, std::exp(x[0]), std::exp(x[1]));
+      const double n0 = box_rate(q, K_c, v), np = box_rate(q, K_c * std::exp(h), v),
+                   nm = box_rate(q, K_c * std::exp(-h), v);
+      if (!(n0 > 0 && np > 0 && nm > 0))
+        throw NumericalFailure("box calibration: the mode does not grow at eta = " + std::to_string(q.media.eta_H) +
+                               " Pa s, g = " + std::to_string(q.media.g) + " m/s^2");
+      return Eigen::Vector3d(std::log(n0 / n_c), (np - nm) / (2 * h * n0), (np - 2 * n0 + nm) / (h * h));
+    };
+    Eigen::Vector2d x(std::log(guess.eta), std::log(guess.g_eff));
+    BoxCalibration  r;
+    for (r.iterations = 1; r.iterations <= 40; ++r.iterations)
+      {
+        const Eigen::Vector3d f = F(x);
+        if (std::abs(f[0]) < 1e-10 && std::abs(f[1]) < 1e-8)
+          {
+            r.eta = std::exp(x[0]), r.g_eff = std::exp(x[1]);
+            r.n_c = n_c * std::exp(f[0]), r.curvature = f[2] * r.n_c;
+            if (!(r.curvature < 0))
+              throw NumericalFailure("box calibration: the fitted K_c is not a maximum of n(K)");
+            return r;
+          }
+        // Jacobian by differences (steps of 1e-4 in ln η and ln g).
+        Eigen::Matrix2d J;
+        for (int k = 0; k < 2; ++k)
+          {
+            Eigen::Vector2d dx = Eigen::Vector2d::Zero();
+            dx[k]              = 1e-4;
+            J.col(k)           = (F(x + dx).head<2>() - f.head<2>()) / 1e-4;
+          }
+        Eigen::Vector2d step = -J.fullPivLu().solve(f.head<2>());
+        const double    size = step.cwiseAbs().maxCoeff();
+        if (size > 1.0) // at most a factor e per iteration
+          step /= size;
+        x += step;
+      }
+    throw NumericalFailure("box calibration: Newton did not converge in 40 iterations");
   }
 } // namespace granular::stability

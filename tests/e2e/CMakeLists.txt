@@ -36,6 +36,34 @@ granular_e2e(dispersion_calibrated
   --figure ${work}/dispersion_calibrated n_c_per_s 1.67 1e-9
   -- ${granular} ${params}/dispersion-calibrated.prm --output ${work}/dispersion_calibrated)
 
+# The same calibration for the box with the gas the DEM bed has: the
+# Koch-Hill drag of the thesis' grains (anisotropic) and the vibration
+# (Floquet exponents). The fitted box reproduces (66.7 mm, 1.67 1/s) by its
+# own fastest mode (found by a separate maximisation); the (eta, g_eff) are
+# regression figures of tests/stability/calibration_box.cc's fit: with drag
+# alone 0.9937 Pa s and 0.6636 m/s^2 (the gas carries 93.2 % of the
+# net-weight contrast), with the vibration 0.7906 and 0.6581.
+granular_e2e(dispersion_gas
+  --exit 0
+  --figure ${work}/dispersion_gas box_lambda_c_mm 66.6667 1e-5
+  --figure ${work}/dispersion_gas box_n_c_per_s 1.67 1e-8
+  --figure ${work}/dispersion_gas eta_Pa_s 0.7906254 1e-5
+  --figure ${work}/dispersion_gas g_eff_m_per_s2 0.6581127 1e-5
+  --figure ${work}/dispersion_gas eta_drag_free_Pa_s 0.2899186 1e-5
+  --file ${work}/dispersion_gas dispersion.png
+  -- ${granular} ${params}/dispersion-gas.prm --output ${work}/dispersion_gas)
+granular_e2e(dispersion_gas_drag_only
+  --exit 0
+  --figure ${work}/dispersion_gas_drag_only box_n_c_per_s 1.67 1e-8
+  --figure ${work}/dispersion_gas_drag_only eta_Pa_s 0.9936600 1e-5
+  --figure ${work}/dispersion_gas_drag_only g_eff_m_per_s2 0.6636193 1e-5
+  -- ${granular} ${params}/dispersion-gas.prm --set "Finite box/Vibration amplitude=0"
+     --output ${work}/dispersion_gas_drag_only)
+granular_e2e(dispersion_gas_needs_box
+  --exit 2 --stderr "set Enabled = true" --absent ${work}/dispersion_gas_needs_box
+  -- ${granular} ${params}/dispersion-gas.prm --set "Finite box/Enabled=false"
+     --output ${work}/dispersion_gas_needs_box)
+
 # Viscosity from lambda_c (Eq. 6.12 inverted) via a command-line override.
 granular_e2e(dispersion_from_wavelength
   --exit 0 --figure ${work}/dispersion_from_wavelength eta_Pa_s 1.95 0.02

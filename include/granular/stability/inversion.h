@@ -16,6 +16,8 @@
  *   that drives the instability is a fraction g_eff/g of the hydrostatic one.
  */
 
+#include <granular/stability/floquet.h>
+#include <granular/stability/layered_system.h>
 #include <granular/stability/two_media.h>
 
 namespace granular::stability
@@ -49,6 +51,32 @@ namespace granular::stability
    * computation fixes both parameters in closed form.
    */
   Calibration calibrate_viscosity_and_gravity(const TwoMedia &media, double lambda_c, double n_c);
+
+  /// What calibrate_box() found, and how.
+  struct BoxCalibration
+  {
+    double       eta   = 0;    ///< [Pa s] η_H (η_L keeps the problem's ratio)
+    double       g_eff = 0;    ///< [m/s^2] the driving gravity of the net weights
+    double       n_c   = 0;    ///< [1/s] the fitted mode's rate, as recomputed
+    double       curvature = 0; ///< d²n/d(ln K)² at K_c [1/s] (< 0: a maximum)
+    unsigned int iterations = 0;
+  };
+
+  /**
+   * (η, g_eff) such that the growth rate n(K) of `problem` — its finite
+   * layers, walls, inertia and drag, and, when `vibration` has A > 0, the
+   * Floquet exponent of the vibrated box (floquet.h) — has its maximum at
+   * K_c = 2π/λ_c with the value n_c. The drag, densities and geometry
+   * stay as given: only the viscosities (their ratio kept) and the driving
+   * gravity are fitted. With drag or vibration the scaling argument of
+   * calibrate_viscosity_and_gravity no longer holds, so this solves the two
+   * conditions n(K_c) = n_c and ∂n/∂ln K (K_c) = 0 by Newton's method in
+   * (ln η, ln g) with central differences, from `guess` (the drag-free
+   * calibration if its fields are 0). NumericalFailure if it does not
+   * converge (no interior maximum for these drags, e.g.).
+   */
+  BoxCalibration calibrate_box(const LayeredProblem &problem, double lambda_c, double n_c,
+                               const Vibration &vibration = {}, Calibration guess = {});
 } // namespace granular::stability
 
 #endif
