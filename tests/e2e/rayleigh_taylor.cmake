@@ -275,3 +275,24 @@ granular_e2e(rayleigh_taylor_koch_hill_drag_without_gas
   --exit 2 --stderr "Superficial gas velocity" --absent ${work}/rayleigh_taylor_koch_hill_drag_without_gas
   -- ${granular} ${rt}/single-mode.prm --set "Fluidization/Drag on grain motion=koch-hill"
      --set "Fluidization/Superficial gas velocity=0" --output ${work}/rayleigh_taylor_koch_hill_drag_without_gas)
+
+# The vibrated mode with inertia and drag against its Floquet exponent
+# (stability/floquet.h, Hill's method; checked there against the damped
+# Mathieu monodromy): the vibration slows this mode by a third in the
+# theory, 1.1626 -> 0.7858 1/s, and the continuum must follow. Measured at
+# level 2, 40 steps per period, fit 0.9-1.5 s at whole periods: -2.37 %
+# (unvibrated, same mesh: -4.71 %); at 20 steps per period (1 s run)
+# -13.3 %. The band excludes the unvibrated rate (+48 %) and the 20-step
+# error. ~4-8 minutes (600 steps).
+granular_e2e(rayleigh_taylor_inertia_vibrated_floquet
+  --exit 0
+  --figure ${work}/rayleigh_taylor_inertia_vibrated_floquet seeded_mode_n_theory_per_s 0.7858435279610354 1e-8
+  --above ${work}/rayleigh_taylor_inertia_vibrated_floquet seeded_mode_relative_error -0.06
+  --below ${work}/rayleigh_taylor_inertia_vibrated_floquet seeded_mode_relative_error 0.02
+  -- ${granular} ${rt}/single-mode.prm --set "Time stepping/Inertia=true" --set "Time stepping/End time=1.5"
+     --set "Rayleigh-Taylor/Fit start time=0.8" --set "Rayleigh-Taylor/Fit amplitude limit=0.05"
+     --set "Rayleigh-Taylor/Output interval=0.1" --set "Fluidization/Drag on grain motion=prescribed"
+     --set "Fluidization/Heavy drag coefficient=5000" --set "Fluidization/Light drag coefficient=5000"
+     --set "Fluidization/Vibration amplitude=0.001" --set "Fluidization/Vibration steps per period=40"
+     --output ${work}/rayleigh_taylor_inertia_vibrated_floquet)
+set_tests_properties(e2e:rayleigh_taylor_inertia_vibrated_floquet PROPERTIES TIMEOUT 1500)
