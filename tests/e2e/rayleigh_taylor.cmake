@@ -295,4 +295,5 @@ granular_e2e(rayleigh_taylor_inertia_vibrated_floquet
      --set "Fluidization/Heavy drag coefficient=5000" --set "Fluidization/Light drag coefficient=5000"
      --set "Fluidization/Vibration amplitude=0.001" --set "Fluidization/Vibration steps per period=40"
      --output ${work}/rayleigh_taylor_inertia_vibrated_floquet)
-set_tests_properties(e2e:rayleigh_taylor_inertia_vibrated_floquet PROPERTIES TIMEOUT 1500)
+# The longest e2e test: start it first (ctest -j has no timings on a fresh clone).
+set_tests_properties(e2e:rayleigh_taylor_inertia_vibrated_floquet PROPERTIES TIMEOUT 1500 COST 10000)
