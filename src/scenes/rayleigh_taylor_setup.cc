@@ -15,10 +15,12 @@
 #include <deal.II/base/utilities.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <random>
 #include <regex>
+#include <sstream>
 
 namespace granular
 {
@@ -44,6 +46,14 @@ namespace granular
       prm.leave_subsection();
     }
 
+    // A number as a message shows it: 6 significant digits, 1e-09 not 0.000000.
+    std::string number(double x)
+    {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    }
+
     RtMedium parse_medium(ParameterHandler &prm, const std::string &name)
     {
       RtMedium m;
@@ -55,6 +65,9 @@ namespace granular
       try
         {
           m.law = rheology::create_viscosity_law(prm);
+          // Read but used only by the output's φ(I): checked all the same
+          // (φ_min < φ_max), so that an inconsistent pair is not silent.
+          (void)rheology::create_dilatancy_law(prm);
         }
       catch (const InputError &e)
         {
@@ -263,6 +276,10 @@ namespace granular
                        std::to_string(coarse_cells.size()));
     boundary_conditions = continuum::parse_boundary_conditions(side_names_to_ids(boundary_text, dimension), dimension,
                                                                std::string(section) + "/Boundary conditions");
+    if (boundary_conditions.at(2 * dimension - 1).kind == continuum::BoundaryKind::periodic ||
+        boundary_conditions.at(2 * dimension - 2).kind == continuum::BoundaryKind::periodic)
+      throw InputError(std::string(section) + "/Boundary conditions: '" + boundary_text +
+                       "': bottom and top cannot be periodic (gravity is along them; periodic is for the sides)");
     if (2 * wall_margin >= width)
       throw InputError(std::string(section) + "/Wall margin: must be < Width/2 (" + std::to_string(width / 2) +
                        " m), got " + std::to_string(wall_margin));
@@ -275,16 +292,6 @@ namespace granular
     random_seed        = prm.get_integer("Random seed");
     random_flat        = prm.get("Random spectrum") == "flat";
     prm.leave_subsection();
-    try
-      {
-        (void)interface_shape()(0.5 * width, 0.5 * depth);
-      }
-    catch (const std::exception &e)
-      {
-        throw InputError("Initial interface/Function: '" + interface_function +
-                         "' is not a valid expression in x" + (dimension == 3 ? ", y" : "") + ": " +
-                         clean_exception_message(e));
-      }
 
     heavy = parse_medium(prm, "Heavy medium");
     light = parse_medium(prm, "Light medium");
@@ -354,8 +361,112 @@ namespace granular
     if (n_out > 1e6)
       throw InputError(std::string(section) + "/Output interval: End time / Output interval = " +
                        std::to_string(n_out) + " samples; at most 1e6");
+    // The layers and the initial interface against the mesh the run will have.
+    for (const auto &[thickness, entry] : {std::pair{heavy_thickness, "Heavy layer thickness"},
+                                           std::pair{light_thickness, "Light layer thickness"}})
+      if (thickness < 2 * finest_cell_height())
+        throw InputError(std::string(section) + "/" + entry + " = " + number(thickness) +
+                         " m: thinner than two of the finest cells (" + number(2 * finest_cell_height()) +
+                         " m), the mesh cannot hold the layer");
+    check_initial_interface();
     // Builds the material once, so that its checks run before anything is written.
     (void)make_material<2>();
+  }
+
+  namespace
+  {
+    // A comma outside parentheses: muparser takes "0.1,0.2" as two results
+    // and the parser keeps one of them without a word.
+    bool has_top_level_comma(const std::string &f)
+    {
+      int depth = 0;
+      for (const char ch : f)
+        {
+          depth += ch == '(' ? 1 : ch == ')' ? -1 : 0;
+          if (ch == ',' && depth == 0)
+            return true;
+        }
+      return false;
+    }
+
+    // The variable y as a token (not inside a name such as "my" or "y2").
+    bool uses_variable_y(const std::string &f)
+    {
+      for (std::size_t i = 0; i < f.size(); ++i)
+        if (f[i] == 'y' && (i == 0 || !(std::isalnum((unsigned char)f[i - 1]) || f[i - 1] == '_')) &&
+            (i + 1 == f.size() || !(std::isalnum((unsigned char)f[i + 1]) || f[i + 1] == '_')))
+          return true;
+      return false;
+    }
+  } // namespace
+
+  double RayleighTaylorSetup::finest_cell_height() const
+  {
+    const double levels = std::pow(2.0, two_phase.adaptive ? two_phase.maximum_level : two_phase.minimum_level);
+    return height() / (coarse_cells.back() * levels);
+  }
+
+  double RayleighTaylorSetup::finest_cell_width() const
+  {
+    const double levels = std::pow(2.0, two_phase.adaptive ? two_phase.maximum_level : two_phase.minimum_level);
+    return width / (coarse_cells.front() * levels);
+  }
+
+  void RayleighTaylorSetup::check_initial_interface() const
+  {
+    const std::string entry = "Initial interface/Function";
+    if (has_top_level_comma(interface_function))
+      throw InputError(entry + ": '" + interface_function +
+                       "' is a list, not one expression (a comma outside parentheses); give z = f(x" +
+                       (dimension == 3 ? ", y" : "") + ")");
+    if (dimension == 2 && uses_variable_y(interface_function))
+      throw InputError(entry + ": '" + interface_function +
+                       "' uses y, which a 2D box does not have (Rayleigh-Taylor/Dimension = 2): z = f(x)");
+    // Every sampled height inside the box, strictly: a layer of zero
+    // thickness somewhere is no Rayleigh-Taylor bed (and NaN is no height).
+    std::function<double(double, double)> shape;
+    double                                lowest = height(), highest = 0;
+    try
+      {
+        shape = interface_shape();
+        for (int i = 0; i <= 200; ++i)
+          for (int j = 0; j <= (dimension == 3 ? 20 : 0); ++j)
+            {
+              const double z = shape(width * i / 200.0, dimension == 3 ? depth * j / 20.0 : 0.0);
+              if (!std::isfinite(z))
+                throw InputError(entry + ": '" + interface_function + "' is not a finite height at x = " +
+                                 number(width * i / 200.0) + " m (" + number(z) + ")");
+              lowest = std::min(lowest, z), highest = std::max(highest, z);
+            }
+      }
+    catch (const InputError &)
+      {
+        throw;
+      }
+    catch (const std::exception &e)
+      {
+        throw InputError(entry + ": '" + interface_function + "' is not a valid expression in x" +
+                         (dimension == 3 ? ", y" : "") + ": " + clean_exception_message(e));
+      }
+    if (!(lowest > 0 && highest < height()))
+      {
+        const std::string what = random_amplitude > 0 ? (interface_function.empty() ?
+                                                           "Initial interface/Random amplitude" :
+                                                           "Initial interface/Function and Random amplitude") :
+                                                        entry;
+        throw InputError(what + ": the initial interface (noise included) spans z = " + number(lowest) + " to " +
+                         number(highest) + " m, outside the box (0, " + number(height()) +
+                         ") m: both layers must have a positive thickness everywhere");
+      }
+    // The noise must be representable on the finest mesh: its shortest
+    // wave over at least four of the finest cells.
+    if (random_amplitude > 0 && shortest_seeded_wavelength() < 4 * finest_cell_width())
+      throw InputError("Initial interface/Random modes = " + std::to_string(random_modes) +
+                       ": the shortest seeded wavelength " + number(shortest_seeded_wavelength()) +
+                       " m is below four of the finest cells (" + number(4 * finest_cell_width()) +
+                       " m); at most " + std::to_string(unsigned((periodic_sides() ? 1.0 : 2.0) * width /
+                                                                  (4 * finest_cell_width()))) +
+                       " modes on this mesh");
   }
 
   bool RayleighTaylorSetup::periodic_sides() const

@@ -116,6 +116,15 @@ namespace granular
     /// [m] The shortest wavelength of the random noise (2 Width / Random
     /// modes between walls, Width / Random modes periodic); 0 without noise.
     double shortest_seeded_wavelength() const;
+    /// [m] The finest cells the mesh will have (Maximum level, or the
+    /// uniform level without adaptation).
+    double finest_cell_height() const;
+    double finest_cell_width() const;
+
+  private:
+    /// InputError naming the entry for an initial interface that is not one
+    /// finite height inside the box, uses y in 2D, or noise the mesh cannot hold.
+    void check_initial_interface() const;
   };
 } // namespace granular
 

@@ -297,3 +297,30 @@ granular_e2e(rayleigh_taylor_inertia_vibrated_floquet
      --output ${work}/rayleigh_taylor_inertia_vibrated_floquet)
 # The longest e2e test: start it first (ctest -j has no timings on a fresh clone).
 set_tests_properties(e2e:rayleigh_taylor_inertia_vibrated_floquet PROPERTIES TIMEOUT 1500 COST 10000)
+
+# Inconsistent input that was accepted without a word (exit 0, status ok) or
+# refused naming no entry: each is refused while parsing, exit 2, naming the
+# entry, nothing written. NAME|entry named in the message|--set ...
+set(rt_bad_inputs
+  "interface_above_box|Initial interface/Function|Initial interface/Function=0.5"
+  "interface_below_box|Initial interface/Function|Initial interface/Function=-0.1"
+  "interface_infinite|Initial interface/Function|Initial interface/Function=1/0"
+  "interface_nan|Initial interface/Function|Initial interface/Function=sqrt(-1)"
+  "interface_list|Initial interface/Function|Initial interface/Function=0.1,0.2"
+  "interface_y_in_2d|Initial interface/Function|Initial interface/Function=0.1+0.001*y"
+  "noise_too_large|Random amplitude|Initial interface/Random amplitude=1e9"
+  "noise_unresolved|Initial interface/Random modes|Initial interface/Random amplitude=0.0001|Initial interface/Random modes=1000"
+  "layer_thinner_than_cells|Rayleigh-Taylor/Heavy layer thickness|Rayleigh-Taylor/Heavy layer thickness=1e-9"
+  "periodic_bottom_top|Rayleigh-Taylor/Boundary conditions|Rayleigh-Taylor/Boundary conditions=left: free slip, right: free slip, bottom: periodic, top: periodic"
+  "dilatancy_min_above_max|Minimum solid fraction|Heavy medium/Rheology/Dilatancy/Minimum solid fraction=0.7")
+foreach(case ${rt_bad_inputs})
+  string(REPLACE "|" ";" fields "${case}")
+  list(POP_FRONT fields name named)
+  set(sets)
+  foreach(s ${fields})
+    list(APPEND sets --set "${s}")
+  endforeach()
+  granular_e2e(rayleigh_taylor_bad_${name}
+    --exit 2 --stderr "${named}" --absent ${work}/rayleigh_taylor_bad_${name}
+    -- ${granular} ${rt}/single-mode.prm ${sets} --output ${work}/rayleigh_taylor_bad_${name})
+endforeach()
