@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 namespace granular::dem
@@ -202,5 +203,63 @@ namespace granular::dem
     if ((model.normal == "hooke" && springs.k_n <= 0) || (model.normal == "hertz" && springs.K_n <= 0))
       throw InputError("DEM/Normal stiffness (or Hertz normal stiffness): must be > 0 for the '" +
                        model.normal + "' normal model");
+  }
+  namespace
+  {
+    std::string number(double x)
+    {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    }
+  } // namespace
+
+  void declare_chute_geometry(dealii::ParameterHandler &prm, const ChuteGeometry &c)
+  {
+    prm.declare_entry("Length", number(c.length), Double(2.7, 200),
+                      "[d] Periodic length L_x along the flow, in diameters of species 0 (thesis "
+                      "ch. 2 and Silbert et al. 2001: 20).");
+    prm.declare_entry("Width", number(c.width), Double(2.7, 200), "[d] Periodic width L_y, in diameters.");
+    prm.declare_entry("Depth", number(c.depth), Double(2, 500),
+                      "[d] Nominal flow depth: the number of spheres is Initial solid fraction x "
+                      "L_x L_y Depth / (pi d^3/6) (thesis: 40; the measured depth is reported).");
+    prm.declare_entry("Inclination", number(c.inclination), Double(0, 60),
+                      "[deg] Slope angle theta; gravity is |DEM/Gravity| (sin theta, 0, -cos theta). "
+                      "Silbert et al. (2001) find steady flow for about 20-26 deg.");
+    prm.declare_entry("Base", c.base == RoughBase::Kind::random ? "random" : "lattice",
+                      Selection("lattice|random"),
+                      "[-] The rough base of glued spheres. lattice: a touching square lattice "
+                      "(ordered; thesis ch. 2). random: random sequential addition of spheres "
+                      "whose projected disks do not overlap, up to Base coverage (disordered, "
+                      "as in Silbert et al. 2001). Monodisperse flows over an ordered base can "
+                      "order into sliding layers and never settle; the summary's layering "
+                      "order shows it.");
+    prm.declare_entry("Base particle diameter", number(c.base_diameter), Double(0.5, 5),
+                      "[d] Diameter d_w of the glued spheres of the rough base (thesis ch. 2: "
+                      "d_w = 2 d on the lattice).");
+    prm.declare_entry("Base roughness", number(c.base_roughness), Double(0, 0.5),
+                      "[d_w] Random heights of the base spheres: centres uniform in [d_w/2, "
+                      "d_w/2 (1 + 2 roughness)] above the floor.");
+    prm.declare_entry("Base coverage", number(c.base_coverage), Double(0.05, 0.5),
+                      "[-] Base = random: projected area fraction N pi d_w^2/4 / (L_x L_y) of "
+                      "the base spheres (random sequential addition jams at 0.547). Not used "
+                      "by the lattice.");
+    prm.declare_entry("Initial solid fraction", number(c.initial_solid_fraction), Double(0.3, 0.64),
+                      "[-] Solid fraction used only to turn Depth into a number of spheres.");
+  }
+
+  ChuteGeometry parse_chute_geometry(dealii::ParameterHandler &prm, const std::string &section)
+  {
+    ChuteGeometry c;
+    c.length                 = prm.get_double("Length");
+    c.width                  = prm.get_double("Width");
+    c.depth                  = prm.get_double("Depth");
+    c.inclination            = prm.get_double("Inclination");
+    c.base                   = RoughBase::parse_kind(prm.get("Base"), section + "/Base");
+    c.base_diameter          = prm.get_double("Base particle diameter");
+    c.base_roughness         = prm.get_double("Base roughness");
+    c.base_coverage          = prm.get_double("Base coverage");
+    c.initial_solid_fraction = prm.get_double("Initial solid fraction");
+    return c;
   }
 } // namespace granular::dem

@@ -119,6 +119,31 @@ namespace granular::dem
     return i;
   }
 
+  void DemSystem::resize_particle(std::size_t i, int species, double radius)
+  {
+    if (i >= p.size() || !p.moving(i))
+      throw InputError("DEM resize_particle: particle " + std::to_string(i) + " is not a moving particle");
+    if (species < 0 || species >= n_species)
+      throw InputError("DEM resize_particle: species " + std::to_string(species) + " outside [0, " +
+                       std::to_string(n_species - 1) + "]");
+    if (!(radius > 0.0) || !std::isfinite(radius))
+      throw InputError("DEM resize_particle: radius must be finite and > 0");
+    const double rho = materials[species].density;
+    p.species[i]     = species;
+    p.radius[i]      = radius;
+    p.mass[i]        = config.disks ? rho * M_PI * radius * radius * config.disk_thickness
+                                    : rho * 4.0 / 3.0 * M_PI * radius * radius * radius;
+    r_min = infinite;
+    for (const double r : p.radius)
+      r_min = std::min(r_min, r);
+    // The list was built for the old radius: a larger sphere may touch a
+    // particle that is not listed, so rebuild now (histories are kept).
+    neighbors.build(p, box);
+    forces_valid = false;
+    if (config.time_step == 0.0)
+      dt_cached = 0.0;
+  }
+
   std::size_t DemSystem::add_wall(const PlaneWall &wall)
   {
     if (wall.species < 0 || wall.species >= n_species)

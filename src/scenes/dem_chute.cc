@@ -21,7 +21,7 @@
 #include <granular/core/progress.h>
 #include <granular/core/run_context.h>
 #include <granular/core/scene.h>
-#include <granular/dem/bed.h>
+#include <granular/dem/chute.h>
 #include <granular/dem/layering.h>
 #include <granular/dem/parameters.h>
 #include <granular/dem/rough_base.h>
@@ -53,14 +53,12 @@ namespace granular
     namespace Patterns = dealii::Patterns;
     using dem::Vector3;
 
+    /// dem_chute's defaults of the shared geometry entries (dem/chute.h).
+    const dem::ChuteGeometry chute_defaults{10, 10, 16, 24};
+
     struct ChuteSettings
     {
-      double length = 10, width = 10, depth = 16; // in d
-      double inclination = 24;                    // deg
-      dem::RoughBase::Kind base = dem::RoughBase::Kind::lattice;
-      double base_diameter = 2, base_roughness = 0.1; // in d
-      double base_coverage = 0.5;
-      double initial_solid_fraction = 0.57;
+      dem::ChuteGeometry geometry = chute_defaults;
       double output_interval = 1, minimum_time = 60, maximum_time = 1500, check_interval = 10; // in sqrt(d/g)
       double averaging_time = 50, averaging_interval = 0.5;     // in sqrt(d/g)
       double snapshot_interval = 100;                            // in sqrt(d/g); 0: none
@@ -85,35 +83,7 @@ namespace granular
     void DemChuteScene::declare_parameters(ParameterHandler &prm) const
     {
       prm.enter_subsection("DEM chute");
-      prm.declare_entry("Length", "10", Patterns::Double(2.7, 200),
-                        "[d] Periodic length L_x along the flow, in diameters of species 0 (thesis "
-                        "ch. 2 and Silbert et al. 2001: 20).");
-      prm.declare_entry("Width", "10", Patterns::Double(2.7, 200), "[d] Periodic width L_y, in diameters.");
-      prm.declare_entry("Depth", "16", Patterns::Double(2, 500),
-                        "[d] Nominal flow depth: the number of spheres is Initial solid fraction x "
-                        "L_x L_y Depth / (pi d^3/6) (thesis: 40; the measured depth is reported).");
-      prm.declare_entry("Inclination", "24", Patterns::Double(0, 60),
-                        "[deg] Slope angle theta; gravity is |DEM/Gravity| (sin theta, 0, -cos theta). "
-                        "Silbert et al. (2001) find steady flow for about 20-26 deg.");
-      prm.declare_entry("Base", "lattice", Patterns::Selection("lattice|random"),
-                        "[-] The rough base of glued spheres. lattice: a touching square lattice "
-                        "(ordered; thesis ch. 2). random: random sequential addition of spheres "
-                        "whose projected disks do not overlap, up to Base coverage (disordered, "
-                        "as in Silbert et al. 2001). Monodisperse flows over an ordered base can "
-                        "order into sliding layers and never settle; the summary's layering "
-                        "order shows it.");
-      prm.declare_entry("Base particle diameter", "2", Patterns::Double(0.5, 5),
-                        "[d] Diameter d_w of the glued spheres of the rough base (thesis ch. 2: "
-                        "d_w = 2 d on the lattice).");
-      prm.declare_entry("Base roughness", "0.1", Patterns::Double(0, 0.5),
-                        "[d_w] Random heights of the base spheres: centres uniform in [d_w/2, "
-                        "d_w/2 (1 + 2 roughness)] above the floor.");
-      prm.declare_entry("Base coverage", "0.5", Patterns::Double(0.05, 0.5),
-                        "[-] Base = random: projected area fraction N pi d_w^2/4 / (L_x L_y) of "
-                        "the base spheres (random sequential addition jams at 0.547). Not used "
-                        "by the lattice.");
-      prm.declare_entry("Initial solid fraction", "0.57", Patterns::Double(0.3, 0.64),
-                        "[-] Solid fraction used only to turn Depth into a number of spheres.");
+      dem::declare_chute_geometry(prm, chute_defaults);
       prm.declare_entry("Output interval", "1", Patterns::Double(1e-3, 1e3),
                         "[sqrt(d/g)] Time between two points of the mean-velocity and kinetic-energy "
                         "series that the steady-state detector reads.");
@@ -150,15 +120,7 @@ namespace granular
     void DemChuteScene::parse_parameters(ParameterHandler &prm)
     {
       prm.enter_subsection("DEM chute");
-      c.length                 = prm.get_double("Length");
-      c.width                  = prm.get_double("Width");
-      c.depth                  = prm.get_double("Depth");
-      c.inclination            = prm.get_double("Inclination");
-      c.base                   = dem::RoughBase::parse_kind(prm.get("Base"), "DEM chute/Base");
-      c.base_diameter          = prm.get_double("Base particle diameter");
-      c.base_roughness         = prm.get_double("Base roughness");
-      c.base_coverage          = prm.get_double("Base coverage");
-      c.initial_solid_fraction = prm.get_double("Initial solid fraction");
+      c.geometry               = dem::parse_chute_geometry(prm, "DEM chute");
       c.output_interval        = prm.get_double("Output interval");
       c.minimum_time           = prm.get_double("Minimum time");
       c.maximum_time           = prm.get_double("Maximum time");
@@ -197,15 +159,15 @@ namespace granular
                          " m, " + std::to_string(dem_prm.species[0].density) +
                          " kg/m^3) within 1 %: include the calibration.prm made for these grains");
       // Checked here, not by the continuum profile after the whole DEM run.
-      if (!(c.inclination > 0.0))
-        throw InputError("DEM chute/Inclination = " + std::to_string(c.inclination) +
+      if (!(c.geometry.inclination > 0.0))
+        throw InputError("DEM chute/Inclination = " + std::to_string(c.geometry.inclination) +
                          " deg: must be > 0 (a flat chute does not flow; allowed (0, 60] deg)");
       if (!(dem_prm.settings.gravity.norm() > 0.0))
         throw InputError("DEM/Gravity: dem_chute needs gravity (its magnitude is tilted by the "
                          "Inclination)");
-      if (2.0 * c.bulk_margin + 1.0 > c.depth)
+      if (2.0 * c.bulk_margin + 1.0 > c.geometry.depth)
         throw InputError("DEM chute/Bulk margin: 2 x margin + 1 d must fit in the Depth (" +
-                         std::to_string(c.depth) + " d)");
+                         std::to_string(c.geometry.depth) + " d)");
     }
 
     std::string fmt(double x, int precision = 4)
@@ -228,71 +190,32 @@ namespace granular
     void DemChuteScene::run(RunContext &ctx)
     {
       const auto   t_wall0 = std::chrono::steady_clock::now();
-      const double d = dem_prm.sizes[0].diameter, p_d = dem_prm.sizes[0].polydispersity;
-      const double d_max = d * (1.0 + p_d), rho_p = dem_prm.species[0].density;
-      const double g = dem_prm.settings.gravity.norm(), theta = c.inclination * M_PI / 180.0;
+      const double d = dem_prm.sizes[0].diameter, rho_p = dem_prm.species[0].density;
+      const double g = dem_prm.settings.gravity.norm(), theta = c.geometry.inclination * M_PI / 180.0;
       const double tau = std::sqrt(d / g); // time unit
-      const double Lx = c.length * d, Ly = c.width * d, A = Lx * Ly;
-      const double d_w = c.base_diameter * d;
       std::mt19937_64 rng(c.seed);
-      std::uniform_real_distribution<double> unit(-1.0, 1.0);
 
-      // --- base: glued spheres at random heights (dem/rough_base.h), on a
-      // touching square lattice (holes of (√2 − 1) d_w, too small for a
-      // sphere of d for d_w ≤ 2 d) or placed at random; a flat wall under it
-      // so that nothing can leave the box.
-      const std::size_t n_mobile = std::size_t(
-        std::round(c.initial_solid_fraction * A * c.depth * d / (M_PI / 6.0 * d * d * d)));
-      const double sz = 1.05 * d_max; // loose lattice spacing
-      const int    nmx = std::max(1, int(std::floor(Lx / sz))), nmy = std::max(1, int(std::floor(Ly / sz)));
-      const int    nmz = int((n_mobile + std::size_t(nmx * nmy) - 1) / std::size_t(nmx * nmy));
-      const double z_floor0 = d_w * (1.0 + c.base_roughness); // base sphere tops at most here
-      dem::Domain box;
-      box.lo       = Vector3(0, 0, -0.5 * d);
-      box.hi       = Vector3(Lx, Ly, z_floor0 + (nmz + 2) * sz + 2.0 * c.depth * d + 10.0 * d);
-      box.periodic = {{true, true, false}};
-
-      dem::DemSettings settings = dem_prm.settings;
-      settings.gravity          = g * Vector3(std::sin(theta), 0.0, -std::cos(theta));
-      dem::DemSystem sys(box, dem_prm.species, dem_prm.springs, dem_prm.model, settings);
-      dem::PlaneWall floor;
-      floor.point  = Vector3::Zero();
-      floor.normal = Vector3::UnitZ();
-      sys.add_wall(floor);
-      dem::RoughBase base;
-      base.kind      = c.base;
-      base.diameter  = d_w;
-      base.roughness = c.base_roughness;
-      base.coverage  = c.base_coverage;
-      const dem::RoughBaseResult base_built = dem::add_rough_base(sys, box.lo, box.hi, base, rng);
-      const double               z_base     = base_built.mean_top; // the floor level
-      const std::size_t          n_base     = base_built.count;
-      dem::LooseLattice lattice; // dem/bed.h: nmx x nmy sites per layer, sz apart
-      lattice.lo      = Vector3(0, 0, z_floor0 + 0.5 * sz + 0.05 * d);
-      lattice.hi      = Vector3(Lx, Ly, 0);
-      lattice.spacing = sz;
-      for (const Vector3 &site : lattice.sites(n_mobile))
-        sys.add_particle(0, 0.5 * dem_prm.sizes[0].sample_diameter(rng), site,
-                         0.05 * std::sqrt(g * d) * Vector3(unit(rng), unit(rng), unit(rng)));
+      // --- the chute (dem/chute.h): a touching square lattice of glued
+      // spheres at random heights or spheres placed at random, a flat wall
+      // under it, the spheres on a loose lattice above.
+      dem::Chute chute = dem::build_chute(c.geometry, dem_prm.species, dem_prm.sizes[0], dem_prm.springs,
+                                          dem_prm.model, dem_prm.settings, rng);
+      dem::DemSystem                &sys        = chute.system;
+      const dem::RoughBaseResult    &base_built = chute.base;
+      const double                   z_base     = base_built.mean_top; // the floor level
+      const std::size_t              n_base     = base_built.count, n_mobile = chute.n_mobile;
       const double dt = sys.time_step();
       ctx.log() << "dem_chute: " << n_mobile << " spheres over " << n_base << " glued base spheres ("
-                << (c.base == dem::RoughBase::Kind::random ? "random, coverage " + fmt(base_built.coverage, 3)
+                << (c.geometry.base == dem::RoughBase::Kind::random ? "random, coverage " + fmt(base_built.coverage, 3)
                                                            : std::string("lattice"))
-                << ", d_w = " << c.base_diameter << " d), theta = " << c.inclination << " deg, dt = " << dt
+                << ", d_w = " << c.geometry.base_diameter << " d), theta = " << c.geometry.inclination << " deg, dt = " << dt
                 << " s, sqrt(d/g) = " << tau << " s\n";
 
       const auto &p = sys.particles();
       auto        mean_state = [&](double &U, double &ke) {
-        double m = 0, px = 0, e = 0;
-        for (std::size_t i = 0; i < p.size(); ++i)
-          if (p.moving(i))
-            {
-              m += p.mass[i];
-              px += p.mass[i] * p.v[i].x();
-              e += 0.5 * p.mass[i] * p.v[i].squaredNorm();
-            }
-        U  = px / m;
-        ke = e / m; // per unit mass [m²/s²]
+        const dem::FlowState f = dem::mean_flow_state(p);
+        U                      = f.mean_velocity;
+        ke                     = f.kinetic_energy;
       };
 
       std::filesystem::create_directories(ctx.path("snapshots"));
@@ -315,7 +238,7 @@ namespace granular
       auto         layering_now = [&] {
         return std::array<dem::Layering, 2>{
           {dem::layering(p, 2, z_base, z_base + mb_layers, 0.6 * d, 1.2 * d, 121),
-           dem::layering(p, 2, z_base + mb_layers, z_base + c.depth * d - mb_layers, 0.6 * d, 1.2 * d, 121)}};
+           dem::layering(p, 2, z_base + mb_layers, z_base + c.geometry.depth * d - mb_layers, 0.6 * d, 1.2 * d, 121)}};
       };
       auto layering_text = [&](const std::array<dem::Layering, 2> &l) {
         return "layering order " + fmt(l[0].order, 3) + " near the base, " + fmt(l[1].order, 3) +
@@ -488,7 +411,7 @@ namespace granular
           dudz[k]   = avg.mean(k, c_g);
         }
       // Bulk φ and free surface h (φ = φ_b/2), iterated from a mass-based guess.
-      double h = z_base + c.depth * d, phi_b = c.initial_solid_fraction;
+      double h = z_base + c.geometry.depth * d, phi_b = c.geometry.initial_solid_fraction;
       const double mb = c.bulk_margin * d;
       auto in_bulk = [&](double zz) { return zz >= z_base + mb && zz <= h - mb; };
       for (int it = 0; it < 4; ++it)
@@ -597,7 +520,7 @@ namespace granular
           profile.write_csv(ctx.path("dem-chute-profile.csv"));
           cg::write_fields(ctx.path("dem-chute-cg.csv"), grainer, avg);
           series_table.write_csv(ctx.path("dem-chute-series.csv"));
-          io::Plot pu("DEM chute, theta = " + fmt(c.inclination, 3) + " deg: velocity", "u_x [m/s]",
+          io::Plot pu("DEM chute, theta = " + fmt(c.geometry.inclination, 3) + " deg: velocity", "u_x [m/s]",
                       "(z - z_base) / d");
           pu.add({"DEM (CG, w = " + fmt(c.cg_width, 2) + " d)", ux_dem, zd_dem, "o"})
             .add({"Bagnold fit u_0 + A[1-(1-z/h)^1.5]", u_fit_curve, zd, "-"})
@@ -621,7 +544,7 @@ namespace granular
       io::Json &s = ctx.summary();
       s["n_spheres"]                  = double(n_mobile);
       s["n_base_spheres"]             = double(n_base);
-      s["inclination_deg"]            = c.inclination;
+      s["inclination_deg"]            = c.geometry.inclination;
       s["tan_inclination"]            = std::tan(theta);
       s["time_step_s"]                = dt;
       s["time_unit_s"]                = tau;
@@ -660,7 +583,7 @@ namespace granular
       s["velocity_ratio_dem_to_continuum"] = u_cont_surface > 0 ? u_surface / u_cont_surface : 0.0;
       s["solid_fraction_continuum"]   = dilatancy->solid_fraction(continuum.inertial_number());
       s["snapshots"]                  = double(n_snapshots);
-      s["base"]                       = c.base == dem::RoughBase::Kind::random ? "random" : "lattice";
+      s["base"]                       = c.geometry.base == dem::RoughBase::Kind::random ? "random" : "lattice";
       s["base_coverage"]              = base_built.coverage;
       auto mean_of = [](const std::vector<double> &x) {
         double m = 0;

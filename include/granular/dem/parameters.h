@@ -8,10 +8,12 @@
  * deal.II; the physics never does. Entry list: docs/theory/dem.md.
  */
 
+#include <granular/dem/chute.h>
 #include <granular/dem/contact_model.h>
 #include <granular/dem/material.h>
 #include <granular/dem/system.h>
 
+#include <string>
 #include <vector>
 
 namespace dealii
@@ -35,6 +37,13 @@ namespace granular::dem
     /// Reads subsection "DEM"; inconsistent values are an InputError naming the entry.
     void parse_parameters(dealii::ParameterHandler &prm);
   };
+
+  /// The chute geometry's entries (Length, Width, Depth, Inclination, Base,
+  /// Base particle diameter, Base roughness, Base coverage, Initial solid
+  /// fraction) in the subsection the caller has entered, with `defaults`.
+  void declare_chute_geometry(dealii::ParameterHandler &prm, const ChuteGeometry &defaults = {});
+  /// Reads them back; `section` ("DEM chute") names the entries in errors.
+  ChuteGeometry parse_chute_geometry(dealii::ParameterHandler &prm, const std::string &section);
 } // namespace granular::dem
 
 #endif

@@ -112,6 +112,14 @@ namespace granular::dem
     /// A glued particle (rough base, thesis Fig. 2.2): never moves, acts as infinite mass.
     std::size_t add_fixed_particle(int species, double radius, const Vector3 &x, std::int64_t id = -1);
     std::size_t add_wall(const PlaneWall &wall);
+    /// Gives moving particle i a new radius and species (an intruder grown
+    /// or shrunk in place): the mass from the species' density, the
+    /// neighbour list rebuilt at once (a larger sphere may reach particles
+    /// it did not list), forces re-evaluated before the next step, springs
+    /// kept, the automatic time step recomputed at the next time_step().
+    /// InputError for a particle that does not move, a species out of
+    /// range or a radius that is not finite and > 0.
+    void        resize_particle(std::size_t i, int species, double radius);
     /// Moves the whole container: from now on every wall (those added later
     /// too) is displaced by motion.offset(t) and moves with motion.velocity(t)
     /// on top of its own motion; the contacts see that velocity (at the time
