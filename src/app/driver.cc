@@ -220,7 +220,23 @@ namespace granular
       auto elapsed = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       };
-      install_interrupt_handlers();
+      const auto stopped_by = [&](const Interrupted &e) {
+        return std::string("stopped by ") + e.signal_name() + " after " + std::to_string(elapsed()) + " s";
+      };
+      install_interrupt_handlers(comm);
+      // The summary as soon as the ranks agree to stop, before the scene
+      // writes its last output (which may take longer than mpirun waits
+      // before it kills the ranks); written again below once it has.
+      on_agreed_interrupt([&](int signal_number) {
+        if (ctx.is_root())
+          write_summary(ctx, scene_name, "interrupted",
+                        stopped_by(Interrupted(signal_number)) + "; writing the last output", prm, elapsed(),
+                        ctx.summary());
+      });
+      struct ForgetHook // it refers to this function's locals
+      {
+        ~ForgetHook() { on_agreed_interrupt(nullptr); }
+      } forget_hook;
       try
         {
           scene->run(ctx);
@@ -246,8 +262,7 @@ namespace granular
         }
       catch (const Interrupted &e)
         {
-          const std::string why = std::string("stopped by ") + e.signal_name() + " after " +
-                                  std::to_string(elapsed()) + " s";
+          const std::string why = stopped_by(e);
           if (ctx.is_root())
             {
               write_summary(ctx, scene_name, "interrupted", why, prm, elapsed(), ctx.summary());

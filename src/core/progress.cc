@@ -78,8 +78,9 @@ namespace granular
 
   void Progress::update(double done, const std::string &detail)
   {
-    // Every rank polls, printing or not: a stop request ends the loop here.
-    throw_if_interrupted();
+    // Every rank polls, printing or not, and the ranks agree: a stop
+    // request to any of them ends the loop here on all of them.
+    throw_if_any_rank_interrupted();
     if (!enabled)
       return;
     const auto now = std::chrono::steady_clock::now();

@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 #include <csignal>
+#include <cstdlib>
 #include <fstream>
 
 using namespace granular;
@@ -196,6 +197,25 @@ TEST_CASE("The first SIGINT or SIGTERM only sets the flag")
   CHECK_THROWS_AS(throw_if_interrupted(), Interrupted);
   remove_interrupt_handlers();
   clear_interrupt();
+}
+
+TEST_CASE("A rank started by mpirun keeps the first signal and survives a second one")
+{
+  // mpirun passes a batch system's SIGTERM on to ranks that got it
+  // themselves, and ends the ranks itself when it gives up (README.md).
+  ::setenv("OMPI_COMM_WORLD_SIZE", "2", 1);
+  install_interrupt_handlers();
+  std::raise(SIGINT);
+  std::raise(SIGTERM); // one process alone would end here
+  CHECK(interrupt_signal() == SIGINT);
+  // Without ranks to agree with, the agreed signal is this process's.
+  CHECK(agreed_interrupt_signal() == SIGINT);
+  CHECK_THROWS_AS(throw_if_any_rank_interrupted(), Interrupted);
+  remove_interrupt_handlers();
+  clear_interrupt();
+  ::unsetenv("OMPI_COMM_WORLD_SIZE");
+  CHECK(agreed_interrupt_signal() == 0);
+  CHECK_NOTHROW(throw_if_any_rank_interrupted());
 }
 
 TEST_CASE("Durations too long for an int still format")

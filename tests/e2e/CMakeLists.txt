@@ -405,3 +405,4 @@ granular_e2e(harness_mpi_start_gives_up
 granular_e2e(harness_own_failure_not_retried
   --exit 1 -- ${GRANULAR_PYTHON} ${e2e}/probe/fail_mpi_start.py ${work}/harness_own_failure_not_retried 1 --plain)
 include(reliability.cmake)
+include(house.cmake)

@@ -49,8 +49,10 @@ namespace granular
 
     /// Report that `done` of `total_work` is finished; `detail` is appended
     /// (e.g. "t = 0.12 s, dt = 1e-4 s"). Throws Interrupted (interrupt.h) if
-    /// SIGINT or SIGTERM arrived, on every rank, enabled or not: the time
-    /// loops of all scenes call this, so all of them stop cleanly.
+    /// SIGINT or SIGTERM arrived at any rank, on every rank, enabled or not:
+    /// the time loops of all scenes call this, so all of them stop cleanly,
+    /// at the same step. Collective (throw_if_any_rank_interrupted): every
+    /// rank calls it at the same points of its loop.
     void update(double done, const std::string &detail = "");
     /// Final line with the total wall time.
     void finish(const std::string &detail = "");

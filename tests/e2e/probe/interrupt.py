@@ -2,7 +2,8 @@
 """Start a granular run, send it a signal once it has run for a while, and
 return its exit code (for check_run.py, which then checks it and summary.json).
 
-usage: interrupt.py --signal TERM|INT --after SECONDS --dir DIR [--file NAME] [--within SECONDS] -- COMMAND...
+usage: interrupt.py --signal TERM|INT --after SECONDS --dir DIR [--file NAME] [--within SECONDS]
+                    [--to process|group|ranks|rank] -- COMMAND...
 
 Waits until DIR exists (the run has passed its input checks and started),
 or with --file until DIR/NAME exists (the run has reached a stage that
@@ -10,8 +11,53 @@ writes it, however loaded the machine), then SECONDS more, sends the
 signal, and waits at most 120 s (or --within SECONDS) for the exit.
 A process killed by the signal (instead of catching it and exiting with
 128 + its number) or one that does not end is reported as failure (exit 1).
+
+--to says whom the signal is sent to: the process started (the default;
+under MPI, mpirun), its process group, as Ctrl-C in a terminal does (the
+command runs as the leader of a group of its own), the ranks: the
+processes below it named as COMMAND's last executable file (under MPI, the
+granular processes mpirun started), or one rank (the first found).
 """
 import os, signal, subprocess, sys, time
+
+
+def descendants(pid):
+    """Pids of the processes below pid, with their command names."""
+    children = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                stat = f.read()
+        except OSError:
+            continue
+        name = stat[stat.index("(") + 1:stat.rindex(")")]
+        ppid = int(stat[stat.rindex(")") + 2:].split()[1])
+        children.setdefault(ppid, []).append((int(entry), name))
+    found, todo = [], [pid]
+    while todo:
+        for child in children.get(todo.pop(), []):
+            found.append(child)
+            todo.append(child[0])
+    return found
+
+
+def send(proc, sig, to, cmd):
+    if to == "group":
+        os.killpg(proc.pid, sig)
+        return True
+    if to in ("ranks", "rank"):
+        program = os.path.basename(next(a for a in reversed(cmd) if os.path.isfile(a) and os.access(a, os.X_OK)))
+        ranks = [pid for pid, name in descendants(proc.pid) if name == program[:15]]
+        if not ranks:
+            print(f"interrupt.py: no process named {program} below {proc.pid}", file=sys.stderr)
+            return False
+        for pid in ranks[:1] if to == "rank" else ranks:
+            os.kill(pid, sig)
+        return True
+    proc.send_signal(sig)
+    return True
 
 
 def main(argv):
@@ -20,7 +66,11 @@ def main(argv):
     sig = getattr(signal, "SIG" + opts["--signal"])
     after, directory = float(opts["--after"]), opts["--dir"]
     ready = os.path.join(directory, opts["--file"]) if "--file" in opts else directory
-    proc = subprocess.Popen(cmd)
+    to = opts.get("--to", "process")
+    if to not in ("process", "group", "ranks", "rank"):
+        print(f"interrupt.py: --to {to}: process, group, ranks or rank", file=sys.stderr)
+        return 1
+    proc = subprocess.Popen(cmd, start_new_session=(to == "group"))
     deadline = time.monotonic() + 300
     while not os.path.exists(ready) and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.05)
@@ -29,7 +79,9 @@ def main(argv):
         print(f"interrupt.py: the run ended (exit {proc.returncode}) before the signal", file=sys.stderr)
         return 1
     within = float(opts.get("--within", 120))
-    proc.send_signal(sig)
+    if not send(proc, sig, to, cmd):
+        proc.kill()
+        return 1
     sent = time.monotonic()
     try:
         rc = proc.wait(timeout=within)
