@@ -6,12 +6,11 @@
 //  - started at rest: the least-squares slope of u_x(z) per window of 0.25
 //    strain, as the profile builds up from the sheared faces
 //    (lees_edwards_startup.csv/.png).
-// The set-up is that of tests/dem/test_lees_edwards.cc (sheared_assembly.h).
+// The set-up is that of tests/dem/test_lees_edwards.cc (dem/sheared_assembly.h).
+#include <granular/dem/sheared_assembly.h>
 #include <granular/dem/system.h>
 #include <granular/io/csv.h>
 #include <granular/io/plot.h>
-
-#include "../tests/dem/sheared_assembly.h"
 
 #include <cmath>
 #include <filesystem>
@@ -27,7 +26,7 @@ namespace
 
   DemSystem assembly(bool ramp, double &L)
   {
-    return dem::testing::sheared_assembly(rate, 2, L, ramp);
+    return dem::sheared_assembly(rate, 2, L, ramp);
   }
 
   /// Least-squares slope of u_x against z over all particles, accumulated.

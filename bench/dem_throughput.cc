@@ -35,7 +35,7 @@
 // --prefetch sets DemSettings::prefetch for our points (default auto).
 //
 // --make-bed writes the settled bed of the reference case (the data file the
-// other two forms read; bench/liggghts/lig_settle.in is the same settling in
+// other two forms read; bench/liggghts/deck/lig_settle.in is the same settling in
 // LIGGGHTS): N spheres on a jittered lattice in a 0.1 m x 0.1 m x 0.3 m box
 // (lattice spacings L/floor(L/1.1 d) in x and y, 1.12 d in z, jitter
 // 0.45 (min spacing - d), so no two spheres touch; first layer 0.5 mm above

@@ -6,6 +6,7 @@
 #include <granular/core/scene.h>
 #include <granular/core/version.h>
 #include <granular/io/atomic_file.h>
+#include <granular/scenes/scene_table.h>
 
 #include <deal.II/base/parameter_handler.h>
 

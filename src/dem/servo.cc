@@ -23,13 +23,6 @@ namespace granular::dem
                        std::to_string(s.damping) + ", F = " + std::to_string(s.target_force));
   }
 
-  void LoadServo::set_target_force(double f)
-  {
-    if (!std::isfinite(f))
-      throw InputError("DEM servo: target force must be finite");
-    s.target_force = f;
-  }
-
   double LoadServo::update(double contact_force, double dt)
   {
     if (!std::isfinite(contact_force))

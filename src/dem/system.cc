@@ -193,12 +193,6 @@ namespace granular::dem
     return f;
   }
 
-  void DemSystem::set_threads(unsigned n)
-  {
-    pool         = std::make_unique<ThreadPool>(n);
-    config.threads = n;
-  }
-
   void DemSystem::set_shear_rate(double shear_rate)
   {
     if (!box.shear.active)

@@ -1,5 +1,5 @@
 #include <granular/core/errors.h>
-#include <granular/core/scene.h>
+#include <granular/scenes/scene_table.h>
 
 namespace granular
 {

@@ -1,7 +1,7 @@
 // The explicit table of scenes: one row per scene (name, description, factory).
 // Adding a scene: write src/scenes/<name>.cc with a make_<name>_scene()
 // factory, declare it below, and add one row.
-#include <granular/core/scene.h>
+#include <granular/scenes/scene_table.h>
 
 namespace granular
 {

@@ -5,9 +5,9 @@
 // same pair in the bulk; a dense frictional assembly develops the linear mean
 // profile u_x = γ̇ (z − L_z/2), independently of the thread count.
 #include "dem_test_setup.h"
-#include "sheared_assembly.h"
 
 #include <granular/dem/neighbor_list.h>
+#include <granular/dem/sheared_assembly.h>
 
 #include <granular/core/errors.h>
 
@@ -19,7 +19,6 @@
 #include <utility>
 
 using namespace granular::dem;
-using granular::dem::testing::sheared_assembly;
 
 namespace
 {

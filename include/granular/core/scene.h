@@ -5,13 +5,10 @@
  * @file
  * A scene is one runnable case (`set Scene = NAME` in a parameter file):
  * it declares the parameters it needs, reads them back, and runs, building
- * only the modules it uses. Scenes are listed in one explicit table,
- * src/scenes/scene_table.cc (one row per scene: name, description, factory).
+ * only the modules it uses. Scenes are listed in one explicit table, owned
+ * by the scenes module (scenes/scene_table.h, src/scenes/scene_table.cc:
+ * one row per scene: name, description, factory).
  */
-
-#include <memory>
-#include <string>
-#include <vector>
 
 namespace dealii
 {
@@ -39,20 +36,6 @@ namespace granular
     /// Do the work and write into ctx.output_dir().
     virtual void run(RunContext &ctx) = 0;
   };
-
-  /// One row of the scene table.
-  struct SceneInfo
-  {
-    std::string                      name;
-    std::string                      description;
-    std::unique_ptr<Scene> (*create)();
-  };
-
-  /// All scenes, in the order `granular --list-scenes` prints them.
-  const std::vector<SceneInfo> &scene_table();
-
-  /// The row for `name`; throws InputError listing the valid names.
-  const SceneInfo &find_scene(const std::string &name);
 } // namespace granular
 
 #endif

@@ -33,9 +33,6 @@ namespace granular::dem
   public:
     explicit NeighborList(double skin = 1e-3) : skin(skin) {}
 
-    void   set_skin(double s) { skin = s; }
-    double skin_distance() const { return skin; }
-
     /// True if never built or some active particle moved more than skin/2
     /// (checked on the pool's threads if one is given).
     bool needs_rebuild(const ParticleSet &p, const Domain &d, ThreadPool *pool = nullptr) const;

@@ -39,9 +39,6 @@ namespace granular::dem
     /// force [N]; returns the new velocity [m/s] (outwards positive).
     double update(double contact_force, double dt);
     double velocity() const { return v; }
-    void   set_velocity(double velocity) { v = velocity; }
-    void   set_target_force(double f);
-    const ServoSettings &settings() const { return s; }
 
   private:
     ServoSettings s;

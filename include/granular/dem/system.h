@@ -137,17 +137,12 @@ namespace granular::dem
     /// Total contact force [N] that the mobile particles exerted on the group
     /// in the last force evaluation (summed in member order: thread independent).
     Vector3     group_force(std::size_t group) const;
-    const std::vector<std::size_t> &group_members(std::size_t group) const
-    {
-      return groups.at(group).members;
-    }
     void        set_external_force(ExternalForce f) { external = std::move(f); forces_valid = false; }
     /// The hook again after load_checkpoint(), without invalidating the
     /// loaded forces: they were computed with this same hook, and a
     /// re-evaluation would change the restarted run's bits.
     void        restore_external_force(ExternalForce f) { external = std::move(f); }
     const ExternalForce &external_force() const { return external; }
-    void        set_threads(unsigned n);
     /// Changes the Lees–Edwards shear rate [1/s] from the next step on (the
     /// offset Δ keeps its value; InputError without Lees–Edwards).
     void        set_shear_rate(double shear_rate);

@@ -27,8 +27,6 @@ namespace granular::io
     /// Flushes, closes and renames the temporary file to the target name.
     void commit();
 
-    const std::filesystem::path &temporary_path() const { return temporary; }
-
   private:
     std::filesystem::path target;
     std::filesystem::path temporary;

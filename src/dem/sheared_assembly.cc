@@ -1,23 +1,11 @@
-#ifndef granular_tests_dem_sheared_assembly_h
-#define granular_tests_dem_sheared_assembly_h
-
-// The dense sheared assembly of the Lees–Edwards tests and of
-// bench/dem_lees_edwards_profile.cc (header only).
-
-#include <granular/dem/system.h>
+#include <granular/dem/sheared_assembly.h>
 
 #include <cmath>
 #include <random>
 
-namespace granular::dem::testing
+namespace granular::dem
 {
-  /// 256 frictional spheres (d = 5 mm ± 10 %) on an FCC lattice of 4³ cells,
-  /// nearest neighbours 5.6 mm apart (φ ≈ 0.53), random velocities of 0.1 m/s,
-  /// no gravity, in a cube (L = 31.7 mm = 6.3 d, returned in L) sheared by its
-  /// Lees–Edwards images at `rate`. LSD with Table 2.1 stiffness, e = 0.88,
-  /// μ = 0.5. With `ramp` the particles start on the imposed profile
-  /// (LAMMPS `velocity ramp`).
-  inline DemSystem sheared_assembly(double rate, unsigned threads, double &L, bool ramp)
+  DemSystem sheared_assembly(double rate, unsigned threads, double &L, bool ramp)
   {
     const double a = 5.6e-3 * std::sqrt(2.0); // cubic cell of the FCC lattice
     L              = 4 * a;
@@ -53,6 +41,4 @@ namespace granular::dem::testing
             }
     return sys;
   }
-} // namespace granular::dem::testing
-
-#endif
+} // namespace granular::dem
