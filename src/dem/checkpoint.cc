@@ -18,12 +18,76 @@ namespace granular::dem
   {
     constexpr char          magic[8]   = {'G', 'R', 'D', 'E', 'M', 'C', 'K', 'P'};
     constexpr std::uint32_t byte_order = 0x01020304u;
+    static_assert(sizeof(Vector3) == 3 * sizeof(double), "a Vector3 is stored as three doubles");
 
     std::uint64_t fnv1a(const std::string &data) { return granular::fnv1a(data.data(), data.size()); }
 
+    /// What the field list (DemSystem::CheckpointFields::transfer) does on
+    /// save: every field appended as raw bytes; the checks of the load are
+    /// no-ops (the system's own state passes them).
     class Writer
     {
     public:
+      unsigned version() const { return checkpoint_version; }
+
+      template <class T>
+      void value(const T &x, const char *)
+      {
+        put(x);
+      }
+      /// A field stored as `Stored` (a bool as one byte, an int as 32 bits).
+      template <class Stored, class T>
+      void as(const T &x, const char *)
+      {
+        put(Stored(x));
+      }
+      template <class E>
+      void enumeration(const E &e, int, const char *)
+      {
+        put(std::int32_t(e));
+      }
+      /// A fingerprint entry: the loading system must have the same value.
+      template <class T>
+      void check(const T &x, const char *)
+      {
+        put(x);
+      }
+      /// A length-prefixed array.
+      template <class T>
+      void vector(const std::vector<T> &v, const char *)
+      {
+        put(std::uint64_t(v.size()));
+        for (const auto &x : v)
+          put(x);
+      }
+      /// A length-prefixed array whose elements `each` transfers.
+      template <class T, class F>
+      void sequence(std::vector<T> &v, std::size_t, const char *, F &&each)
+      {
+        put(std::uint64_t(v.size()));
+        for (auto &x : v)
+          each(x);
+      }
+      /// An array of a length already known (no prefix).
+      template <class T>
+      void sized(std::vector<T> &, std::size_t)
+      {}
+      void extras(const CheckpointExtras &e, const char *)
+      {
+        put(std::uint64_t(e.size()));
+        for (const auto &[key, values] : e)
+          {
+            put(key);
+            vector(values, nullptr);
+          }
+      }
+      template <class M>
+      void require(bool, M &&)
+      {}
+
+      std::string data;
+
+    private:
       template <class T>
       void put(const T &value)
       {
@@ -40,20 +104,20 @@ namespace granular::dem
         put(std::uint64_t(s.size()));
         data.append(s);
       }
-      template <class T>
-      void put_vector(const std::vector<T> &v)
-      {
-        put(std::uint64_t(v.size()));
-        for (const auto &x : v)
-          put(x);
-      }
-      std::string data;
     };
 
+    /// What the field list does on load: every field read back from the
+    /// bytes, checked as it comes (lengths against the bytes left, ranges,
+    /// the fingerprint against the loading system). `what` names the
+    /// section in the message of a truncated file.
     class Reader
     {
     public:
-      Reader(const std::string &data, std::string file) : data(data), file(std::move(file)) {}
+      Reader(const std::string &data, std::string file, unsigned version = checkpoint_version)
+        : data(data), file(std::move(file)), file_version(version)
+      {}
+
+      unsigned version() const { return file_version; }
 
       template <class T>
       T get(const char *what)
@@ -65,20 +129,92 @@ namespace granular::dem
         pos += sizeof(T);
         return value;
       }
-      Vector3 get_vector3(const char *what)
+      template <class T>
+      void value(T &x, const char *what)
       {
-        Vector3 v;
+        x = get<T>(what);
+      }
+      void value(Vector3 &v, const char *what)
+      {
         for (int k = 0; k < 3; ++k)
           v[k] = get<double>(what);
-        return v;
       }
-      std::string get_string(const char *what)
+      void value(std::string &s, const char *what)
       {
         const auto n = count(what, 1);
-        std::string s = data.substr(pos, n);
+        s = data.substr(pos, n);
         pos += n;
-        return s;
       }
+      template <class Stored, class T>
+      void as(T &x, const char *what)
+      {
+        x = static_cast<T>(get<Stored>(what));
+      }
+      template <class E>
+      void enumeration(E &e, int max, const char *what)
+      {
+        const auto k = get<std::int32_t>(what);
+        if (k < 0 || k > max)
+          fail(std::string("bad ") + what);
+        e = E(k);
+      }
+      template <class T>
+      void check(const T &expected, const char *name)
+      {
+        T found{};
+        value(found, "fingerprint");
+        if (!(found == expected))
+          fail(std::string("written by an incompatible system: ") + name);
+      }
+      template <class T>
+      void vector(std::vector<T> &v, const char *what)
+      {
+        v.resize(count(what, sizeof(T)));
+        for (auto &x : v)
+          value(x, what);
+      }
+      template <class T, class F>
+      void sequence(std::vector<T> &v, std::size_t min_bytes, const char *what, F &&each)
+      {
+        v.resize(count(what, min_bytes));
+        for (auto &x : v)
+          each(x);
+      }
+      template <class T>
+      void sized(std::vector<T> &v, std::size_t n)
+      {
+        v.resize(n);
+      }
+      void extras(CheckpointExtras &e, const char *what)
+      {
+        const std::size_t n = count(what, 16);
+        for (std::size_t k = 0; k < n; ++k)
+          {
+            std::string key;
+            value(key, what);
+            vector(e[key], what);
+          }
+      }
+      void require(bool ok, const char *message)
+      {
+        if (!ok)
+          fail(message);
+      }
+      /// `message()` builds the message, only when it is needed.
+      template <class M>
+      void require(bool ok, M &&message)
+      {
+        if (!ok)
+          fail(message());
+      }
+
+      [[noreturn]] void fail(const std::string &message) const
+      {
+        throw InputError("DEM checkpoint " + file + ": " + message);
+      }
+      bool at_end() const { return pos == data.size(); }
+
+    private:
       /// A length prefix, checked against the bytes left (each element >= `size` bytes).
       std::size_t count(const char *what, std::size_t size)
       {
@@ -87,28 +223,6 @@ namespace granular::dem
           fail(std::string("truncated or corrupt at ") + what + " (length " + std::to_string(n) + ")");
         return std::size_t(n);
       }
-      template <class T>
-      std::vector<T> get_vector(const char *what)
-      {
-        std::vector<T> v(count(what, sizeof(T)));
-        for (auto &x : v)
-          x = get<T>(what);
-        return v;
-      }
-      std::vector<Vector3> get_vector3s(const char *what)
-      {
-        std::vector<Vector3> v(count(what, 3 * sizeof(double)));
-        for (auto &x : v)
-          x = get_vector3(what);
-        return v;
-      }
-      [[noreturn]] void fail(const std::string &message) const
-      {
-        throw InputError("DEM checkpoint " + file + ": " + message);
-      }
-      bool at_end() const { return pos == data.size(); }
-
-    private:
       void need(std::size_t n, const char *what) const
       {
         if (data.size() - pos < n)
@@ -116,115 +230,174 @@ namespace granular::dem
       }
       const std::string &data;
       std::string        file;
+      unsigned           file_version;
       std::size_t        pos = 0;
     };
   } // namespace
 
+  /// The state a checkpoint holds: the system's own members on save, the
+  /// temporaries a load fills (so that a bad file leaves the system as it
+  /// was) on load.
+  struct DemSystem::CheckpointFields
+  {
+    const DemSystem                   &system; ///< for the fingerprint
+    double                            &t;
+    std::uint64_t                     &steps;
+    double                            &dt, &dt_set, &r_min;
+    bool                              &forces_valid;
+    Domain                            &box;
+    double                            &shear_rate;
+    ParticleSet                       &p;
+    std::vector<PlaneWall>            &walls;
+    std::vector<std::vector<Vector3>> &wall_history;
+    WallMotion                        &container;
+    std::vector<GluedGroup>           &groups;
+    std::vector<std::int64_t>         &lost;
+    std::vector<NeighborPair>         &pairs;
+    std::vector<Vector3>              &x_build;
+    double                            &offset_build;
+    std::size_t                       &builds;
+    std::vector<PairResult>           &results;
+    CheckpointExtras                  &extras;
+
+    /// The one list of the fields, in the order of the file, for both
+    /// directions (Writer, Reader).
+    template <class Archive>
+    void transfer(Archive &a) const;
+  };
+
+  template <class Archive>
+  void DemSystem::CheckpointFields::transfer(Archive &a) const
+  {
+    // Fingerprint of what the loading system must share.
+    a.check(std::uint32_t(system.n_species), "number of species");
+    a.check(std::int32_t(system.config.dimension), "Dimension");
+    a.check(std::uint8_t(system.config.disks), "Two-dimensional particles");
+    a.check(system.config.disk_thickness, "Disk thickness");
+    a.check(system.model.keywords().normal, "Normal model");
+    a.check(system.model.keywords().damping, "Damping model");
+    a.check(system.model.keywords().tangential, "Tangential model");
+    a.check(system.model.keywords().friction, "Friction model");
+    // Time and integration state.
+    a.value(t, "time");
+    a.value(steps, "time");
+    a.value(dt, "time");
+    a.value(dt_set, "time");
+    a.value(r_min, "time");
+    a.template as<std::uint8_t>(forces_valid, "time");
+    // Domain with the Lees–Edwards state.
+    a.value(box.lo, "domain");
+    a.value(box.hi, "domain");
+    for (int k = 0; k < 3; ++k)
+      a.template as<std::uint8_t>(box.periodic[k], "domain");
+    a.template as<std::uint8_t>(box.shear.active, "domain");
+    a.template as<std::int32_t>(box.shear.flow, "domain");
+    a.template as<std::int32_t>(box.shear.gradient, "domain");
+    a.value(box.shear.velocity, "domain");
+    a.value(box.shear.offset, "domain");
+    a.value(shear_rate, "domain");
+    // Particles.
+    a.value(p.inertia_factor, "particles");
+    a.vector(p.id, "particle ids");
+    const std::size_t n = p.id.size();
+    a.vector(p.species, "particle species");
+    a.vector(p.radius, "particle radii");
+    a.vector(p.mass, "particle masses");
+    a.vector(p.x, "particle positions");
+    a.vector(p.v, "particle velocities");
+    a.vector(p.omega, "particle angular velocities");
+    a.vector(p.force, "particle forces");
+    a.vector(p.torque, "particle torques");
+    a.vector(p.active, "particle flags");
+    a.vector(p.fixed, "particle flags");
+    for (const std::size_t m : {p.species.size(), p.radius.size(), p.mass.size(), p.x.size(), p.v.size(),
+                                p.omega.size(), p.force.size(), p.torque.size(), p.active.size(), p.fixed.size()})
+      a.require(m == n, "particle arrays of different lengths");
+    const int n_species = system.n_species;
+    for (const int s : p.species)
+      a.require(s >= 0 && s < n_species, [&] {
+        return "particle species " + std::to_string(s) + " outside [0, " + std::to_string(n_species - 1) + "]";
+      });
+    // Walls and their per-particle tangential springs.
+    a.sequence(walls, 1, "walls", [&](PlaneWall &wall) {
+      a.value(wall.point, "walls");
+      a.value(wall.normal, "walls");
+      a.template as<std::int32_t>(wall.species, "walls");
+      a.enumeration(wall.motion, 2, "wall motion");
+      a.require(wall.species >= 0 && wall.species < n_species, "bad wall species");
+      a.value(wall.velocity, "walls");
+      a.value(wall.direction, "walls");
+      a.value(wall.amplitude, "walls");
+      a.value(wall.frequency, "walls");
+    });
+    a.sized(wall_history, walls.size());
+    for (auto &h : wall_history)
+      {
+        a.vector(h, "wall histories");
+        a.require(h.size() == n, "wall history of the wrong length");
+      }
+    // The motion of the whole container (version 2; version 1: static walls).
+    if (a.version() >= 2)
+      {
+        a.enumeration(container.kind, 1, "wall motion");
+        a.value(container.direction, "wall motion");
+        a.value(container.amplitude, "wall motion");
+        a.value(container.frequency, "wall motion");
+      }
+    // Glued groups.
+    a.sequence(groups, 1, "glued groups", [&](GluedGroup &g) {
+      a.sequence(g.members, sizeof(std::uint64_t), "glued group members", [&](std::size_t &i) {
+        a.template as<std::uint64_t>(i, "glued group members");
+        a.require(i < n && p.fixed[i],
+                  [&] { return "glued group member " + std::to_string(i) + " is not a glued particle"; });
+      });
+      a.value(g.velocity, "glued groups");
+    });
+    a.vector(lost, "lost particles");
+    // Neighbour list with the contact histories, and the last pair forces.
+    a.sequence(pairs, 2 * 4 + 3 * 8, "neighbour pairs", [&](NeighborPair &np) {
+      a.value(np.i, "neighbour pairs");
+      a.value(np.j, "neighbour pairs");
+      a.value(np.history, "neighbour pairs");
+      a.require(np.i < np.j && np.j < n, [&] {
+        return "neighbour pair (" + std::to_string(np.i) + ", " + std::to_string(np.j) + ") out of range";
+      });
+    });
+    a.vector(x_build, "neighbour build positions");
+    a.require(x_build.empty() || x_build.size() == n, "neighbour build positions of the wrong length");
+    a.value(offset_build, "neighbour list");
+    a.template as<std::uint64_t>(builds, "neighbour list");
+    a.sequence(results, 6 * 8 + 1, "pair forces", [&](PairResult &r) {
+      a.value(r.force, "pair forces");
+      a.value(r.n_cross_f, "pair forces");
+      a.template as<std::uint8_t>(r.touching, "pair forces");
+    });
+    a.require(results.empty() || results.size() == pairs.size(),
+              "pair forces and neighbour pairs of different lengths");
+    // The caller's own state.
+    a.extras(extras, "extras");
+  }
+
   void DemSystem::save_checkpoint(const std::filesystem::path &file,
                                   const CheckpointExtras &extras) const
   {
+    // The writer only reads through the references.
+    auto  &self         = const_cast<DemSystem &>(*this);
+    double offset_build = neighbors.offset_at_build();
     Writer w;
-    // Fingerprint of what the loading system must share.
-    w.put(std::uint32_t(n_species));
-    w.put(std::int32_t(config.dimension));
-    w.put(std::uint8_t(config.disks));
-    w.put(config.disk_thickness);
-    w.put(model.keywords().normal);
-    w.put(model.keywords().damping);
-    w.put(model.keywords().tangential);
-    w.put(model.keywords().friction);
-    // Time and integration state.
-    w.put(t);
-    w.put(std::uint64_t(steps));
-    w.put(dt_cached);
-    w.put(config.time_step);
-    w.put(r_min);
-    w.put(std::uint8_t(forces_valid));
-    // Domain with the Lees–Edwards state.
-    w.put(box.lo);
-    w.put(box.hi);
-    for (int k = 0; k < 3; ++k)
-      w.put(std::uint8_t(box.periodic[k]));
-    w.put(std::uint8_t(box.shear.active));
-    w.put(std::int32_t(box.shear.flow));
-    w.put(std::int32_t(box.shear.gradient));
-    w.put(box.shear.velocity);
-    w.put(box.shear.offset);
-    w.put(config.shear_rate);
-    // Particles.
-    w.put(p.inertia_factor);
-    w.put_vector(p.id);
-    w.put_vector(p.species);
-    w.put_vector(p.radius);
-    w.put_vector(p.mass);
-    w.put_vector(p.x);
-    w.put_vector(p.v);
-    w.put_vector(p.omega);
-    w.put_vector(p.force);
-    w.put_vector(p.torque);
-    w.put_vector(p.active);
-    w.put_vector(p.fixed);
-    // Walls and their per-particle tangential springs.
-    w.put(std::uint64_t(wall_list.size()));
-    for (const auto &wall : wall_list)
-      {
-        w.put(wall.point);
-        w.put(wall.normal);
-        w.put(std::int32_t(wall.species));
-        w.put(std::int32_t(wall.motion));
-        w.put(wall.velocity);
-        w.put(wall.direction);
-        w.put(wall.amplitude);
-        w.put(wall.frequency);
-      }
-    for (const auto &h : wall_history)
-      w.put_vector(h);
-    // The motion of the whole container (version 2).
-    w.put(std::int32_t(container.kind));
-    w.put(container.direction);
-    w.put(container.amplitude);
-    w.put(container.frequency);
-    // Glued groups.
-    w.put(std::uint64_t(groups.size()));
-    for (const auto &g : groups)
-      {
-        std::vector<std::uint64_t> members(g.members.begin(), g.members.end());
-        w.put_vector(members);
-        w.put(g.velocity);
-      }
-    w.put_vector(lost);
-    // Neighbour list with the contact histories, and the last pair forces.
-    w.put(std::uint64_t(neighbors.pairs.size()));
-    for (const auto &np : neighbors.pairs)
-      {
-        w.put(np.i);
-        w.put(np.j);
-        w.put(np.history);
-      }
-    w.put_vector(neighbors.positions_at_build());
-    w.put(neighbors.offset_at_build());
-    w.put(std::uint64_t(neighbors.n_builds));
-    w.put(std::uint64_t(pair_results.size()));
-    for (const auto &r : pair_results)
-      {
-        w.put(r.force);
-        w.put(r.n_cross_f);
-        w.put(std::uint8_t(r.touching));
-      }
-    // The caller's own state.
-    w.put(std::uint64_t(extras.size()));
-    for (const auto &[key, values] : extras)
-      {
-        w.put(key);
-        w.put_vector(values);
-      }
+    CheckpointFields{*this, self.t, self.steps, self.dt_cached, self.config.time_step, self.r_min,
+                     self.forces_valid, self.box, self.config.shear_rate, self.p, self.wall_list,
+                     self.wall_history, self.container, self.groups, self.lost, self.neighbors.pairs,
+                     const_cast<std::vector<Vector3> &>(neighbors.positions_at_build()), offset_build,
+                     self.neighbors.n_builds, self.pair_results, const_cast<CheckpointExtras &>(extras)}
+      .transfer(w);
 
     Writer header;
     header.data.append(magic, sizeof(magic));
-    header.put(std::uint32_t(checkpoint_version));
-    header.put(byte_order);
-    header.put(std::uint64_t(w.data.size()));
-    header.put(fnv1a(w.data));
+    header.value(std::uint32_t(checkpoint_version), "");
+    header.value(byte_order, "");
+    header.value(std::uint64_t(w.data.size()), "");
+    header.value(fnv1a(w.data), "");
     io::AtomicFile out(file);
     out.stream().write(header.data.data(), std::streamsize(header.data.size()));
     out.stream().write(w.data.data(), std::streamsize(w.data.size()));
@@ -260,139 +433,29 @@ namespace granular::dem
     if (fnv1a(payload) != hash)
       head.fail("corrupt (checksum mismatch)");
 
-    Reader r(payload, name);
-    auto   expect = [&](bool ok, const std::string &what) {
-      if (!ok)
-        r.fail("written by an incompatible system: " + what);
-    };
-    expect(r.get<std::uint32_t>("fingerprint") == std::uint32_t(n_species), "number of species");
-    expect(r.get<std::int32_t>("fingerprint") == config.dimension, "Dimension");
-    expect(r.get<std::uint8_t>("fingerprint") == std::uint8_t(config.disks), "Two-dimensional particles");
-    expect(r.get<double>("fingerprint") == config.disk_thickness, "Disk thickness");
-    expect(r.get_string("fingerprint") == model.keywords().normal, "Normal model");
-    expect(r.get_string("fingerprint") == model.keywords().damping, "Damping model");
-    expect(r.get_string("fingerprint") == model.keywords().tangential, "Tangential model");
-    expect(r.get_string("fingerprint") == model.keywords().friction, "Friction model");
-
-    // Read everything into temporaries first: a bad file leaves the system as it was.
-    const double        t_new     = r.get<double>("time");
-    const std::uint64_t steps_new = r.get<std::uint64_t>("time");
-    const double        dt_new    = r.get<double>("time");
-    const double        dt_set    = r.get<double>("time");
-    const double        r_min_new = r.get<double>("time");
-    const bool          valid_new = r.get<std::uint8_t>("time") != 0;
-    Domain              box_new;
-    box_new.lo = r.get_vector3("domain");
-    box_new.hi = r.get_vector3("domain");
-    for (int k = 0; k < 3; ++k)
-      box_new.periodic[k] = r.get<std::uint8_t>("domain") != 0;
-    box_new.shear.active   = r.get<std::uint8_t>("domain") != 0;
-    box_new.shear.flow     = r.get<std::int32_t>("domain");
-    box_new.shear.gradient = r.get<std::int32_t>("domain");
-    box_new.shear.velocity = r.get<double>("domain");
-    box_new.shear.offset   = r.get<double>("domain");
-    const double shear_rate_new = r.get<double>("domain");
-
-    ParticleSet q;
-    q.inertia_factor = r.get<double>("particles");
-    q.id             = r.get_vector<std::int64_t>("particle ids");
-    const std::size_t n = q.id.size();
-    q.species = r.get_vector<int>("particle species");
-    q.radius  = r.get_vector<double>("particle radii");
-    q.mass    = r.get_vector<double>("particle masses");
-    q.x       = r.get_vector3s("particle positions");
-    q.v       = r.get_vector3s("particle velocities");
-    q.omega   = r.get_vector3s("particle angular velocities");
-    q.force   = r.get_vector3s("particle forces");
-    q.torque  = r.get_vector3s("particle torques");
-    q.active  = r.get_vector<char>("particle flags");
-    q.fixed   = r.get_vector<char>("particle flags");
-    for (const std::size_t m : {q.species.size(), q.radius.size(), q.mass.size(), q.x.size(),
-                                q.v.size(), q.omega.size(), q.force.size(), q.torque.size(),
-                                q.active.size(), q.fixed.size()})
-      if (m != n)
-        r.fail("particle arrays of different lengths");
-    for (const int s : q.species)
-      if (s < 0 || s >= n_species)
-        r.fail("particle species " + std::to_string(s) + " outside [0, " +
-               std::to_string(n_species - 1) + "]");
-
-    std::vector<PlaneWall> walls_new(r.count("walls", 1));
-    for (auto &wall : walls_new)
-      {
-        wall.point     = r.get_vector3("walls");
-        wall.normal    = r.get_vector3("walls");
-        wall.species   = r.get<std::int32_t>("walls");
-        const int m    = r.get<std::int32_t>("walls");
-        if (m < 0 || m > 2 || wall.species < 0 || wall.species >= n_species)
-          r.fail("bad wall motion or species");
-        wall.motion    = PlaneWall::Motion(m);
-        wall.velocity  = r.get_vector3("walls");
-        wall.direction = r.get_vector3("walls");
-        wall.amplitude = r.get<double>("walls");
-        wall.frequency = r.get<double>("walls");
-      }
-    std::vector<std::vector<Vector3>> wall_history_new(walls_new.size());
-    for (auto &h : wall_history_new)
-      if ((h = r.get_vector3s("wall histories")).size() != n)
-        r.fail("wall history of the wrong length");
-    WallMotion container_new; // version 1 files: static walls
-    if (version >= 2)
-      {
-        const int kind = r.get<std::int32_t>("wall motion");
-        if (kind < 0 || kind > 1)
-          r.fail("bad wall motion");
-        container_new.kind      = WallMotion::Kind(kind);
-        container_new.direction = r.get_vector3("wall motion");
-        container_new.amplitude = r.get<double>("wall motion");
-        container_new.frequency = r.get<double>("wall motion");
-      }
-
-    std::vector<GluedGroup> groups_new(r.count("glued groups", 1));
-    for (auto &g : groups_new)
-      {
-        for (const auto i : r.get_vector<std::uint64_t>("glued group members"))
-          {
-            if (i >= n || !q.fixed[i])
-              r.fail("glued group member " + std::to_string(i) + " is not a glued particle");
-            g.members.push_back(std::size_t(i));
-          }
-        g.velocity = r.get_vector3("glued groups");
-      }
-    const auto lost_new = r.get_vector<std::int64_t>("lost particles");
-
-    std::vector<NeighborPair> pairs(r.count("neighbour pairs", 2 * 4 + 3 * 8));
-    for (auto &np : pairs)
-      {
-        np.i       = r.get<std::uint32_t>("neighbour pairs");
-        np.j       = r.get<std::uint32_t>("neighbour pairs");
-        np.history = r.get_vector3("neighbour pairs");
-        if (!(np.i < np.j && np.j < n))
-          r.fail("neighbour pair (" + std::to_string(np.i) + ", " + std::to_string(np.j) +
-                 ") out of range");
-      }
-    auto x_build = r.get_vector3s("neighbour build positions");
-    if (!x_build.empty() && x_build.size() != n)
-      r.fail("neighbour build positions of the wrong length");
-    const double      offset_build = r.get<double>("neighbour list");
-    const std::size_t builds       = std::size_t(r.get<std::uint64_t>("neighbour list"));
-    std::vector<PairResult> results(r.count("pair forces", 6 * 8 + 1));
-    for (auto &pr : results)
-      {
-        pr.force     = r.get_vector3("pair forces");
-        pr.n_cross_f = r.get_vector3("pair forces");
-        pr.touching  = r.get<std::uint8_t>("pair forces") != 0;
-      }
-    if (!results.empty() && results.size() != pairs.size())
-      r.fail("pair forces and neighbour pairs of different lengths");
-
-    CheckpointExtras extras;
-    const std::size_t n_extras = r.count("extras", 16);
-    for (std::size_t k = 0; k < n_extras; ++k)
-      {
-        const std::string key = r.get_string("extras");
-        extras[key]           = r.get_vector<double>("extras");
-      }
+    // Everything into temporaries first: a bad file leaves the system as it was.
+    double                            t_new = 0, dt_new = 0, dt_set = 0, r_min_new = 0, shear_rate_new = 0;
+    std::uint64_t                     steps_new = 0;
+    bool                              valid_new = false;
+    Domain                            box_new;
+    ParticleSet                       q;
+    std::vector<PlaneWall>            walls_new;
+    std::vector<std::vector<Vector3>> wall_history_new;
+    WallMotion                        container_new;
+    std::vector<GluedGroup>           groups_new;
+    std::vector<std::int64_t>         lost_new;
+    std::vector<NeighborPair>         pairs;
+    std::vector<Vector3>              x_build;
+    double                            offset_build = 0;
+    std::size_t                       builds       = 0;
+    std::vector<PairResult>           results;
+    CheckpointExtras                  extras;
+    Reader                            r(payload, name, version);
+    CheckpointFields{*this,         t_new,    steps_new, dt_new,  dt_set,       r_min_new, valid_new,
+                     box_new,       shear_rate_new,      q,       walls_new,    wall_history_new,
+                     container_new, groups_new,          lost_new, pairs,       x_build,   offset_build,
+                     builds,        results,             extras}
+      .transfer(r);
     if (!r.at_end())
       r.fail("unexpected data after the last section");
 
@@ -409,8 +472,8 @@ namespace granular::dem
     wall_history      = std::move(wall_history_new);
     container         = container_new;
     groups            = std::move(groups_new);
-    lost              = lost_new;
-    neighbors.restore(std::move(pairs), std::move(x_build), offset_build, builds, n);
+    lost              = std::move(lost_new);
+    neighbors.restore(std::move(pairs), std::move(x_build), offset_build, builds, p.id.size());
     pair_results = std::move(results);
     // The forces were stored with the state they belong to; without them
     // (a checkpoint before the first step) they are evaluated as at set-up.

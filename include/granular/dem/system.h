@@ -202,6 +202,9 @@ namespace granular::dem
     CheckpointExtras load_checkpoint(const std::filesystem::path &file);
 
   private:
+    /// The fields of a checkpoint, one list for save and load (checkpoint.cc).
+    struct CheckpointFields;
+
     /// `spring_dt`: time by which the tangential springs advance (0 when the
     /// forces are re-evaluated at an unchanged state, as LAMMPS does at set-up).
     /// `half_kick` > 0: each thread ends with the closing half kick of its
