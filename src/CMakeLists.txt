@@ -40,7 +40,7 @@ if(TARGET granular_dem)
   endif()
 endif()
 granular_module(cg          DEPENDS core io LIBS Eigen3::Eigen)
-granular_module(continuum   DEALII DEPENDS core io rheology fluidization
+granular_module(continuum   DEALII DEPENDS core io rheology
                             LIBS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 granular_module(calibration DEALII DEPENDS core io dem cg rheology analysis)
 granular_module(scenes      DEALII DEPENDS core io)
