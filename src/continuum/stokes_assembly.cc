@@ -297,6 +297,7 @@ namespace granular::continuum
                 fe_values[velocities].get_function_gradients(solution, grad_u);
             }
           local.reset();
+          bool cell_mass_like = false; // the cell adds to the Schur Laplacian
           for (unsigned int q = 0; q < n_q; ++q)
             {
               check_viscosity(in, out, q);
@@ -329,7 +330,10 @@ namespace granular::continuum
                 }
               const double mass_like = (transient_mass ? tr.rho_a : 0.0) + beta_max;
               if (assemble_matrix && mass_like > 0)
-                local.add_schur_laplacian(1.0 / mass_like, laplacian_shift, fe_values.JxW(q));
+                {
+                  local.add_schur_laplacian(1.0 / mass_like, laplacian_shift, fe_values.JxW(q));
+                  cell_mass_like = true;
+                }
             }
           cell->get_dof_indices(dof_indices);
           if (assemble_matrix)
@@ -337,7 +341,8 @@ namespace granular::continuum
               zero_constraints.distribute_local_to_global(local.matrix, local.rhs, dof_indices,
                                                           system_matrix, system_rhs);
               zero_constraints.distribute_local_to_global(local.prec, dof_indices, preconditioner_matrix);
-              zero_constraints.distribute_local_to_global(local.lap, dof_indices, schur_laplacian);
+              if (cell_mass_like) // steady solves without drag add nothing here
+                zero_constraints.distribute_local_to_global(local.lap, dof_indices, schur_laplacian);
             }
           else
             zero_constraints.distribute_local_to_global(local.rhs, dof_indices, system_rhs);

@@ -323,10 +323,10 @@ namespace granular
       s["support_fraction_light"] = setup.support.light;
       s["net_weight_heavy_N_per_m3"] = setup.net_weight(setup.heavy, setup.support.heavy);
       s["net_weight_light_N_per_m3"] = setup.net_weight(setup.light, setup.support.light);
-      s["drag_heavy_lateral_kg_per_m3_s"]  = setup.drag(setup.heavy).lateral;
-      s["drag_heavy_vertical_kg_per_m3_s"] = setup.drag(setup.heavy).vertical;
-      s["drag_light_lateral_kg_per_m3_s"]  = setup.drag(setup.light).lateral;
-      s["drag_light_vertical_kg_per_m3_s"] = setup.drag(setup.light).vertical;
+      s["drag_heavy_lateral_kg_per_m3_s"]  = setup.drag(true).lateral;
+      s["drag_heavy_vertical_kg_per_m3_s"] = setup.drag(true).vertical;
+      s["drag_light_lateral_kg_per_m3_s"]  = setup.drag(false).lateral;
+      s["drag_light_vertical_kg_per_m3_s"] = setup.drag(false).vertical;
       s["inertia"]              = setup.stepping.inertia;
       s["heavy_law"]            = setup.heavy.law_name;
       s["light_law"]            = setup.light.law_name;

@@ -489,29 +489,30 @@ namespace granular
     return (1 - s) * m.bulk_density() * fluidization.gravity;
   }
 
-  fluidization::DragFriction RayleighTaylorSetup::drag(const RtMedium &m) const
+  fluidization::DragFriction RayleighTaylorSetup::drag(const bool heavy_medium) const
   {
-    return fluidization.drag_friction({m.grain_diameter, m.particle_density, m.solid_fraction}, &m == &heavy);
+    const RtMedium &m = heavy_medium ? heavy : light;
+    return fluidization.drag_friction({m.grain_diameter, m.particle_density, m.solid_fraction}, heavy_medium);
   }
 
   template <int dim>
   std::shared_ptr<continuum::TwoPhaseMaterial<dim>> RayleighTaylorSetup::make_material() const
   {
     typename continuum::TwoPhaseMaterial<dim>::Parameters p;
-    const auto medium = [this](const RtMedium &m, double s) {
+    const auto medium = [this](const RtMedium &m, double s, bool heavy_medium) {
       continuum::Medium c;
       c.law              = m.law;
       c.bulk_density     = m.bulk_density();
       c.support_fraction = s;
       c.grain_diameter   = m.grain_diameter;
       c.particle_density = m.particle_density;
-      const fluidization::DragFriction beta = drag(m);
+      const fluidization::DragFriction beta = drag(heavy_medium);
       c.drag_lateral     = beta.lateral;
       c.drag_vertical    = beta.vertical;
       return c;
     };
-    p.heavy                = medium(heavy, support.heavy);
-    p.light                = medium(light, support.light);
+    p.heavy                = medium(heavy, support.heavy, true);
+    p.light                = medium(light, support.light, false);
     p.gravity[dim - 1]     = -fluidization.gravity;
     p.viscosity_mixing     = viscosity_mixing;
     p.density_mixing       = density_mixing;
@@ -594,7 +595,7 @@ namespace granular
     };
     const unsigned int top = 2 * dimension - 1, bottom = 2 * dimension - 2;
     // The gas' drag, across and along gravity, and the container's vibration.
-    const fluidization::DragFriction beta_H = drag(heavy), beta_L = drag(light);
+    const fluidization::DragFriction beta_H = drag(true), beta_L = drag(false);
     lp.heavy   = {heavy_thickness, wall(top), beta_H.lateral, beta_H.vertical};
     lp.light   = {light_thickness, wall(bottom), beta_L.lateral, beta_L.vertical};
     lp.inertia = stepping.inertia ? stability::Inertia::included : stability::Inertia::creeping_flow;

@@ -106,7 +106,7 @@ namespace granular
     /// The net weight per volume of each medium [N/m^3] ((1 − s) φ ρ g).
     double net_weight(const RtMedium &m, double s) const;
     /// The gas' drag on a medium's motion (Fluidization/Drag on grain motion).
-    fluidization::DragFriction drag(const RtMedium &m) const;
+    fluidization::DragFriction drag(bool heavy_medium) const;
 
     template <int dim>
     std::shared_ptr<continuum::TwoPhaseMaterial<dim>> make_material() const;
