@@ -160,12 +160,12 @@ def dem_run(study, c, seed, velocity=None):
                      "DEM/Species 1/Friction": c["friction"], "DEM/Species 2/Friction": c["friction"],
                      "Yield criterion/Static friction": study["yield_mu_s"]})
     if velocity is None:
-        settings["DEM fingering/Superficial velocity over U_mf"] = c["u_over_umf"]
+        settings["Fluidization/Superficial velocity over U_mf"] = c["u_over_umf"]
     else:
-        settings.update({"DEM fingering/Superficial velocity over U_mf": 0,
-                         "DEM fingering/Superficial velocity": f"{velocity:.6g}"})
+        settings.update({"Fluidization/Superficial velocity over U_mf": 0,
+                         "Fluidization/Superficial velocity": f"{velocity:.6g}"})
     if c["gas_flow"] != "columns":  # only then: the column runs already made stay reusable
-        settings["DEM fingering/Gas flow"] = c["gas_flow"]
+        settings["Fluidization/Gas flow"] = c["gas_flow"]
     return run_scene(out, study["dem_prm"], settings, REPORT_ONLY, f"DEM {c['name']}, seed {seed}"), out
 
 
@@ -200,7 +200,7 @@ def continuum_dem_calibrated(study, c, dem_figures, calibrations):
                 settings[f"{section}/{key}"] = value
         settings[f"{section}/Solid fraction"] = dem_figures["gas_solid_fraction"]
     settings.update({"Fluidization/Model": "drag", "Fluidization/Gas pressure gradient": 0,
-                     "Fluidization/Superficial gas velocity": dem_figures["superficial_velocity_m_per_s"]})
+                     "Fluidization/Superficial velocity": dem_figures["superficial_velocity_m_per_s"]})
     settings.update(study["continuum_set"])
     out = os.path.join(study["out"], "continuum", f"{c['name']}-dem-calibrated")
     return run_scene(out, study["continuum_prm"], settings, REPORT_ONLY, f"continuum {c['name']}, DEM-calibrated"), out

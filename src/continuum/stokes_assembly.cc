@@ -54,6 +54,13 @@ namespace granular::continuum
     if (composition_at)
       composition_at(fe_values.get_cell(), fe_values, in.composition);
     material->evaluate(in, out);
+    if (extra_body_force_at)
+      {
+        thread_local std::vector<Tensor<1, dim>> extra;
+        extra_body_force_at(fe_values.get_cell(), fe_values, extra);
+        for (unsigned int q = 0; q < out.body_force.size(); ++q)
+          out.body_force[q] += extra[q];
+      }
   }
 
   namespace

@@ -148,6 +148,11 @@ namespace granular::continuum
     std::function<void(const typename dealii::Triangulation<dim>::cell_iterator &,
                        const dealii::FEValues<dim> &, std::vector<double> &)>
       composition_at;
+    /// A body force from outside the material, added to its f at the same
+    /// points: the Darcy gas of a two-phase flow (darcy_gas.h); empty if none.
+    std::function<void(const typename dealii::Triangulation<dim>::cell_iterator &,
+                       const dealii::FEValues<dim> &, std::vector<dealii::Tensor<1, dim>> &)>
+      extra_body_force_at;
   };
 } // namespace granular::continuum
 

@@ -55,6 +55,7 @@ namespace granular::continuum
     std::vector<bool> periodic(dim, false);
     for (unsigned int k = 0; k < dim; ++k)
       periodic[k] = bcs.at(2 * k).kind == BoundaryKind::periodic;
+    d->periodic = periodic;
     PhaseFieldSettings ps;
     ps.entropy_beta     = settings.entropy_beta;
     ps.entropy_c_R      = settings.entropy_c_R;
@@ -67,6 +68,12 @@ namespace granular::continuum
 
   template <int dim>
   TwoPhaseFlow<dim>::~TwoPhaseFlow() = default;
+
+  template <int dim>
+  void TwoPhaseFlow<dim>::enable_darcy_gas(const DarcyGasParameters &parameters)
+  {
+    d->gas = std::make_unique<DarcyGas<dim>>(d->problem.d->triangulation, d->periodic, parameters);
+  }
 
   namespace
   {
@@ -120,6 +127,7 @@ namespace granular::continuum
         d->phase->interpolate(c0);
       }
     d->connect_phase_to_material();
+    d->solve_gas();
     if (d->stepper)
       d->stepper->start_from_rest();
     else
@@ -149,6 +157,7 @@ namespace granular::continuum
       {
         const double guess = std::min(d->stepper->next_time_step(), remaining);
         d->phase->extrapolate(d->previous_step > 0 ? guess / d->previous_step : 0.0);
+        report.gas_iterations = d->solve_gas();
         flow = d->stepper->step(t_stop);
         P.solution = d->stepper->d->current;
       }
@@ -174,6 +183,7 @@ namespace granular::continuum
             throw NumericalFailure(m.str());
           }
         d->phase->extrapolate(d->previous_step > 0 ? h / d->previous_step : 0.0);
+        report.gas_iterations = d->solve_gas();
         P.operator_time = d->time + h;
         SolveReport sr;
         if (!d->solved_once)
@@ -227,6 +237,7 @@ namespace granular::continuum
     report.volume_heavy = m.volume_heavy, report.volume_light = m.volume_light;
     report.phase_min = m.phase_min, report.phase_max = m.phase_max;
     report.v_rms = m.v_rms, report.u_max = m.u_max, report.n_dofs = m.n_dofs;
+    report.gas_floor_pressure = m.gas_floor_pressure;
     flow.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return report;
   }
@@ -309,6 +320,8 @@ namespace granular::continuum
     r.v_rms  = std::sqrt(Utilities::MPI::sum(ke, d->comm) / Utilities::MPI::sum(volume, d->comm));
     r.u_max  = Utilities::MPI::max(u_max, d->comm);
     r.n_dofs = n_dofs();
+    if (d->gas)
+      r.gas_floor_pressure = d->gas->floor_pressure();
     return r;
   }
 

@@ -40,6 +40,18 @@ namespace granular::continuum
                                        const dealii::FEValues<dim> &values, std::vector<double> &out) {
         c.values_on_cell(cell, values, out);
       };
+      if (gas)
+        problem.d->extra_body_force_at = [this](const typename dealii::Triangulation<dim>::cell_iterator &cell,
+                                                const dealii::FEValues<dim>               &values,
+                                                std::vector<dealii::Tensor<1, dim>>       &out) {
+          gas->force_on_cell(cell, values, problem.d->composition_at, out);
+        };
+    }
+
+    /// The Darcy gas with the phase the next flow solve sees; 0 without gas.
+    unsigned int solve_gas()
+    {
+      return gas ? gas->solve(problem.d->composition_at) : 0;
     }
 
     MPI_Comm                           comm;
@@ -49,6 +61,8 @@ namespace granular::continuum
     StokesProblem<dim>                 problem;
     std::unique_ptr<TimeStepper<dim>>  stepper; ///< with inertia only
     std::unique_ptr<PhaseField<dim>>   phase;
+    std::unique_ptr<DarcyGas<dim>>     gas; ///< `Gas flow = darcy` only
+    std::vector<bool>                  periodic;
 
     double       time          = 0.0;
     double       previous_step = 0.0; ///< Δt_{n−1} [s]; 0 before the first step

@@ -44,11 +44,12 @@ namespace granular::fluidization
 
   void FluidizationModel::declare_parameters(ParameterHandler &prm)
   {
+    GasParameters::declare_parameters(prm);
     prm.enter_subsection("Fluidization");
     prm.declare_entry("Model", "none", Patterns::Selection("none|prescribed|drag"),
                       "[-] How much of each medium's weight the gas carries: none (dry bed), prescribed "
                       "(Effective gravity, or a support fraction per medium), drag (Koch-Hill drag of the "
-                      "superficial gas flow on grains at rest).");
+                      "Superficial velocity on grains at rest).");
     prm.declare_entry("Gravity", "9.81", Patterns::Double(1e-300, 1e300), "[m/s^2] Full gravity g (along -z).");
     prm.declare_entry("Effective gravity", "0", Patterns::Double(0, 1e300),
                       "[m/s^2] prescribed: > 0 sets both support fractions to 1 - g_eff/g (the stability "
@@ -61,34 +62,27 @@ namespace granular::fluidization
                       "[-] prescribed: share of the heavy medium's weight the gas carries.");
     prm.declare_entry("Light support fraction", "0", Patterns::Double(0, 1),
                       "[-] prescribed: share of the light medium's weight the gas carries.");
-    prm.declare_entry("Superficial gas velocity", "1.13", Patterns::Double(0, 1e3),
-                      "[m/s] drag: upward gas volume flux per bed area (thesis: 1.13 m/s).");
-    prm.declare_entry("Gas viscosity", "1.8e-5", Patterns::Double(1e-300, 1e3), "[Pa s] drag: gas viscosity.");
-    prm.declare_entry("Gas density", "1.2", Patterns::Double(0, 1e5), "[kg/m^3] drag: gas density.");
     prm.declare_entry("Drag on grain motion", "none", Patterns::Selection("none|prescribed|koch-hill"),
                       "[-] The gas' resistance to the grains' motion through it, a linear friction -beta u per "
                       "bulk volume in the momentum balance (implicit, exact in Newton's Jacobian): none; "
                       "prescribed (Heavy and Light drag coefficient, the same in every direction); koch-hill "
-                      "(the Koch-Hill drag at Superficial gas velocity linearised about grains at rest, with the "
+                      "(the Koch-Hill drag at Superficial velocity linearised about grains at rest, with the "
                       "gas going straight up each column: phi (a + b w0) across gravity and phi (a + 2 b w0)/eps "
                       "along it, w0 = U/eps). Independent of Model, which sets the weight the gas carries.");
     prm.declare_entry("Heavy drag coefficient", "0", Patterns::Double(0, 1e12),
                       "[kg/(m^3 s)] Drag on grain motion = prescribed: beta of the heavy medium.");
     prm.declare_entry("Light drag coefficient", "0", Patterns::Double(0, 1e12),
                       "[kg/(m^3 s)] Drag on grain motion = prescribed: beta of the light medium.");
-    prm.declare_entry("Vibration amplitude", "0", Patterns::Double(0, 1),
-                      "[m] A of the container's vertical vibration A sin(2 pi f t) (thesis: 1 mm); 0: none. The "
-                      "media feel it as the container-frame force rho A (2 pi f)^2 sin(2 pi f t) upward on their "
-                      "whole density, while the gas carries the same share of the weight as at rest.");
-    prm.declare_entry("Vibration frequency", "10", Patterns::Double(0, 1e4),
-                      "[Hz] f of the vibration (thesis: 10 Hz); > 0 when Vibration amplitude > 0.");
     prm.declare_entry("Vibration steps per period", "20", Patterns::Integer(4, 100000),
                       "[-] The time step is at most 1/(f N) while the container vibrates.");
+    // The spelling before the entry was shared with dem_fingering.
+    prm.declare_alias("Superficial velocity", "Superficial gas velocity", true);
     prm.leave_subsection();
   }
 
   void FluidizationModel::parse_parameters(ParameterHandler &prm)
   {
+    GasParameters::parse_parameters(prm);
     prm.enter_subsection("Fluidization");
     const std::string m = prm.get("Model");
     model = m == "none" ? Model::none : m == "prescribed" ? Model::prescribed : Model::drag;
@@ -97,28 +91,26 @@ namespace granular::fluidization
     pressure_gradient    = prm.get_double("Gas pressure gradient");
     heavy_support        = prm.get_double("Heavy support fraction");
     light_support        = prm.get_double("Light support fraction");
-    superficial_velocity = prm.get_double("Superficial gas velocity");
-    gas.viscosity        = prm.get_double("Gas viscosity");
-    gas.density          = prm.get_double("Gas density");
     const std::string d  = prm.get("Drag on grain motion");
     motion_drag = d == "none" ? MotionDrag::none : d == "prescribed" ? MotionDrag::prescribed : MotionDrag::koch_hill;
     heavy_drag  = prm.get_double("Heavy drag coefficient");
     light_drag  = prm.get_double("Light drag coefficient");
-    vibration_amplitude        = prm.get_double("Vibration amplitude");
-    vibration_frequency        = prm.get_double("Vibration frequency");
     vibration_steps_per_period = unsigned(prm.get_integer("Vibration steps per period"));
     prm.leave_subsection();
-    if (vibration_amplitude > 0 && !(vibration_frequency > 0))
-      throw InputError("Fluidization/Vibration frequency: must be > 0 Hz when Vibration amplitude > 0 (" +
-                       std::to_string(vibration_amplitude) + " m), got " + std::to_string(vibration_frequency));
-    if (motion_drag == MotionDrag::koch_hill && !(superficial_velocity > 0))
-      throw InputError("Fluidization/Drag on grain motion = koch-hill needs Superficial gas velocity > 0 m/s "
-                       "(the slip the drag is linearised about), got " + std::to_string(superficial_velocity));
     if (model == Model::prescribed && effective_gravity > gravity)
       throw InputError("Fluidization/Effective gravity: must be <= Gravity (" + std::to_string(gravity) +
                        " m/s^2), got " + std::to_string(effective_gravity));
     if (model == Model::prescribed && effective_gravity > 0 && pressure_gradient > 0)
       throw InputError("Fluidization: set either Effective gravity or Gas pressure gradient, not both");
+  }
+
+  void FluidizationModel::resolve_superficial_velocity(const Grains &heavy)
+  {
+    superficial_velocity =
+      resolved_superficial_velocity(heavy.diameter, heavy.particle_density, heavy.solid_fraction, gravity);
+    if (motion_drag == MotionDrag::koch_hill && !(superficial_velocity > 0))
+      throw InputError("Fluidization/Drag on grain motion = koch-hill needs Superficial velocity > 0 m/s "
+                       "(the slip the drag is linearised about), got " + std::to_string(superficial_velocity));
   }
 
   SupportFractions FluidizationModel::support_fractions(const Grains &heavy, const Grains &light) const
@@ -188,9 +180,11 @@ namespace granular::fluidization
       s << "; drag on grain motion: heavy " << heavy_drag << ", light " << light_drag << " kg/(m^3 s)";
     else if (motion_drag == MotionDrag::koch_hill)
       s << "; drag on grain motion: Koch-Hill at U = " << superficial_velocity << " m/s, gas straight up";
+    if (flow == GasFlow::darcy)
+      s << "; gas flow darcy (the gas pressure solved through the bed)";
     if (vibration_amplitude > 0)
       s << "; vibration " << vibration_amplitude << " m at " << vibration_frequency << " Hz (Gamma = "
-        << vibration_amplitude * std::pow(2 * M_PI * vibration_frequency, 2) / gravity << ")";
+        << vibration_acceleration_ratio(gravity) << ")";
     return s.str();
   }
 } // namespace granular::fluidization

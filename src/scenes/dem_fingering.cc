@@ -28,7 +28,9 @@
 #include <granular/core/run_context.h>
 #include <granular/core/scene.h>
 #include <granular/dem/bed.h>
+#include <granular/core/moved_entries.h>
 #include <granular/dem/gas_mean_field.h>
+#include <granular/fluidization/gas_parameters.h>
 #include <granular/dem/parameters.h>
 #include <granular/dem/snapshot_writers.h>
 #include <granular/dem/system.h>
@@ -64,11 +66,9 @@ namespace granular
       bool   dump_mode = false;
       double width = 0.2, depth = 0.01, light_height = 0.1, heavy_height = 0.1, fill_fraction = 0;
       bool   heavy_on_top = true;
-      double amplitude = 1e-3, frequency = 10;
-      double superficial_velocity = 1.13, velocity_over_umf = 0, gas_cell = 5e-3, gas_update = 1e-3;
+      fluidization::GasParameters bed; ///< the gas and the vibration, as the continuum reads them
+      double gas_cell = 5e-3, gas_update = 1e-3;
       bool   pressure_gradient_force = true;
-      bool   darcy = false;
-      dem::GasProperties gas;
       double settling_time = 2, end_time = 5, output_interval = 0.1, snapshot_interval = 1;
       double checkpoint_interval = 0;
       bool   resume = false;
@@ -153,6 +153,19 @@ namespace granular
       void          write_all(RunContext &ctx, const Record &r) const;
     };
 
+    // The gas' entries were dem_fingering's own until the continuum shared them.
+    const std::vector<MovedEntry> &moved_gas_entries()
+    {
+      static const std::vector<MovedEntry> moved = [] {
+        std::vector<MovedEntry> m;
+        for (const char *e : {"Vibration amplitude", "Vibration frequency", "Superficial velocity",
+                              "Superficial velocity over U_mf", "Gas density", "Gas viscosity", "Gas flow"})
+          m.push_back({std::string("DEM fingering/") + e, std::string("Fluidization/") + e});
+        return m;
+      }();
+      return moved;
+    }
+
     void DemFingeringScene::declare_parameters(ParameterHandler &prm) const
     {
       using Patterns::Bool;
@@ -178,18 +191,6 @@ namespace granular
       prm.declare_entry("Fill solid fraction", "0", Double(0, 0.95),
                         "[-] Solid fraction that turns the layer heights into particle counts; 0: 0.82 for disks, "
                         "0.6 for spheres.");
-      prm.declare_entry("Vibration amplitude", "1e-3", Double(0, 1),
-                        "[m] A of the container's vertical vibration A sin(2 pi f t) (thesis: 1 mm).");
-      prm.declare_entry("Vibration frequency", "10", Double(0, 1e4), "[Hz] f (thesis: 10 Hz).");
-      prm.declare_entry("Superficial velocity", "1.13", Double(0, 100),
-                        "[m/s] Upward gas flux per area U through the floor (thesis: 1.13 m/s; 0: no gas).");
-      prm.declare_entry("Superficial velocity over U_mf", "0", Double(0, 100),
-                        "[-] > 0: U is this times the heavy medium's minimum fluidization velocity U_mf of the gas "
-                        "model at the settled bed's bulk solid fraction, instead of Superficial velocity (a 2D bed "
-                        "of disks packs denser than the thesis' 3D bed: its U_mf is lower; the thesis' U = 1.13 "
-                        "m/s is 0.95 U_mf of its heavy medium at phi = 0.6).");
-      prm.declare_entry("Gas density", "1.2", Double(1e-6, 1e4), "[kg/m^3] rho_f (air).");
-      prm.declare_entry("Gas viscosity", "1.8e-5", Double(1e-9, 1e3), "[Pa s] eta_f (air).");
       prm.declare_entry("Gas cell size", "5e-3", Double(1e-5, 10),
                         "[m] Edge of the mean-field gas cells (thesis' CFD cells: 5 mm).");
       prm.declare_entry("Gas update interval", "1e-3", Double(1e-7, 10),
@@ -197,10 +198,6 @@ namespace granular
       prm.declare_entry("Pressure gradient force", "true", Bool(),
                         "[-] The gas force on a particle is its Koch-Hill drag plus -V grad p (thesis Eq. 6.6); "
                         "false: drag only.");
-      prm.declare_entry("Gas flow", "columns", Selection("columns|darcy"),
-                        "[-] columns: the gas flows straight up every column of gas cells, each carrying U; "
-                        "darcy: a Darcy pressure solve on the cells, so that the gas may cross between columns and "
-                        "channel through looser regions (light fingers).");
       prm.declare_entry("Settling time", "2", Double(0.01, 1e4),
                         "[s] Longest settling of the inserted layers (damped, no gas, no vibration).");
       prm.declare_entry("End time", "5", Double(1e-6, 1e6), "[s] Agitated time simulated after settling.");
@@ -249,6 +246,8 @@ namespace granular
                         "[-] mu_s > 0 of tau_y = mu_s P in Y = phi (rho_H - rho_L) g lambda_c / tau_y (thesis: 0.38).");
       prm.declare_entry("Critical value", "15.7", Double(1e-6, 1e12), "[-] Y_c > 0 (thesis: 15.7 +- 1.98).");
       prm.leave_subsection();
+      fluidization::GasParameters::declare_parameters(prm);
+      declare_moved_entries(prm, moved_gas_entries());
       dem::DemParameters::declare_parameters(prm);
     }
 
@@ -271,16 +270,9 @@ namespace granular
       c.heavy_height            = prm.get_double("Heavy layer height");
       c.heavy_on_top            = prm.get("Layering") == "heavy over light";
       c.fill_fraction           = prm.get_double("Fill solid fraction");
-      c.amplitude               = prm.get_double("Vibration amplitude");
-      c.frequency               = prm.get_double("Vibration frequency");
-      c.superficial_velocity    = prm.get_double("Superficial velocity");
-      c.velocity_over_umf       = prm.get_double("Superficial velocity over U_mf");
-      c.gas.density             = prm.get_double("Gas density");
-      c.gas.viscosity           = prm.get_double("Gas viscosity");
       c.gas_cell                = prm.get_double("Gas cell size");
       c.gas_update              = prm.get_double("Gas update interval");
       c.pressure_gradient_force = prm.get_bool("Pressure gradient force");
-      c.darcy                   = prm.get("Gas flow") == "darcy";
       c.settling_time           = prm.get_double("Settling time");
       c.end_time                = prm.get_double("End time");
       c.output_interval         = prm.get_double("Output interval");
@@ -299,6 +291,8 @@ namespace granular
       c.dump_timestep           = prm.get_double("Dump timestep");
       c.dump_upper_type         = prm.get_integer("Dump upper type");
       prm.leave_subsection();
+      apply_moved_entries(prm, moved_gas_entries());
+      c.bed.parse_parameters(prm);
       prm.enter_subsection("Yield criterion");
       c.yield_mu_s     = prm.get_double("Static friction");
       c.yield_critical = prm.get_double("Critical value");
@@ -568,7 +562,7 @@ namespace granular
       box.lo     = Vector3::Zero();
       box.hi     = Vector3::Zero();
       box.hi[0]  = c.width;
-      box.lo[ua] = -c.amplitude - 2 * d_max;
+      box.lo[ua] = -c.bed.vibration_amplitude - 2 * d_max;
       box.hi[ua] = top;
       if (dim == 3)
         box.hi[1] = c.depth;
@@ -633,15 +627,15 @@ namespace granular
       s["time_step_s"]       = dt;
       s["friction_light"]    = dem_prm.species[0].friction;
       s["friction_heavy"]    = dem_prm.species[1].friction;
-      s["peak_acceleration_Gamma"] = c.amplitude * std::pow(2 * M_PI * c.frequency, 2) / dem_prm.settings.gravity.norm();
+      s["peak_acceleration_Gamma"] = c.bed.vibration_amplitude * std::pow(2 * M_PI * c.bed.vibration_frequency, 2) / dem_prm.settings.gravity.norm();
       dem::GasMeanFieldSettings gs;
-      gs.gas                     = c.gas;
+      gs.gas                     = c.bed.gas;
       gs.cell_size               = c.gas_cell;
       gs.lo                      = lo;
       gs.hi                      = hi;
       gs.hi[ua]                  = std::min(top, 2 * bed + 20 * d_max);
       gs.pressure_gradient_force = c.pressure_gradient_force;
-      gs.flow                    = c.darcy ? dem::GasFlow::darcy : dem::GasFlow::columns;
+      gs.flow                    = c.bed.flow;
       if (dim == 2)
         gs.lo[2] = 0, gs.hi[2] = 0;
       if (c.resume)
@@ -666,15 +660,15 @@ namespace granular
           run.settled = sr.settled, run.settling_time = sr.time;
           // Start the vibration at a zero of its offset (WallMotion uses the
           // system's time): wait for the next period, the bed at rest.
-          const double period = c.frequency > 0 ? 1 / c.frequency : 0;
+          const double period = c.bed.vibration_frequency > 0 ? 1 / c.bed.vibration_frequency : 0;
           if (period > 0)
             {
               const double t_start = std::ceil(sys.time() / period) * period;
               dem::run_interruptibly(sys, std::size_t(std::max(0.0, std::ceil((t_start - sys.time()) / dt))));
             }
           run.t0 = sys.time();
-          if (c.amplitude > 0 && c.frequency > 0)
-            sys.set_wall_motion(dem::WallMotion::sinusoidal(c.amplitude, c.frequency, Vector3::Unit(ua)));
+          if (c.bed.vibration_amplitude > 0 && c.bed.vibration_frequency > 0)
+            sys.set_wall_motion(dem::WallMotion::sinusoidal(c.bed.vibration_amplitude, c.bed.vibration_frequency, Vector3::Unit(ua)));
           // The settled bulk solid fraction of the gas model (3D-equivalent for
           // disks): the cells whose top lies below 80 % of the bed's height.
           dem::GasMeanField probe(sys, gs);
@@ -700,10 +694,10 @@ namespace granular
       const double gn   = dem_prm.settings.gravity.norm();
       const double grav = c.pressure_gradient_force ? gn * (1 - phi_bulk) : gn;
       const double U_mf_light =
-        dem::minimum_fluidization_velocity(light_diameter(), dem_prm.species[0].density, phi_bulk, grav, c.gas);
+        dem::minimum_fluidization_velocity(light_diameter(), dem_prm.species[0].density, phi_bulk, grav, c.bed.gas);
       const double U_mf_heavy =
-        dem::minimum_fluidization_velocity(dem_prm.sizes[1].diameter, dem_prm.species[1].density, phi_bulk, grav, c.gas);
-      gs.superficial_velocity = c.velocity_over_umf > 0 ? c.velocity_over_umf * U_mf_heavy : c.superficial_velocity;
+        dem::minimum_fluidization_velocity(dem_prm.sizes[1].diameter, dem_prm.species[1].density, phi_bulk, grav, c.bed.gas);
+      gs.superficial_velocity = c.bed.velocity_over_umf > 0 ? c.bed.velocity_over_umf * U_mf_heavy : c.bed.superficial_velocity;
       s["gas_solid_fraction"]           = phi_bulk;
       s["U_mf_light_m_per_s"]           = U_mf_light;
       s["U_mf_heavy_m_per_s"]           = U_mf_heavy;

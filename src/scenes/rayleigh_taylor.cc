@@ -129,6 +129,8 @@ namespace granular
       const auto material = setup.make_material<dim>();
       continuum::TwoPhaseFlow<dim> flow(ctx.comm(), setup.geometry(), setup.boundary_conditions, material,
                                         setup.stokes, setup.stepping, setup.two_phase);
+      if (setup.darcy_gas())
+        flow.enable_darcy_gas(setup.darcy_gas_parameters());
       Record        r;
       unsigned int  field_cycle = 0;
       double        next_field  = setup.field_interval;
@@ -219,6 +221,11 @@ namespace granular
               r.nonlinear += st.flow.nonlinear_iterations;
               r.rejected += st.flow.rejected_attempts;
               r.dofs_max = std::max(r.dofs_max, st.n_dofs);
+              if (setup.darcy_gas())
+                {
+                  ctx.summary()["gas_floor_pressure_final_Pa"] = st.gas_floor_pressure;
+                  ctx.summary()["gas_picard_iterations_last"]  = int(st.gas_iterations);
+                }
               const double eh = (st.volume_heavy - r.volume0_heavy) / r.volume0_heavy;
               const double el = (st.volume_light - r.volume0_light) / r.volume0_light;
               r.max_volume_error_heavy = std::max(r.max_volume_error_heavy, std::abs(eh));
@@ -319,6 +326,10 @@ namespace granular
       prediction  = setup.predict();
       s["dimension"]            = int(setup.dimension);
       s["fluidization"]         = setup.fluidization.describe();
+      s["gas_flow"]             = fluidization::to_string(setup.fluidization.flow);
+      s["superficial_velocity_m_per_s"] = setup.fluidization.superficial_velocity;
+      if (setup.darcy_gas())
+        s["gas_floor_pressure_columns_Pa"] = setup.column_floor_pressure();
       s["support_fraction_heavy"] = setup.support.heavy;
       s["support_fraction_light"] = setup.support.light;
       s["net_weight_heavy_N_per_m3"] = setup.net_weight(setup.heavy, setup.support.heavy);

@@ -323,6 +323,17 @@ namespace granular
       }
 
     fluidization.parse_parameters(prm);
+    fluidization.resolve_superficial_velocity({heavy.grain_diameter, heavy.particle_density, heavy.solid_fraction});
+    if (darcy_gas() && fluidization.model != fluidization::Model::drag)
+      throw InputError("Fluidization/Gas flow = darcy: the gas' pressure carries the weight through the same "
+                       "Koch-Hill drag, so Fluidization/Model must be drag (got " +
+                       fluidization::to_string(fluidization.model) + ")");
+    if (darcy_gas() && fluidization.motion_drag == fluidization::MotionDrag::koch_hill)
+      throw InputError("Fluidization/Drag on grain motion = koch-hill is the column gas' response to the grains' "
+                       "motion; with Gas flow = darcy the gas pressure solve gives it (it moves with a solenoidal "
+                       "motion of the grains): set Drag on grain motion = none");
+    if (darcy_gas() && !(fluidization.superficial_velocity > 0))
+      throw InputError("Fluidization/Gas flow = darcy needs Superficial velocity > 0 m/s");
     support = fluidization.support_fractions({heavy.grain_diameter, heavy.particle_density, heavy.solid_fraction},
                                              {light.grain_diameter, light.particle_density, light.solid_fraction});
 
@@ -503,7 +514,7 @@ namespace granular
       continuum::Medium c;
       c.law              = m.law;
       c.bulk_density     = m.bulk_density();
-      c.support_fraction = s;
+      c.support_fraction = darcy_gas() ? 0.0 : s; // darcy: the gas' pressure carries the weight
       c.grain_diameter   = m.grain_diameter;
       c.particle_density = m.particle_density;
       const fluidization::DragFriction beta = drag(heavy_medium);
@@ -520,6 +531,34 @@ namespace granular
     p.vibration_amplitude  = fluidization.vibration_amplitude;
     p.vibration_frequency  = fluidization.vibration_frequency;
     return std::make_shared<continuum::TwoPhaseMaterial<dim>>(p);
+  }
+
+  continuum::DarcyGasParameters RayleighTaylorSetup::darcy_gas_parameters() const
+  {
+    continuum::DarcyGasParameters p;
+    const auto medium = [this](const RtMedium &m) {
+      const fluidization::DragCoefficients k =
+        fluidization::koch_hill_coefficients(m.grain_diameter, m.solid_fraction, fluidization.gas);
+      return continuum::DarcyGasMedium{m.solid_fraction, k.a, k.b};
+    };
+    p.heavy                = medium(heavy);
+    p.light                = medium(light);
+    p.superficial_velocity = fluidization.superficial_velocity;
+    p.gas_density          = fluidization.gas.density;
+    p.gravity              = fluidization.gravity;
+    return p;
+  }
+
+  double RayleighTaylorSetup::column_floor_pressure() const
+  {
+    // Each layer: the drag per bulk volume φ (a + b w) w / ε at w = U/ε, and the gas' own weight.
+    const auto layer = [this](const RtMedium &m, double thickness) {
+      const double eps = 1 - m.solid_fraction, w = fluidization.superficial_velocity / eps;
+      const double per_volume =
+        fluidization::koch_hill_drag_per_volume(m.grain_diameter, m.solid_fraction, w, fluidization.gas);
+      return thickness * (m.solid_fraction * per_volume / eps + fluidization.gas.density * fluidization.gravity);
+    };
+    return layer(heavy, heavy_thickness) + layer(light, light_thickness);
   }
 
   double RayleighTaylorSetup::shortest_seeded_wavelength() const

@@ -110,6 +110,14 @@ namespace granular
 
     template <int dim>
     std::shared_ptr<continuum::TwoPhaseMaterial<dim>> make_material() const;
+    /// Fluidization/Gas flow = darcy: the gas pressure is solved through the
+    /// bed and carries the weight (the material's support fractions are 0).
+    bool darcy_gas() const { return fluidization.flow == fluidization::GasFlow::darcy; }
+    /// The two media as the Darcy gas sees them (Koch–Hill at their grains).
+    continuum::DarcyGasParameters darcy_gas_parameters() const;
+    /// [Pa] The gas pressure on the floor of the flat bed with the gas
+    /// straight up the columns: the Darcy gas' value before the interface moves.
+    double column_floor_pressure() const;
     /// z = f(x[, y]) of the initial interface, noise included.
     std::function<double(double x, double y)> interface_shape() const;
     RtPrediction predict() const;

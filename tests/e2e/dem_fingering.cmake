@@ -29,9 +29,11 @@ granular_e2e(dem_fingering_heavy_over_light
 # 15.1 -> 7.2 mm (ratio 0.48: slower than the columns' 0.18, the gas
 # bypassing the dense regions), the peak-to-peak height 2.0 -> 28 mm.
 # Bounds: ratio below 0.75 (the stable control stays at 0.85-1.15),
-# final peak-to-peak above 15 mm.
+# final peak-to-peak above 15 mm. It sets the gas flow by its old place,
+# DEM fingering/Gas flow, which is forwarded to Fluidization/Gas flow with
+# a warning (core/moved_entries.h).
 granular_e2e(dem_fingering_darcy
-  --exit 0
+  --exit 0 --stderr "'DEM fingering/Gas flow' has moved to 'Fluidization/Gas flow'"
   --ratio ${work}/dem_fingering_darcy mean_height_difference_final_m mean_height_difference_initial_m -1 0.75
   --above ${work}/dem_fingering_darcy interface_amplitude_final_m 0.015
   -- ${granular} ${df}/ci.prm --set "DEM fingering/Gas flow=darcy" --output ${work}/dem_fingering_darcy)
@@ -56,9 +58,9 @@ set_tests_properties(e2e:dem_fingering_restart PROPERTIES FIXTURES_REQUIRED dem_
 # finds no checkpoint, is bad input: exit 2, the entry named, nothing
 # written (the reference run's directory is left as it was).
 granular_e2e(dem_fingering_resume_changed_entry
-  --exit 2 --stderr "DEM fingering/Superficial velocity over U_mf = 0.9 (checkpoint: 0.95"
+  --exit 2 --stderr "Fluidization/Superficial velocity over U_mf = 0.9 (checkpoint: 0.95"
   -- ${granular} ${df}/ci.prm --set "DEM fingering/Resume from checkpoint=true" --set "DEM fingering/End time=2"
-     --set "DEM fingering/Superficial velocity over U_mf=0.9" --output ${work}/dem_fingering_heavy_over_light)
+     --set "Fluidization/Superficial velocity over U_mf=0.9" --output ${work}/dem_fingering_heavy_over_light)
 granular_e2e(dem_fingering_resume_nothing_left
   --exit 2 --stderr "is not after the time of the checkpoint"
   -- ${granular} ${df}/ci.prm --set "DEM fingering/Resume from checkpoint=true"

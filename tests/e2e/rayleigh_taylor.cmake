@@ -272,9 +272,9 @@ granular_e2e(rayleigh_taylor_negative_drag
   -- ${granular} ${rt}/single-mode.prm --set "Fluidization/Drag on grain motion=prescribed"
      --set "Fluidization/Heavy drag coefficient=-1" --output ${work}/rayleigh_taylor_negative_drag)
 granular_e2e(rayleigh_taylor_koch_hill_drag_without_gas
-  --exit 2 --stderr "Superficial gas velocity" --absent ${work}/rayleigh_taylor_koch_hill_drag_without_gas
+  --exit 2 --stderr "Superficial velocity" --absent ${work}/rayleigh_taylor_koch_hill_drag_without_gas
   -- ${granular} ${rt}/single-mode.prm --set "Fluidization/Drag on grain motion=koch-hill"
-     --set "Fluidization/Superficial gas velocity=0" --output ${work}/rayleigh_taylor_koch_hill_drag_without_gas)
+     --set "Fluidization/Superficial velocity=0" --output ${work}/rayleigh_taylor_koch_hill_drag_without_gas)
 
 # The vibrated mode with inertia and drag against its Floquet exponent
 # (stability/floquet.h, Hill's method; checked there against the damped
@@ -312,7 +312,11 @@ set(rt_bad_inputs
   "noise_unresolved|Initial interface/Random modes|Initial interface/Random amplitude=0.0001|Initial interface/Random modes=1000"
   "layer_thinner_than_cells|Rayleigh-Taylor/Heavy layer thickness|Rayleigh-Taylor/Heavy layer thickness=1e-9"
   "periodic_bottom_top|Rayleigh-Taylor/Boundary conditions|Rayleigh-Taylor/Boundary conditions=left: free slip, right: free slip, bottom: periodic, top: periodic"
-  "dilatancy_min_above_max|Minimum solid fraction|Heavy medium/Rheology/Dilatancy/Minimum solid fraction=0.7")
+  "dilatancy_min_above_max|Minimum solid fraction|Heavy medium/Rheology/Dilatancy/Minimum solid fraction=0.7"
+  "darcy_without_drag_model|Fluidization/Model must be drag|Fluidization/Gas flow=darcy"
+  "darcy_with_column_drag|Drag on grain motion = koch-hill|Fluidization/Gas flow=darcy|Fluidization/Model=drag|Fluidization/Drag on grain motion=koch-hill"
+  "darcy_without_gas|Superficial velocity > 0|Fluidization/Gas flow=darcy|Fluidization/Model=drag|Fluidization/Superficial velocity=0"
+  "vibration_without_frequency|Fluidization/Vibration frequency|Fluidization/Vibration amplitude=0.001|Fluidization/Vibration frequency=0")
 foreach(case ${rt_bad_inputs})
   string(REPLACE "|" ";" fields "${case}")
   list(POP_FRONT fields name named)
@@ -324,3 +328,26 @@ foreach(case ${rt_bad_inputs})
     --exit 2 --stderr "${named}" --absent ${work}/rayleigh_taylor_bad_${name}
     -- ${granular} ${rt}/single-mode.prm ${sets} --output ${work}/rayleigh_taylor_bad_${name})
 endforeach()
+
+# The Darcy gas (Fluidization/Gas flow = darcy, continuum/darcy_gas.h) on a
+# laterally uniform bed is the column gas: a flat interface, U = 0.5 m/s
+# (both media below U_mf, so the column model's support is not capped),
+# one step. The gas pressure on the floor equals the column integral
+# sum h_i (U r_i + rho_f g) (measured 1572.8776345726 Pa against
+# 1572.8776347130: 9e-11, the Picard tolerance 1e-9), and the first
+# step's flow (spurious currents of the smeared interface, 5.4e-5 m/s) is
+# the column run's to 4e-14. Bounds: 1e-8 on both.
+set(rt_uniform --set "Initial interface/Function=0.1" --set "Fluidization/Model=drag"
+    --set "Fluidization/Superficial velocity=0.5" --set "Time stepping/End time=0.005"
+    --set "Rayleigh-Taylor/Output interval=0.005")
+granular_e2e(rayleigh_taylor_uniform_bed_columns
+  --exit 0 -- ${granular} ${rt}/single-mode.prm ${rt_uniform} --output ${work}/rayleigh_taylor_uniform_bed_columns)
+set_tests_properties(e2e:rayleigh_taylor_uniform_bed_columns PROPERTIES FIXTURES_SETUP rt_uniform_columns)
+granular_e2e(rayleigh_taylor_uniform_bed_darcy
+  --exit 0
+  --ratio ${work}/rayleigh_taylor_uniform_bed_darcy gas_floor_pressure_final_Pa gas_floor_pressure_columns_Pa
+          0.99999999 1.00000001
+  --same ${work}/rayleigh_taylor_uniform_bed_columns ${work}/rayleigh_taylor_uniform_bed_darcy v_rms_max 1e-8
+  -- ${granular} ${rt}/single-mode.prm ${rt_uniform} --set "Fluidization/Gas flow=darcy"
+     --output ${work}/rayleigh_taylor_uniform_bed_darcy)
+set_tests_properties(e2e:rayleigh_taylor_uniform_bed_darcy PROPERTIES FIXTURES_REQUIRED rt_uniform_columns)

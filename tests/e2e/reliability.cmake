@@ -72,15 +72,16 @@ granular_e2e(reliability_dem_threads_256_sigterm
 # Seed or Vibration amplitude changed there and passed the same on the
 # command line) resumed the old state as if made with the new value. The
 # state now carries the checksum of the parameters file: refused, exit 2.
-foreach(edit "Seed=2" "Vibration amplitude=2e-3")
+foreach(edit "DEM fingering/Seed=2" "Fluidization/Vibration amplitude=2e-3")
   string(REGEX REPLACE "=.*" "" entry "${edit}")
   string(REGEX REPLACE ".*=" "" value "${edit}")
-  string(REPLACE " " "_" id "${entry}")
+  string(REGEX REPLACE ".*/" "" id "${entry}")
+  string(REPLACE " " "_" id "${id}")
   set(dir ${work}/reliability_dem_fingering_forged_${id})
   granular_e2e(reliability_dem_fingering_forged_${id}
     --exit 2 --stderr "dem-fingering-state-parameters.txt is not the parameters file the checkpoint"
     --stderr "edited or replaced?"
-    -- sh -c "'${granular}' '${df_ci}' --set 'DEM fingering/End time=0.2' --output '${dir}' > /dev/null && sed -i 's|^DEM fingering/${entry} = .*|DEM fingering/${entry} = ${value}|' '${dir}/dem-fingering-state-parameters.txt' && grep -q '^DEM fingering/${entry} = ${value}$' '${dir}/dem-fingering-state-parameters.txt' && exec '${granular}' '${df_ci}' --set 'DEM fingering/Resume from checkpoint=true' --set 'DEM fingering/End time=0.4' --set 'DEM fingering/${edit}' --output '${dir}'")
+    -- sh -c "'${granular}' '${df_ci}' --set 'DEM fingering/End time=0.2' --output '${dir}' > /dev/null && sed -i 's|^${entry} = .*|${entry} = ${value}|' '${dir}/dem-fingering-state-parameters.txt' && grep -q '^${entry} = ${value}$' '${dir}/dem-fingering-state-parameters.txt' && exec '${granular}' '${df_ci}' --set 'DEM fingering/Resume from checkpoint=true' --set 'DEM fingering/End time=0.4' --set '${edit}' --output '${dir}'")
 endforeach()
 # The same resume without the edit runs on.
 set(dir ${work}/reliability_dem_fingering_unforged)

@@ -26,6 +26,7 @@
  */
 
 #include <granular/continuum/boundary_conditions.h>
+#include <granular/continuum/darcy_gas.h>
 #include <granular/continuum/box_geometry.h>
 #include <granular/continuum/material_model.h>
 #include <granular/continuum/stokes_settings.h>
@@ -73,6 +74,8 @@ namespace granular::continuum
     double       phase_min = 0, phase_max = 0;       ///< nodal bounds (undershoot < 0, overshoot > 1)
     double       v_rms = 0, u_max = 0;               ///< [m/s] over the domain
     unsigned long n_dofs = 0;                        ///< flow + phase
+    unsigned int gas_iterations = 0;                 ///< Picard iterations of the Darcy gas (0: none)
+    double       gas_floor_pressure = 0;             ///< [Pa] the Darcy gas' pressure on the floor
   };
 
   template <int dim>
@@ -95,6 +98,12 @@ namespace granular::continuum
     /// Builds the mesh, refines it (Maximum − Minimum level times) around
     /// the initial interface of c0, interpolates c0, and starts from rest.
     void start(const PhaseFunction &c0);
+
+    /// The gas as a Darcy flow through the bed (darcy_gas.h), solved with
+    /// the phase before every flow solve, its force added to the
+    /// material's body force (whose support of the weight must then be
+    /// zero). Call before start() or load_checkpoint().
+    void enable_darcy_gas(const DarcyGasParameters &parameters);
 
     /// One step not passing t_stop. NumericalFailure on collapse or a
     /// failed solve: the last accepted state stays the current one.

@@ -66,6 +66,7 @@
 
 #include <granular/dem/contact_geometry.h>
 #include <granular/dem/koch_hill_drag.h>
+#include <granular/fluidization/gas_parameters.h>
 
 #include <cstddef>
 #include <functional>
@@ -77,11 +78,7 @@ namespace granular::dem
   struct ParticleSet;
 
   /// How the gas crosses the bed: straight up each column, or by a Darcy pressure solve.
-  enum class GasFlow
-  {
-    columns,
-    darcy
-  };
+  using fluidization::GasFlow;
 
   struct GasMeanFieldSettings
   {

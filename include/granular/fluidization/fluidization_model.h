@@ -11,6 +11,9 @@
  * yield stress follow from the one choice (docs/theory/two_phase.md):
  *
  *   subsection Fluidization
+ *     # the gas and the vibration (gas_parameters.h, shared with dem_fingering):
+ *     set Superficial velocity, Gas density, Gas viscosity, Gas flow, Vibration ...
+ *     # what the continuum makes of them:
  *     set Model = none | prescribed | drag
  *     set Gravity = 9.81                   # [m/s^2] the full gravity
  *     # prescribed:
@@ -18,18 +21,13 @@
  *     set Gas pressure gradient  = 0       # [Pa/m] > 0: s_i = G/(φ_i ρ_i g), one gradient for both
  *     set Heavy support fraction = 0       # else each medium's own s
  *     set Light support fraction = 0
- *     # drag (Koch–Hill, koch_hill.h, grains at rest):
- *     set Superficial gas velocity = 1.13  # [m/s]
- *     set Gas viscosity = 1.8e-5           # [Pa s]
- *     set Gas density   = 1.2              # [kg/m^3]
+ *     # drag: Koch–Hill (koch_hill.h) on grains at rest at the Superficial velocity
  *     # the gas' resistance to the grains' motion (drag_friction below):
  *     set Drag on grain motion = none | prescribed | koch-hill
  *     set Heavy drag coefficient = 0       # [kg/(m^3 s)] prescribed
  *     set Light drag coefficient = 0
- *     # the container's vertical vibration A sin(2π f t):
- *     set Vibration amplitude = 0          # [m]; 0: none
- *     set Vibration frequency = 10         # [Hz]
- *     set Vibration steps per period = 20  # the time step resolves the period
+ *     # the container's vibration (Vibration amplitude, frequency) resolved by
+ *     set Vibration steps per period = 20  # the time step
  *   end
  *
  * The stability module's (η, g_eff) calibration is a `prescribed` model
@@ -41,6 +39,7 @@
  * the thesis' numbers point to).
  */
 
+#include <granular/fluidization/gas_parameters.h>
 #include <granular/fluidization/koch_hill.h>
 
 #include <string>
@@ -109,7 +108,9 @@ namespace granular::fluidization
     double heavy = 0, light = 0;
   };
 
-  struct FluidizationModel
+  /// The continuum's use of the bed's gas (GasParameters: U, the gas, the
+  /// gas flow and the vibration, read from the same subsection).
+  struct FluidizationModel : GasParameters
   {
     Model         model             = Model::none;
     double        gravity           = 9.81; ///< [m/s^2]
@@ -117,21 +118,22 @@ namespace granular::fluidization
     double        pressure_gradient = 0.0;  ///< [Pa/m], prescribed; 0: use the fractions
     double        heavy_support     = 0.0;
     double        light_support     = 0.0;
-    double        superficial_velocity = 1.13; ///< [m/s], drag (and koch-hill motion drag)
-    GasProperties gas;
     MotionDrag    motion_drag = MotionDrag::none;
     double        heavy_drag = 0.0, light_drag = 0.0; ///< [kg/(m^3 s)], prescribed motion drag
-    double        vibration_amplitude = 0.0;  ///< A [m]; 0: no vibration
-    double        vibration_frequency = 10.0; ///< f [Hz]
     unsigned int  vibration_steps_per_period = 20;
     /// [s] the longest time step that resolves the vibration (1/(f N));
     /// infinity without vibration.
     double        vibration_time_step() const;
 
-    /// Declares subsection "Fluidization" at the current level.
+    /// Declares subsection "Fluidization" at the current level (GasParameters' entries too).
     static void declare_parameters(dealii::ParameterHandler &prm);
     /// Reads it back; throws InputError naming the entry for bad values.
+    /// Superficial velocity over U_mf needs the heavy grains: call
+    /// resolve_superficial_velocity() once they are known.
     void parse_parameters(dealii::ParameterHandler &prm);
+    /// Sets superficial_velocity from Superficial velocity over U_mf (if > 0)
+    /// and checks what needs it (koch-hill drag on grain motion).
+    void resolve_superficial_velocity(const Grains &heavy);
 
     /// s_H, s_L for the two media.
     SupportFractions support_fractions(const Grains &heavy, const Grains &light) const;
