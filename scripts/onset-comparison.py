@@ -191,7 +191,11 @@ def continuum_dem_calibrated(study, c, dem_figures, calibrations):
     """rayleigh_taylor with both media's mu(I) constants from the DEM shear
     cell, the DEM bed's solid fraction, and Koch-Hill drag at the DEM run's
     superficial velocity: the gas carries the share of each weight it
-    carries in the DEM (the same correlation, docs/theory/two_phase.md §2)."""
+    carries in the DEM (the same correlation, docs/theory/two_phase.md §2),
+    and the gas flows as in the DEM run (columns, or the Darcy gas that
+    channels: docs/theory/two_phase.md §2c). The container's vibration is
+    not passed on: a vibrated mu(I) continuum unloads its contacts every
+    period and its step collapses (docs/theory/two_phase.md §9)."""
     settings = box_settings(study, c)
     for medium, path in calibrations.items():
         section = "Heavy medium" if medium == "heavy" else "Light medium"
@@ -201,6 +205,8 @@ def continuum_dem_calibrated(study, c, dem_figures, calibrations):
         settings[f"{section}/Solid fraction"] = dem_figures["gas_solid_fraction"]
     settings.update({"Fluidization/Model": "drag", "Fluidization/Gas pressure gradient": 0,
                      "Fluidization/Superficial velocity": dem_figures["superficial_velocity_m_per_s"]})
+    if c["gas_flow"] != "columns":  # only then: the column runs already made stay reusable
+        settings["Fluidization/Gas flow"] = c["gas_flow"]
     settings.update(study["continuum_set"])
     out = os.path.join(study["out"], "continuum", f"{c['name']}-dem-calibrated")
     return run_scene(out, study["continuum_prm"], settings, REPORT_ONLY, f"continuum {c['name']}, DEM-calibrated"), out
@@ -309,21 +315,23 @@ def compare(study):
             if dem_figures else "not run"])
         curves += [(c["name"], "DEM", out, s) for s, out in dem if s is not None]
 
-        # The continuum has no counterpart of the DEM's gas flow: a
-        # configuration that differs from another only by it (darcy) has
-        # that one's continuum rows, not a second copy of them.
-        if c["gas_flow"] == "columns":
-            cal = calibrations[c["friction"]]
-            if dem_figures and all(p for p, _ in cal.values()):
-                s, out = continuum_dem_calibrated(study, c, dem_figures[0], {m: p for m, (p, _) in cal.items()})
-                if s is not None:
-                    mu = {m: read_prm(p)["Rheology/mu(I)/Static friction coefficient"] for m, (p, _) in cal.items()}
-                    rows.append([label, "continuum (DEM-calibrated)", int(fitted(s) is not None), 1] +
-                                [cell(single(s)[k]) for k in COLUMNS] +
-                                [f"mu_s H {float(mu['heavy']):.3f}, L {float(mu['light']):.3f}; support H "
-                                 f"{s['support_fraction_heavy']:.3f}, L {s['support_fraction_light']:.3f}"])
-                    curves.append((c["name"], "continuum (DEM-calibrated)", out, s))
+        # The DEM-calibrated continuum runs the DEM row's gas flow; the
+        # theory-calibrated one has no gas (its g_eff is fitted), so a
+        # configuration that differs from another only by the gas flow
+        # (darcy) shares that one's theory rows.
+        cal = calibrations[c["friction"]]
+        if dem_figures and all(p for p, _ in cal.values()):
+            s, out = continuum_dem_calibrated(study, c, dem_figures[0], {m: p for m, (p, _) in cal.items()})
+            if s is not None:
+                mu = {m: read_prm(p)["Rheology/mu(I)/Static friction coefficient"] for m, (p, _) in cal.items()}
+                rows.append([label, "continuum (DEM-calibrated)", int(fitted(s) is not None), 1] +
+                            [cell(single(s)[k]) for k in COLUMNS] +
+                            [f"mu_s H {float(mu['heavy']):.3f}, L {float(mu['light']):.3f}; support H "
+                             f"{s['support_fraction_heavy']:.3f}, L {s['support_fraction_light']:.3f}; gas "
+                             f"{s.get('gas_flow', 'columns')}"])
+                curves.append((c["name"], "continuum (DEM-calibrated)", out, s))
 
+        if c["gas_flow"] == "columns":
             s, out = continuum_theory_calibrated(study, c)
             if s is not None:
                 rows.append([label, "continuum (theory-calibrated)", int(fitted(s) is not None), 1] +
