@@ -332,8 +332,9 @@ namespace granular
         s["gas_floor_pressure_columns_Pa"] = setup.column_floor_pressure();
       s["support_fraction_heavy"] = setup.support.heavy;
       s["support_fraction_light"] = setup.support.light;
-      s["net_weight_heavy_N_per_m3"] = setup.net_weight(setup.heavy, setup.support.heavy);
-      s["net_weight_light_N_per_m3"] = setup.net_weight(setup.light, setup.support.light);
+      // The weights that drive (with the Darcy gas: the whole weights).
+      s["net_weight_heavy_N_per_m3"] = setup.net_weight(setup.heavy, setup.driving_support().heavy);
+      s["net_weight_light_N_per_m3"] = setup.net_weight(setup.light, setup.driving_support().light);
       s["drag_heavy_lateral_kg_per_m3_s"]  = setup.drag(true).lateral;
       s["drag_heavy_vertical_kg_per_m3_s"] = setup.drag(true).vertical;
       s["drag_light_lateral_kg_per_m3_s"]  = setup.drag(false).lateral;
@@ -399,8 +400,8 @@ namespace granular
       // Y with the net weight difference the gas leaves the two media.
       o.yield.rho_H = setup.heavy.bulk_density(), o.yield.rho_L = setup.light.bulk_density(), o.yield.phi = 1.0;
       const double dr = o.yield.rho_H - o.yield.rho_L;
-      o.yield.g       = dr > 0 ? (setup.net_weight(setup.heavy, setup.support.heavy) -
-                            setup.net_weight(setup.light, setup.support.light)) / dr :
+      o.yield.g       = dr > 0 ? (setup.net_weight(setup.heavy, setup.driving_support().heavy) -
+                            setup.net_weight(setup.light, setup.driving_support().light)) / dr :
                                  0.0;
       o.yield.mu_s   = setup.yield_mu_s;
       o.yield.Y_c    = setup.yield_critical;

@@ -616,7 +616,8 @@ namespace granular
         r.why_not = "the linear theory needs two Newtonian media (Law = " + heavy.law_name + " / " + light.law_name + ")";
         return r;
       }
-    const double dw = net_weight(heavy, support.heavy) - net_weight(light, support.light);
+    const fluidization::SupportFractions s = driving_support();
+    const double dw = net_weight(heavy, s.heavy) - net_weight(light, s.light);
     const double dr = heavy.bulk_density() - light.bulk_density();
     if (!(dr > 0) || !(dw > 0))
       {

@@ -115,6 +115,17 @@ namespace granular
     bool darcy_gas() const { return fluidization.flow == fluidization::GasFlow::darcy; }
     /// The two media as the Darcy gas sees them (Koch–Hill at their grains).
     continuum::DarcyGasParameters darcy_gas_parameters() const;
+    /**
+     * The support fractions that reduce the driving weights: `support`
+     * with the column gas; none with the Darcy gas, whose force is the
+     * gradient of a continuous pressure and so cannot drive or resist an
+     * incompressible motion (it shifts the contact pressure only): the
+     * whole density contrast drives (docs/theory/two_phase.md §2c).
+     */
+    fluidization::SupportFractions driving_support() const
+    {
+      return darcy_gas() ? fluidization::SupportFractions{} : support;
+    }
     /// [Pa] The gas pressure on the floor of the flat bed with the gas
     /// straight up the columns: the Darcy gas' value before the interface moves.
     double column_floor_pressure() const;

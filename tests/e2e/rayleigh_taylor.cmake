@@ -351,3 +351,24 @@ granular_e2e(rayleigh_taylor_uniform_bed_darcy
   -- ${granular} ${rt}/single-mode.prm ${rt_uniform} --set "Fluidization/Gas flow=darcy"
      --output ${work}/rayleigh_taylor_uniform_bed_darcy)
 set_tests_properties(e2e:rayleigh_taylor_uniform_bed_darcy PROPERTIES FIXTURES_REQUIRED rt_uniform_columns)
+
+# The Darcy gas' force is the gradient of a continuous pressure: in an
+# incompressible bed it cannot drive or resist the motion, only shift the
+# contact pressure, so a Newtonian bed overturns under its whole density
+# contrast however much of the weight the gas carries
+# (docs/theory/two_phase.md §2c), and the scene's theory drives with the
+# full g. The single mode at U = 1.13 m/s (the column gas would carry
+# 93 % / 100 % of the weights and leave g_drive = 1.17 m/s^2): measured
+# 180.37 1/s against the full-contrast theory 188.49 1/s, -4.3 % (this
+# mesh's error without gas: -3.65 %, §8). Bounds -7 %, +2 %.
+granular_e2e(rayleigh_taylor_darcy_full_contrast
+  --exit 0
+  --figure ${work}/rayleigh_taylor_darcy_full_contrast seeded_mode_n_theory_per_s 188.486604033628 1e-8
+  --figure ${work}/rayleigh_taylor_darcy_full_contrast theory_driving_gravity_m_per_s2 9.81 1e-12
+  --above ${work}/rayleigh_taylor_darcy_full_contrast seeded_mode_relative_error -0.07
+  --below ${work}/rayleigh_taylor_darcy_full_contrast seeded_mode_relative_error 0.02
+  -- ${granular} ${rt}/single-mode.prm --set "Fluidization/Model=drag" --set "Fluidization/Gas flow=darcy"
+     --set "Time stepping/End time=0.02" --set "Rayleigh-Taylor/Output interval=0.001"
+     --set "Time stepping/Initial time step=0.0002" --set "Time stepping/Maximum time step=0.0005"
+     --output ${work}/rayleigh_taylor_darcy_full_contrast)
+set_tests_properties(e2e:rayleigh_taylor_darcy_full_contrast PROPERTIES COST 500)
