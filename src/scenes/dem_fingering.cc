@@ -589,6 +589,8 @@ namespace granular
         {
           // Before anything is written: a checkpoint of this scene, written
           // with the same result-relevant parameters, and time left to run.
+          if (const std::size_t n = io::remove_stale_temporaries(ctx.output_dir()))
+            ctx.log() << "dem_fingering: removed " << n << " temporary file(s) of the interrupted run\n";
           const std::filesystem::path prm_path = ctx.path(parameters_file);
           std::ifstream               in(prm_path);
           if (!in)

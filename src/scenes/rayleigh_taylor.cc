@@ -24,6 +24,7 @@
 #include <granular/core/progress.h>
 #include <granular/core/run_context.h>
 #include <granular/core/scene.h>
+#include <granular/io/atomic_file.h>
 #include <granular/io/csv.h>
 #include <granular/io/plot.h>
 #include <granular/stability/yield_criterion.h>
@@ -321,7 +322,14 @@ namespace granular
     void RayleighTaylorScene::run(RunContext &ctx)
     {
       if (setup.stepping.resume)
-        check_checkpoint(ctx); // before anything is computed or written
+        {
+          check_checkpoint(ctx); // before anything is computed or written
+          // What a killed run was writing when it died goes; the files it
+          // had committed are what the checkpoint continues.
+          if (ctx.is_root())
+            if (const std::size_t n = io::remove_stale_temporaries(ctx.output_dir()))
+              ctx.log() << "rayleigh_taylor: removed " << n << " temporary file(s) of the interrupted run\n";
+        }
       io::Json &s = ctx.summary();
       prediction  = setup.predict();
       s["dimension"]            = int(setup.dimension);

@@ -170,7 +170,9 @@ granular_e2e(rayleigh_taylor_sigterm
 # Restart = uninterrupted (inertia: the BDF2 stepper's history, the phase's
 # two levels, the adapted mesh and the series all travel in the checkpoint):
 # 0.6 s in one go against 0.3 s, then a resume to 0.6 s. Measured: the same
-# steps and FGMRES iterations, growth rate and amplitude to 1e-14.
+# steps and FGMRES iterations, growth rate and amplitude to 1e-14. A
+# temporary file that a killed writer (a dead pid) left is removed on the
+# resume.
 set(rt_restart_cmd "'${granular}' '${rt}/single-mode.prm' --set 'Time stepping/Inertia=true' --set 'Time stepping/Checkpoint interval=4'")
 granular_e2e(rayleigh_taylor_restart
   --exit 0 --stdout "resumed from the checkpoint at t = 0.3 s"
@@ -179,7 +181,8 @@ granular_e2e(rayleigh_taylor_restart
   --same ${work}/rayleigh_taylor_uninterrupted ${work}/rayleigh_taylor_restart seeded_mode_n_per_s 1e-9
   --same ${work}/rayleigh_taylor_uninterrupted ${work}/rayleigh_taylor_restart interface_amplitude_final_m 1e-9
   --same ${work}/rayleigh_taylor_uninterrupted ${work}/rayleigh_taylor_restart volume_heavy_final_m 1e-12
-  -- sh -c "${rt_restart_cmd} --output '${work}/rayleigh_taylor_uninterrupted' > /dev/null && ${rt_restart_cmd} --set 'Time stepping/End time=0.3' --output '${work}/rayleigh_taylor_restart' > /dev/null && ${rt_restart_cmd} --set 'Time stepping/Resume from checkpoint=true' --output '${work}/rayleigh_taylor_restart'")
+  --stdout "removed 1 temporary file(s) of the interrupted run"
+  -- sh -c "${rt_restart_cmd} --output '${work}/rayleigh_taylor_uninterrupted' > /dev/null && ${rt_restart_cmd} --set 'Time stepping/End time=0.3' --output '${work}/rayleigh_taylor_restart' > /dev/null && dead=$(sh -c 'echo $$') && touch '${work}/rayleigh_taylor_restart/.interface.csv.tmp.'$dead && ${rt_restart_cmd} --set 'Time stepping/Resume from checkpoint=true' --output '${work}/rayleigh_taylor_restart' && test ! -e '${work}/rayleigh_taylor_restart/.interface.csv.tmp.'$dead")
 
 # A resume that would change the result is bad input: exit 2, the entry named.
 granular_e2e(rayleigh_taylor_resume_changed_entry

@@ -10,6 +10,9 @@
 #include <cmath>
 #include <fstream>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 using namespace granular::io;
 namespace fs = std::filesystem;
 
@@ -82,4 +85,24 @@ TEST_CASE("An interrupted atomic write leaves the old file and no temporary")
   for (const auto &e : fs::directory_iterator(dir))
     (void)e, ++n_files;
   CHECK(n_files == 1);
+}
+
+TEST_CASE("A resume removes the temporaries of dead writers only")
+{
+  const auto dir = scratch_dir("stale");
+  // A pid that ran and is gone: a child that exits at once.
+  const pid_t dead = ::fork();
+  if (dead == 0)
+    ::_exit(0);
+  ::waitpid(dead, nullptr, 0);
+  const auto touch = [&](const std::string &name) { std::ofstream(dir / name) << "x"; };
+  touch(".interface.csv.tmp." + std::to_string(dead)); // a writer killed by -9
+  touch(".summary.json.tmp." + std::to_string(::getpid())); // this process: alive
+  touch("interface.csv");                                // committed
+  touch("notes.tmp.txt");                                // not our pattern
+  CHECK(remove_stale_temporaries(dir) == 1);
+  CHECK_FALSE(fs::exists(dir / (".interface.csv.tmp." + std::to_string(dead))));
+  CHECK(fs::exists(dir / (".summary.json.tmp." + std::to_string(::getpid()))));
+  CHECK(fs::exists(dir / "interface.csv"));
+  CHECK(fs::exists(dir / "notes.tmp.txt"));
 }

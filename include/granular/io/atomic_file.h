@@ -34,6 +34,14 @@ namespace granular::io
     bool                  committed = false;
   };
 
+  /**
+   * Removes the temporary files that writers killed without warning
+   * (kill -9, a node lost) left in `dir`: hidden ".NAME.tmp.PID" files whose
+   * process no longer runs (a live writer's file is left alone). Returns
+   * how many were removed. A resumed run calls it before writing.
+   */
+  std::size_t remove_stale_temporaries(const std::filesystem::path &dir);
+
   /// Convenience: atomically write `content` to `target`.
   void write_file_atomically(const std::filesystem::path &target, const std::string &content);
 } // namespace granular::io
