@@ -20,6 +20,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <sstream>
 
@@ -46,15 +47,23 @@ namespace granular::continuum
       return typename DoFHandler<dim>::active_cell_iterator(&tria, cell->level(), cell->index(), &dofs);
     }
 
-    /// r = c r_H + (1 − c) r_L at one point, the slip of each medium from |q|.
-    double resistance(double c, double flux) const
+    /// r = c r_H + (1 − c) r_L at one point is A + B |q|: the slip of each
+    /// medium is |q|/ε_i, so r_i = φ_i a_i/ε_i² + φ_i b_i |q|/ε_i³.
+    std::pair<double, double> resistance_coefficients(double c) const
     {
       c = std::clamp(c, 0.0, 1.0);
-      const auto r = [flux](const DarcyGasMedium &m) {
+      const auto coefficients = [](const DarcyGasMedium &m) {
         const double eps = 1 - m.solid_fraction;
-        return m.solid_fraction * (m.drag_a + m.drag_b * flux / eps) / (eps * eps);
+        return std::pair{m.solid_fraction * m.drag_a / (eps * eps), m.solid_fraction * m.drag_b / (eps * eps * eps)};
       };
-      return c * r(prm.heavy) + (1 - c) * r(prm.light);
+      const auto [a_H, b_H] = coefficients(prm.heavy);
+      const auto [a_L, b_L] = coefficients(prm.light);
+      return {c * a_H + (1 - c) * a_L, c * b_H + (1 - c) * b_L};
+    }
+    double resistance(double c, double flux) const
+    {
+      const auto [A, B] = resistance_coefficients(c);
+      return A + B * flux;
     }
 
     double solid_fraction(double c) const
@@ -66,7 +75,7 @@ namespace granular::continuum
     void setup_system();
     /// Assembles with the cells' current |q|; returns nothing, fills matrix, rhs.
     void assemble(const CompositionAt &c);
-    unsigned int solve_linear();
+    unsigned int solve_linear(bool new_preconditioner);
     /// |q| at each owned cell's centre from the current p'; returns max relative change of p'.
     void update_flux();
 
@@ -82,9 +91,11 @@ namespace granular::continuum
     IndexSet                       owned, relevant;
     AffineConstraints<double>      constraints;
     TrilinosWrappers::SparseMatrix matrix;
+    TrilinosWrappers::PreconditionAMG amg;
     Vector                         rhs, solution, ghosted;
     std::vector<double>            cell_flux;       ///< |q| per active cell index [m/s]
     std::vector<double>            cell_resistance; ///< r per active cell index [kg/(m^3 s)]
+    std::vector<double>            cell_a, cell_b;  ///< r = a + b |q| of each cell
     double                         z_bottom = 0, z_top = 0;
     unsigned int                   iterations = 0, linear_iterations = 0;
     double                         floor_pressure = 0; ///< of the last solve [Pa]
@@ -128,6 +139,8 @@ namespace granular::continuum
     ghosted.reinit(owned, relevant, tria.get_communicator());
     cell_flux.assign(tria.n_active_cells(), prm.superficial_velocity);
     cell_resistance.assign(tria.n_active_cells(), 0.0);
+    cell_a.assign(tria.n_active_cells(), 0.0);
+    cell_b.assign(tria.n_active_cells(), 0.0);
     mesh_changed = false;
   }
 
@@ -153,11 +166,16 @@ namespace granular::continuum
           c(cell, values, phase);
           // One resistance per cell: its mean over the cell's points, so that
           // each cell is one Darcy element (exact for a layered bed).
-          double r = 0, volume = 0;
+          double A = 0, B = 0, volume = 0;
           for (unsigned int q = 0; q < quadrature.size(); ++q)
-            r += resistance(phase[q], cell_flux[cell->active_cell_index()]) * values.JxW(q), volume += values.JxW(q);
-          r /= volume;
-          cell_resistance[cell->active_cell_index()] = r;
+            {
+              const auto [a, b] = resistance_coefficients(phase[q]);
+              A += a * values.JxW(q), B += b * values.JxW(q), volume += values.JxW(q);
+            }
+          const unsigned int index = cell->active_cell_index();
+          cell_a[index] = A / volume, cell_b[index] = B / volume;
+          const double r = cell_a[index] + cell_b[index] * cell_flux[index];
+          cell_resistance[index] = r;
           if (!(r > 0) || !std::isfinite(r))
             throw NumericalFailure("Darcy gas: the resistance of a cell is " + std::to_string(r) +
                                    " (it needs both media's Koch-Hill drag > 0)");
@@ -185,12 +203,15 @@ namespace granular::continuum
   }
 
   template <int dim>
-  unsigned int DarcyGas<dim>::Data::solve_linear()
+  unsigned int DarcyGas<dim>::Data::solve_linear(const bool new_preconditioner)
   {
-    TrilinosWrappers::PreconditionAMG                 amg;
-    TrilinosWrappers::PreconditionAMG::AdditionalData data;
-    data.elliptic = true;
-    amg.initialize(matrix, data);
+    // The Picard iterations change k by little: one AMG hierarchy per solve.
+    if (new_preconditioner)
+      {
+        TrilinosWrappers::PreconditionAMG::AdditionalData data;
+        data.elliptic = true;
+        amg.initialize(matrix, data);
+      }
     SolverControl control(1000, 1e-12 * rhs.l2_norm() + 1e-300);
     SolverCG<Vector> cg(control);
     try
@@ -220,7 +241,12 @@ namespace granular::continuum
         {
           values.reinit(cell);
           values.get_function_gradients(ghosted, gradient);
-          cell_flux[cell->active_cell_index()] = gradient[0].norm() / cell_resistance[cell->active_cell_index()];
+          // The cell's own Forchheimer law (a + b|q|)|q| = |∇p'| solved for
+          // |q| (a Picard step |q| = |∇p'|/r converges at ~0.6 per step when
+          // the gas crosses between columns; this in a few).
+          const unsigned int i = cell->active_cell_index();
+          const double       G = gradient[0].norm(), a = cell_a[i], b = cell_b[i];
+          cell_flux[i] = b > 0 ? 2 * G / (a + std::sqrt(a * a + 4 * b * G)) : G / a;
         }
   }
 
@@ -257,12 +283,13 @@ namespace granular::continuum
         previous = d->solution;
         d->assemble(c);
         d->solution = 0;
-        d->linear_iterations += d->solve_linear();
+        d->linear_iterations += d->solve_linear(d->iterations == 1);
         d->update_flux();
         previous -= d->solution;
         const double change = previous.linfty_norm(), size = d->solution.linfty_norm();
         if (!std::isfinite(size))
           throw NumericalFailure("Darcy gas: the gas pressure is not finite");
+
         if (linear || (d->iterations > 1 && change <= d->prm.tolerance * std::max(size, 1e-300)))
           {
             d->floor_pressure = d->measure_floor_pressure();
