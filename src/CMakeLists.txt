@@ -18,7 +18,7 @@ add_dependencies(granular_core granular_version_file)
 granular_module(stability   DEPENDS core LIBS Eigen3::Eigen)
 granular_module(segregation DEPENDS core analysis LIBS VoroPlusPlus::voro++)
 granular_module(rheology    DEALII DEPENDS core)
-granular_module(analysis    DEPENDS core LIBS FFTW::fftw3 Eigen3::Eigen)
+granular_module(analysis    DEALII DEPENDS core LIBS FFTW::fftw3 Eigen3::Eigen)
 granular_module(fluidization DEALII DEPENDS core)
 granular_module(dem         DEALII DEPENDS core io fluidization LIBS Eigen3::Eigen Threads::Threads)
 # The DEM force loop is the hot path of every DEM scene: the DEM library gets

@@ -14,7 +14,6 @@
 // checkpoint continues it bit for bit (docs/theory/dem_fingering.md).
 #include "dem_fingering_record.h"
 #include "dem_fingering_sample.h"
-#include "fingering_fit_parameters.h"
 #include "fingering_report.h"
 #include "scene_checkpoint.h"
 
@@ -28,6 +27,7 @@
 #include <granular/core/run_context.h>
 #include <granular/core/scene.h>
 #include <granular/dem/bed.h>
+#include <granular/analysis/fingering_parameters.h>
 #include <granular/core/moved_entries.h>
 #include <granular/dem/gas_mean_field.h>
 #include <granular/fluidization/gas_parameters.h>
@@ -240,12 +240,7 @@ namespace granular
                         "[-] Mode dump: the particle type of the medium that starts on top (its fraction is the "
                         "field whose 0.5 contour is the interface).");
       prm.leave_subsection();
-      prm.enter_subsection("Yield criterion");
-      // Both > 0: Y divides by mu_s, and the report divides by Y_c.
-      prm.declare_entry("Static friction", "0.38", Double(1e-6, 10),
-                        "[-] mu_s > 0 of tau_y = mu_s P in Y = phi (rho_H - rho_L) g lambda_c / tau_y (thesis: 0.38).");
-      prm.declare_entry("Critical value", "15.7", Double(1e-6, 1e12), "[-] Y_c > 0 (thesis: 15.7 +- 1.98).");
-      prm.leave_subsection();
+      declare_yield_criterion_parameters(prm);
       fluidization::GasParameters::declare_parameters(prm);
       declare_moved_entries(prm, moved_gas_entries());
       dem::DemParameters::declare_parameters(prm);
@@ -293,10 +288,9 @@ namespace granular
       prm.leave_subsection();
       apply_moved_entries(prm, moved_gas_entries());
       c.bed.parse_parameters(prm);
-      prm.enter_subsection("Yield criterion");
-      c.yield_mu_s     = prm.get_double("Static friction");
-      c.yield_critical = prm.get_double("Critical value");
-      prm.leave_subsection();
+      const YieldCriterionSettings yield = parse_yield_criterion_parameters(prm);
+      c.yield_mu_s     = yield.static_friction_or(thesis_static_friction); // no mu(I) law in the DEM
+      c.yield_critical = yield.critical_value;
       dem_prm.parse_parameters(prm);
       parameters = scene_checkpoint::result_parameters(prm, resumable_entries);
 

@@ -2,8 +2,7 @@
 // and what follows from them before a mesh exists (rayleigh_taylor_setup.h).
 #include "rayleigh_taylor_setup.h"
 
-#include "fingering_fit_parameters.h"
-
+#include <granular/analysis/fingering_parameters.h>
 #include <granular/core/errors.h>
 #include <granular/core/parameter_file.h>
 #include <granular/rheology/rheology_factory.h>
@@ -210,12 +209,7 @@ namespace granular
                       "[-] Mixing rule of the two bulk densities (and net weights).");
     prm.leave_subsection();
 
-    prm.enter_subsection("Yield criterion");
-    prm.declare_entry("Static friction", "law", Patterns::Anything(),
-                      "[-] mu_s of tau_y = mu_s P in Y = phi (rho_H - rho_L) g lambda / tau_y: a number, or 'law' "
-                      "(the heavy medium's mu(I) mu_s; 0.38, the thesis' value, for other laws).");
-    prm.declare_entry("Critical value", "15.7", Patterns::Double(0, 1e12), "[-] Y_c (thesis: 15.7 +- 1.98).");
-    prm.leave_subsection();
+    declare_yield_criterion_parameters(prm);
 
     prm.enter_subsection("Phase field");
     prm.declare_entry("Entropy viscosity beta", "0.052", Patterns::Double(0, 10),
@@ -300,27 +294,10 @@ namespace granular
     density_mixing   = continuum::mixing_rule_from_string(prm.get("Density"), "Mixing/Density");
     prm.leave_subsection();
 
-    prm.enter_subsection("Yield criterion");
-    const std::string mu = prm.get("Static friction");
-    yield_critical       = prm.get_double("Critical value");
-    prm.leave_subsection();
-    yield_mu_s_from_law = mu == "law";
-    if (yield_mu_s_from_law)
-      yield_mu_s = heavy.static_friction.value_or(0.38);
-    else
-      {
-        try
-          {
-            std::size_t used = 0;
-            yield_mu_s       = std::stod(mu, &used);
-            if (used != mu.size() || !(yield_mu_s > 0) || !std::isfinite(yield_mu_s))
-              throw std::invalid_argument(mu);
-          }
-        catch (const std::exception &)
-          {
-            throw InputError("Yield criterion/Static friction: must be 'law' or a number > 0, got '" + mu + "'");
-          }
-      }
+    const YieldCriterionSettings yield = parse_yield_criterion_parameters(prm);
+    yield_critical      = yield.critical_value;
+    yield_mu_s_from_law = !yield.static_friction;
+    yield_mu_s          = yield.static_friction_or(heavy.static_friction.value_or(thesis_static_friction));
 
     fluidization.parse_parameters(prm);
     fluidization.resolve_superficial_velocity({heavy.grain_diameter, heavy.particle_density, heavy.solid_fraction});

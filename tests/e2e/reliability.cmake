@@ -26,10 +26,14 @@ granular_e2e(reliability_long_non_number
 # exited 2 with "yield criterion needs mu_s, Y_c, lambda_c and phi > 0",
 # naming no entry. The ranges now exclude 0: refused while parsing, the
 # entry named, nothing written.
-foreach(entry "Static friction" "Critical value")
+# (Static friction is 'law' or a number > 0 since both fingering scenes
+# share the entry, analysis/fingering_parameters.h.)
+foreach(case "Static friction|must be 'law' or a number > 0" "Critical value|Double 1e-06")
+  string(REPLACE "|" ";" fields "${case}")
+  list(POP_FRONT fields entry expected)
   string(REPLACE " " "_" id "${entry}")
   granular_e2e(reliability_dem_fingering_yield_${id}_zero
-    --exit 2 --stderr "Yield criterion/${entry}=0" --stderr "Double 1e-06" --absent ${work}/reliability_dem_fingering_yield_${id}_zero
+    --exit 2 --stderr "Yield criterion/${entry}" --stderr "${expected}" --absent ${work}/reliability_dem_fingering_yield_${id}_zero
     -- ${granular} ${df_ci} --set "Yield criterion/${entry}=0" --output ${work}/reliability_dem_fingering_yield_${id}_zero)
 endforeach()
 

@@ -1,6 +1,12 @@
-#include "fingering_fit_parameters.h"
+// The shared fingering-analysis entries (analysis/fingering_parameters.h).
+#include <granular/analysis/fingering_parameters.h>
+#include <granular/core/errors.h>
+#include <granular/core/parameter_file.h>
 
 #include <deal.II/base/parameter_handler.h>
+
+#include <cmath>
+#include <string>
 
 namespace granular
 {
@@ -37,5 +43,42 @@ namespace granular
     o.minimum_wavelength     = prm.get_double("Minimum wavelength");
     o.resolved_factor        = prm.get_double("Resolved factor");
     return o;
+  }
+
+  void declare_yield_criterion_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Yield criterion");
+    // Both > 0: Y divides by mu_s, and the report divides by Y_c.
+    prm.declare_entry("Static friction", "law", dealii::Patterns::Anything(),
+                      "[-] mu_s > 0 of tau_y = mu_s P in Y = phi (rho_H - rho_L) g lambda_c / tau_y: a number, or "
+                      "'law' (the heavy medium's mu(I) mu_s; the thesis' 0.38 where there is no mu(I) law, as in "
+                      "dem_fingering).");
+    prm.declare_entry("Critical value", "15.7", dealii::Patterns::Double(1e-6, 1e12),
+                      "[-] Y_c > 0 (thesis: 15.7 +- 1.98).");
+    prm.leave_subsection();
+  }
+
+  YieldCriterionSettings parse_yield_criterion_parameters(dealii::ParameterHandler &prm)
+  {
+    YieldCriterionSettings y;
+    prm.enter_subsection("Yield criterion");
+    const std::string mu = prm.get("Static friction");
+    y.critical_value     = prm.get_double("Critical value");
+    prm.leave_subsection();
+    if (mu == "law")
+      return y;
+    try
+      {
+        std::size_t used = 0;
+        const double v   = std::stod(mu, &used);
+        if (used != mu.size() || !(v > 0) || !std::isfinite(v))
+          throw std::invalid_argument(mu);
+        y.static_friction = v;
+      }
+    catch (const std::exception &)
+      {
+        throw InputError("Yield criterion/Static friction: must be 'law' or a number > 0, got '" + value_for_message(mu) + "'");
+      }
+    return y;
   }
 } // namespace granular
