@@ -1,0 +1,270 @@
+#!/usr/bin/env python3
+"""The intruder sweep of the chute lift (thesis ch. 5): for every size ratio
+d_I/d_p, density ratio rho_I/rho_p and seed of a study file, one
+dem_intruder_chute run; one table and the plots of the thesis' Fig. 5.7
+(normalised lift against d_I/d_p with the thermal-lift model and the
+comparison models), Fig. 5.9 (dP/P_0 and dT/T_0 against d_I/d_p) and
+Fig. 5.13 (the neutral-buoyancy map).
+
+  /usr/bin/python3 scripts/intruder-sweep.py params/dem-intruder-sweep.prm
+  /usr/bin/python3 scripts/intruder-sweep.py params/dem-intruder-sweep.prm --report
+      (table and plots from the runs that exist; none started)
+
+Every run is one call of the granular binary with --set overrides of the
+parameter file the study file names (its folder holds the usual
+summary.json, CSV, PNG and ParaView output). What the sources are and how
+they compare: docs/validation/segregation.md. Needs numpy and matplotlib.
+"""
+import math
+import os
+import statistics
+import sys
+
+import numpy as np
+
+from study_runs import ROOT, plt, read_prm, run_scene, save_figure, write_table
+
+REPORT_ONLY = "--report" in sys.argv
+
+# Jing et al. (2020), thesis Eq. 5.7: f(D) = (1 - c1 e^{-D/a1})(1 + c2 e^{-D/a2}).
+JING = (1.43, 3.55, 0.92, 2.94)
+# van der Vaart et al. (2018), Eq. 5.5: a_0 b_0 [N/m], theirs and the
+# thesis' refit; the sheared exponent of phi_I (Eq. 4.4).
+SAFFMAN = {"van der Vaart (a0 b0 = 0.24 x 130)": 0.24 * 130.0, "van der Vaart, thesis refit (0.24 x 93)": 0.24 * 93.0}
+PHI_I_EXPONENT = -1.35
+# The thesis' own figures that the text states in numbers (Fig. 5.11, 24 deg):
+# the mean pressure at the intruder against the hydrostatic P_0 = 1153 Pa,
+# i.e. dP/P_0 = P_mean/P_0 - 1, at these d_I/d_p.
+THESIS_PRESSURE = {1.0: 944.0, 1.5: 987.0, 2.0: 1097.0, 4.0: 1230.0}
+THESIS_P0 = 1153.0
+
+
+def fail(message):
+    print(f"intruder-sweep: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def number_list(text, where, positive=True):
+    try:
+        values = [float(s) for s in text.split(",") if s.strip()]
+    except ValueError:
+        fail(f"entry '{where}' = '{text}' must list numbers")
+    if not values or (positive and not all(v > 0 for v in values)):
+        fail(f"entry '{where}' = '{text}' must list numbers > 0")
+    return values
+
+
+def read_study(path):
+    if not os.path.isfile(path):
+        fail(f"cannot read the study file '{path}'")
+    e, here = read_prm(path), os.path.dirname(os.path.abspath(path))
+    if "Study/Parameter file" not in e:
+        fail(f"{path}: entry 'Study/Parameter file' is missing")
+    prm = os.path.join(here, e["Study/Parameter file"])
+    if not os.path.isfile(prm):
+        fail(f"{path}: entry 'Study/Parameter file': no file '{prm}'")
+    seeds = number_list(e.get("Study/Seeds", "1"), "Study/Seeds", positive=False)
+    if not all(s >= 0 and s == int(s) for s in seeds):
+        fail(f"{path}: entry 'Study/Seeds' must list non-negative integers")
+    return {
+        "name": e.get("Study/Name", "dem-intruder-sweep"),
+        "out": os.path.join(ROOT, e.get("Study/Output directory", "output/dem-intruder-sweep")),
+        "report": os.path.join(ROOT, e.get("Study/Report directory", "docs/validation/figures")),
+        "prm": prm,
+        "set": {k.split("/", 2)[2]: v for k, v in e.items() if k.startswith("Study/Set/")},
+        "sizes": number_list(e.get("Study/Size ratios", ""), "Study/Size ratios"),
+        "densities": number_list(e.get("Study/Density ratios", ""), "Study/Density ratios"),
+        "seeds": [int(s) for s in seeds],
+    }
+
+
+def run(study, size, density, seed):
+    out = os.path.join(study["out"], f"D{size:g}-rho{density:g}-seed{seed}")
+    settings = dict(study["set"])
+    settings.update({"DEM intruder chute/Intruder diameter ratio": f"{size:g}",
+                     "DEM intruder chute/Intruder density ratio": f"{density:g}",
+                     "DEM intruder chute/Seed": seed})
+    return run_scene(out, study["prm"], settings, REPORT_ONLY,
+                     f"d_I/d_p {size:g}, rho_I/rho_p {density:g}, seed {seed}")
+
+
+# ---------------------------------------------------------------------------
+# The models as curves over d_I/d_p (each run's summary has them at its point)
+
+
+def jing(D, phi):
+    c1, c2, a1, a2 = JING
+    return (1 - c1 * np.exp(-D / a1)) * (1 + c2 * np.exp(-D / a2)) * phi
+
+
+def van_der_vaart(D, phi, inertial, mu, a0b0, rho_p, g_y, d_p):
+    """F_lift/(rho_p g_y V_I) of Eq. 5.5 with phi_I of Eq. 4.4 (sheared)."""
+    phi_I = (phi - 1) * D ** PHI_I_EXPONENT + 1
+    V = math.pi / 6 * (D * d_p) ** 3
+    saffman = -a0b0 * inertial * math.sqrt(mu) * (1 / D - 1) * (D * d_p) ** 2 / d_p
+    return saffman / (rho_p * g_y * V) + phi / phi_I
+
+
+# ---------------------------------------------------------------------------
+# The table
+
+COLUMNS = [
+    ("lift_normalised", "lift_normalised"), ("lift_se", "lift_normalised_standard_error"),
+    ("lift_over_rho_p_g_V", "lift_over_rho_p_g_V"), ("rises", "intruder_rises"),
+    ("model_eq_5_33", "lift_normalised_model"), ("jing", "lift_normalised_jing"),
+    ("van_der_vaart", "lift_normalised_van_der_vaart"),
+    ("van_der_vaart_thesis_fit", "lift_normalised_van_der_vaart_thesis_fit"),
+    ("classic_archimedes", "lift_normalised_classic_archimedes"),
+    ("dP_over_P0", "pressure_change_relative"), ("dP_se", "pressure_change_standard_error"),
+    ("dT_over_T0", "temperature_change_relative"), ("dT_se", "temperature_change_standard_error"),
+    ("P0_Pa", "pressure_reference_Pa"), ("P_overburden_Pa", "pressure_overburden_Pa"),
+    ("neutral_density_ratio_model", "neutral_density_ratio_model"),
+    ("phi", "solid_fraction_at_anchor"), ("inertial_number", "inertial_number_at_anchor"),
+    ("friction", "friction_at_anchor"), ("shear_rate_per_s", "shear_rate_at_anchor_per_s"),
+    ("U_m_per_s", "mean_velocity_m_per_s"), ("steady_at_tau", "steady_detected_tau"),
+    ("n_spheres", "n_spheres"), ("wall_time_s", "wall_time_s"),
+]
+
+
+def sweep(study):
+    runs = []  # (size, density, seed, key figures)
+    for density in study["densities"]:
+        for size in study["sizes"]:
+            for seed in study["seeds"]:
+                s = run(study, size, density, seed)
+                if s is not None:
+                    runs.append((size, density, seed, s))
+    header = ["size_ratio", "density_ratio", "seed"] + [c for c, _ in COLUMNS]
+    rows = [[D, r, seed] + [s.get(k, "") for _, k in COLUMNS] for D, r, seed, s in runs]
+    write_table(study["report"], study["name"] + ".csv", header, rows, quiet=True)
+    print(f"{len(runs)} of {len(study['sizes']) * len(study['densities']) * len(study['seeds'])} runs exist")
+    print("  d_I/d_p rho_I/rho_p seed  F_lift/(m_I g_y)      model   Jing  dP/P_0          dT/T_0")
+    for D, r, seed, s in runs:
+        print(f"  {D:7g} {r:11g} {seed:4d}  {s['lift_normalised']:7.3f} +- {s['lift_normalised_standard_error']:5.3f}"
+              f"  {s['lift_normalised_model']:7.3f} {s['lift_normalised_jing']:6.3f}"
+              f"  {s['pressure_change_relative']:+6.3f} +- {s['pressure_change_standard_error']:5.3f}"
+              f"  {s['temperature_change_relative']:+6.3f} +- {s['temperature_change_standard_error']:5.3f}")
+    if runs:
+        material = read_prm(study["prm"])
+        plot_lift(study, runs, material)
+        plot_perturbation(study, runs)
+        plot_neutral(study, runs)
+
+
+def by_size(runs, density):
+    """Per d_I/d_p at one density: the mean over seeds of each figure, and
+    its error (the batch-means SE for one seed, else the SE over seeds)."""
+    out = {}
+    for D in sorted({D for D, r, _, _ in runs if r == density}):
+        ss = [s for d, r, _, s in runs if d == D and r == density]
+        out[D] = ss
+    return out
+
+
+def mean_err(ss, key, se_key=None):
+    values = [s[key] for s in ss]
+    if len(values) > 1:
+        return statistics.mean(values), statistics.stdev(values) / math.sqrt(len(values))
+    return values[0], (ss[0][se_key] if se_key else 0.0)
+
+
+def plot_lift(study, runs, material):
+    """Fig. 5.7: F_lift/(rho_I g_y V_I) against d_I/d_p at rho_I = rho_p."""
+    groups = by_size(runs, 1.0)
+    if not groups:
+        return
+    sizes = sorted(groups)
+    all_ss = [s for ss in groups.values() for s in ss]
+    phi = statistics.mean(s["solid_fraction_at_anchor"] for s in all_ss)
+    inertial = statistics.mean(s["inertial_number_at_anchor"] for s in all_ss)
+    mu = statistics.mean(s["friction_at_anchor"] for s in all_ss)
+    rho_p = float(material.get("DEM/Species 1/Density", 2500))
+    d_p = float(material.get("DEM/Species 1/Diameter", 5e-3))
+    theta = math.radians(all_ss[0]["inclination_deg"])
+    g_y = 9.81 * math.cos(theta)
+    fig, ax = plt.subplots(figsize=(7, 5))
+    dem = [mean_err(groups[D], "lift_normalised", "lift_normalised_standard_error") for D in sizes]
+    ax.errorbar(sizes, [m for m, _ in dem], yerr=[e for _, e in dem], fmt="x", color="k", ms=8, capsize=4,
+                label="DEM, spring (batch-means SE)")
+    model = [mean_err(groups[D], "lift_normalised_model") for D in sizes]
+    ax.plot(sizes, [m for m, _ in model], "D", mfc="none", color="C0", ms=7,
+            label="thermal-lift model, Eq. 5.32 (this run's dP, dT)")
+    D = np.linspace(1, max(4.5, max(sizes) + 0.5), 200)
+    ax.plot(D, jing(D, phi), "-", color="C1", label=f"Jing et al., Eq. 5.7 (phi = {phi:.3f})")
+    for (label, a0b0), style in zip(SAFFMAN.items(), ["-.", "--"]):
+        ax.plot(D, [van_der_vaart(x, phi, inertial, mu, a0b0, rho_p, g_y, d_p) for x in D], style, color="C2",
+                label=f"{label}, I = {inertial:.3f}, mu = {mu:.2f}")
+    ax.axhline(1, color="k", lw=0.8)
+    ax.axhline(phi, color="grey", ls=":", label=f"continuum limit phi = {phi:.3f}")
+    ax.set_xlabel("d_I / d_p")
+    ax.set_ylabel("F_lift / (rho_I g_y V_I)")
+    ax.set_title("Lift on an intruder, rho_I = rho_p (thesis Fig. 5.7)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    save_figure(fig, study["report"], study["name"] + "-lift.png")
+
+
+def plot_perturbation(study, runs):
+    """Fig. 5.9: dP/P_0 and dT/T_0 against d_I/d_p, each density."""
+    fig, ax = plt.subplots(figsize=(7, 5))
+    densities = sorted({r for _, r, _, _ in runs})
+    for j, density in enumerate(densities):
+        groups = by_size(runs, density)
+        sizes = sorted(groups)
+        shift = 0.03 * (j - (len(densities) - 1) / 2)
+        for key, se, marker, name in (("pressure_change_relative", "pressure_change_standard_error", "o", "dP/P_0"),
+                                      ("temperature_change_relative", "temperature_change_standard_error", "s",
+                                       "dT/T_0")):
+            v = [mean_err(groups[D], key, se) for D in sizes]
+            ax.errorbar([D + shift for D in sizes], [m for m, _ in v], yerr=[e for _, e in v], fmt=marker + "-",
+                        color=f"C{j}", mfc="none" if marker == "s" else None, capsize=3, lw=0.8,
+                        label=f"DEM {name}, rho_I/rho_p = {density:g}")
+    ax.plot(list(THESIS_PRESSURE), [p / THESIS_P0 - 1 for p in THESIS_PRESSURE.values()], "k*", ms=10,
+            label="thesis Fig. 5.11: mean P at the intruder / hydrostatic - 1 (24 deg)")
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_xlabel("d_I / d_p")
+    ax.set_ylabel("dP/P_0 (circles), dT/T_0 (squares)")
+    ax.set_title("The intruder's disturbance of P and T (thesis Fig. 5.9)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    save_figure(fig, study["report"], study["name"] + "-perturbation.png")
+
+
+def plot_neutral(study, runs):
+    """Fig. 5.13: the runs in the (d_I/d_p, rho_I/rho_p) plane, rising or
+    sinking, with the neutral curve of Eq. 5.33 from each size's measured
+    dP and dT (mean over its runs), Jing's (f(D) phi) and the DEM's own
+    (F_lift/(rho_p g_y V_I), the density at which the measured lift would
+    carry the weight)."""
+    fig, ax = plt.subplots(figsize=(7, 5))
+    up = [(D, r) for D, r, _, s in runs if s["intruder_rises"] > 0.5]
+    down = [(D, r) for D, r, _, s in runs if s["intruder_rises"] <= 0.5]
+    if up:
+        ax.plot(*zip(*up), "^", color="C3", ms=10, label="DEM: rises")
+    if down:
+        ax.plot(*zip(*down), "v", color="C0", ms=10, label="DEM: sinks")
+    sizes = sorted({D for D, _, _, _ in runs})
+    neutral = []
+    for D in sizes:
+        ss = [s for d, _, _, s in runs if d == D]
+        x = statistics.mean(-s["temperature_change_relative"] + s["pressure_change_relative"] for s in ss)
+        neutral.append(2 - math.exp(x))
+    ax.plot(sizes, neutral, "k-", label="neutral curve of Eq. 5.33 (measured dP, dT)")
+    own = [mean_err([s for d, _, _, s in runs if d == D], "lift_over_rho_p_g_V") for D in sizes]
+    ax.plot(sizes, [m for m, _ in own], "k--", lw=0.8, label="DEM: F_lift/(rho_p g_y V_I)")
+    phi = statistics.mean(s["solid_fraction_at_anchor"] for _, _, _, s in runs)
+    D = np.linspace(1, max(sizes) + 0.5, 200)
+    ax.plot(D, jing(D, phi), "-", color="C1", lw=0.8, label="neutral curve of Jing et al., f(D) phi")
+    ax.set_xlabel("d_I / d_p")
+    ax.set_ylabel("rho_I / rho_p")
+    ax.set_title("Neutral buoyancy (thesis Fig. 5.13)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    save_figure(fig, study["report"], study["name"] + "-neutral.png")
+
+
+if __name__ == "__main__":
+    args = [a for a in sys.argv[1:] if a != "--report"]
+    if len(args) != 1:
+        fail("usage: intruder-sweep.py STUDY.prm [--report]")
+    sweep(read_study(args[0]))
