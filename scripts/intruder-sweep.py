@@ -118,6 +118,7 @@ COLUMNS = [
     ("dP_over_P0", "pressure_change_relative"), ("dP_se", "pressure_change_standard_error"),
     ("dT_over_T0", "temperature_change_relative"), ("dT_se", "temperature_change_standard_error"),
     ("P0_Pa", "pressure_reference_Pa"), ("P_overburden_Pa", "pressure_overburden_Pa"),
+    ("P1_Pa", "pressure_intruder_Pa"),
     ("neutral_density_ratio_model", "neutral_density_ratio_model"),
     ("phi", "solid_fraction_at_anchor"), ("inertial_number", "inertial_number_at_anchor"),
     ("friction", "friction_at_anchor"), ("shear_rate_per_s", "shear_rate_at_anchor_per_s"),
@@ -219,6 +220,14 @@ def plot_perturbation(study, runs):
             ax.errorbar([D + shift for D in sizes], [m for m, _ in v], yerr=[e for _, e in v], fmt=marker + "-",
                         color=f"C{j}", mfc="none" if marker == "s" else None, capsize=3, lw=0.8,
                         label=f"DEM {name}, rho_I/rho_p = {density:g}")
+    # The thesis' Fig. 5.11 takes the hydrostatic P_0; ours is the CG one of
+    # the reference window. The same ratio as the thesis': P_1 against the
+    # weight of the layer above the anchor.
+    groups = by_size(runs, 1.0)
+    if groups:
+        sizes = sorted(groups)
+        ax.plot(sizes, [statistics.mean(s["pressure_intruder_Pa"] / s["pressure_overburden_Pa"] - 1 for s in groups[D])
+                        for D in sizes], "k^:", mfc="none", label="DEM P_1/overburden - 1, rho_I/rho_p = 1")
     ax.plot(list(THESIS_PRESSURE), [p / THESIS_P0 - 1 for p in THESIS_PRESSURE.values()], "k*", ms=10,
             label="thesis Fig. 5.11: mean P at the intruder / hydrostatic - 1 (24 deg)")
     ax.axhline(0, color="k", lw=0.8)
@@ -237,12 +246,14 @@ def plot_neutral(study, runs):
     (F_lift/(rho_p g_y V_I), the density at which the measured lift would
     carry the weight)."""
     fig, ax = plt.subplots(figsize=(7, 5))
-    up = [(D, r) for D, r, _, s in runs if s["intruder_rises"] > 0.5]
-    down = [(D, r) for D, r, _, s in runs if s["intruder_rises"] <= 0.5]
-    if up:
-        ax.plot(*zip(*up), "^", color="C3", ms=10, label="DEM: rises")
-    if down:
-        ax.plot(*zip(*down), "v", color="C0", ms=10, label="DEM: sinks")
+    # Filled: the lift is more than 2 standard errors from the weight.
+    for rises, marker, color, word in ((True, "^", "C3", "rises"), (False, "v", "C0", "sinks")):
+        for sure in (True, False):
+            pts = [(D, r) for D, r, _, s in runs if (s["intruder_rises"] > 0.5) == rises and
+                   (abs(s["lift_normalised"] - 1) > 2 * s["lift_normalised_standard_error"]) == sure]
+            if pts:
+                ax.plot(*zip(*pts), marker, color=color, ms=10, mfc=None if sure else "none",
+                        label=f"DEM: {word}" + ("" if sure else " (within 2 SE of the weight)"))
     sizes = sorted({D for D, _, _, _ in runs})
     neutral = []
     for D in sizes:
@@ -250,8 +261,15 @@ def plot_neutral(study, runs):
         x = statistics.mean(-s["temperature_change_relative"] + s["pressure_change_relative"] for s in ss)
         neutral.append(2 - math.exp(x))
     ax.plot(sizes, neutral, "k-", label="neutral curve of Eq. 5.33 (measured dP, dT)")
-    own = [mean_err([s for d, _, _, s in runs if d == D], "lift_over_rho_p_g_V") for D in sizes]
-    ax.plot(sizes, [m for m, _ in own], "k--", lw=0.8, label="DEM: F_lift/(rho_p g_y V_I)")
+    own = []
+    for D in sizes:
+        ss = [s for d, _, _, s in runs if d == D]
+        # Each run's error of F_lift/(rho_p g_y V_I) is its SE times rho_I/rho_p.
+        errs = [s["lift_normalised_standard_error"] * s["density_ratio"] for s in ss]
+        own.append((statistics.mean(s["lift_over_rho_p_g_V"] for s in ss),
+                    math.sqrt(sum(e * e for e in errs)) / len(errs)))
+    ax.errorbar(sizes, [m for m, _ in own], yerr=[e for _, e in own], fmt="k--", lw=0.8, capsize=3,
+                label="DEM: F_lift/(rho_p g_y V_I), mean over its runs")
     phi = statistics.mean(s["solid_fraction_at_anchor"] for _, _, _, s in runs)
     D = np.linspace(1, max(sizes) + 0.5, 200)
     ax.plot(D, jing(D, phi), "-", color="C1", lw=0.8, label="neutral curve of Jing et al., f(D) phi")
