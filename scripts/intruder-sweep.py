@@ -169,6 +169,16 @@ def mean_err(ss, key, se_key=None):
     return values[0], (ss[0][se_key] if se_key else 0.0)
 
 
+def finish(study, fig, ax, ylabel, title, suffix):
+    """Labels (x: d_I/d_p), grid and legend; <name>-<suffix>.png."""
+    ax.set_xlabel("d_I / d_p")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    save_figure(fig, study["report"], f"{study['name']}-{suffix}.png")
+
+
 def plot_lift(study, runs, material):
     """Fig. 5.7: F_lift/(rho_I g_y V_I) against d_I/d_p at rho_I = rho_p."""
     groups = by_size(runs, 1.0)
@@ -197,12 +207,7 @@ def plot_lift(study, runs, material):
                 label=f"{label}, I = {inertial:.3f}, mu = {mu:.2f}")
     ax.axhline(1, color="k", lw=0.8)
     ax.axhline(phi, color="grey", ls=":", label=f"continuum limit phi = {phi:.3f}")
-    ax.set_xlabel("d_I / d_p")
-    ax.set_ylabel("F_lift / (rho_I g_y V_I)")
-    ax.set_title("Lift on an intruder, rho_I = rho_p (thesis Fig. 5.7)")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
-    save_figure(fig, study["report"], study["name"] + "-lift.png")
+    finish(study, fig, ax, "F_lift / (rho_I g_y V_I)", "Lift on an intruder, rho_I = rho_p (thesis Fig. 5.7)", "lift")
 
 
 def plot_perturbation(study, runs):
@@ -231,12 +236,8 @@ def plot_perturbation(study, runs):
     ax.plot(list(THESIS_PRESSURE), [p / THESIS_P0 - 1 for p in THESIS_PRESSURE.values()], "k*", ms=10,
             label="thesis Fig. 5.11: mean P at the intruder / hydrostatic - 1 (24 deg)")
     ax.axhline(0, color="k", lw=0.8)
-    ax.set_xlabel("d_I / d_p")
-    ax.set_ylabel("dP/P_0 (circles), dT/T_0 (squares)")
-    ax.set_title("The intruder's disturbance of P and T (thesis Fig. 5.9)")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
-    save_figure(fig, study["report"], study["name"] + "-perturbation.png")
+    finish(study, fig, ax, "dP/P_0 (circles), dT/T_0 (squares)",
+           "The intruder's disturbance of P and T (thesis Fig. 5.9)", "perturbation")
 
 
 def plot_neutral(study, runs):
@@ -273,12 +274,7 @@ def plot_neutral(study, runs):
     phi = statistics.mean(s["solid_fraction_at_anchor"] for _, _, _, s in runs)
     D = np.linspace(1, max(sizes) + 0.5, 200)
     ax.plot(D, jing(D, phi), "-", color="C1", lw=0.8, label="neutral curve of Jing et al., f(D) phi")
-    ax.set_xlabel("d_I / d_p")
-    ax.set_ylabel("rho_I / rho_p")
-    ax.set_title("Neutral buoyancy (thesis Fig. 5.13)")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
-    save_figure(fig, study["report"], study["name"] + "-neutral.png")
+    finish(study, fig, ax, "rho_I / rho_p", "Neutral buoyancy (thesis Fig. 5.13)", "neutral")
 
 
 if __name__ == "__main__":
