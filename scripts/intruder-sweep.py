@@ -145,6 +145,16 @@ def sweep(study):
               f"  {s['lift_normalised_model']:7.3f} {s['lift_normalised_jing']:6.3f}"
               f"  {s['pressure_change_relative']:+6.3f} +- {s['pressure_change_standard_error']:5.3f}"
               f"  {s['temperature_change_relative']:+6.3f} +- {s['temperature_change_standard_error']:5.3f}")
+    # Eq. 5.29: F_net-lift = F_nb / a, the slope through the origin over the
+    # runs at rho_I = rho_p (the thesis: a = 0.55 +- 0.035, about phi).
+    pairs = [((s["lift_normalised"] - 1), (1 - math.exp(-s["temperature_change_relative"] +
+                                                      s["pressure_change_relative"])) * s["solid_fraction_at_anchor"])
+             for _, r, _, s in runs if r == 1.0]
+    if pairs and sum(nl * nb for nl, nb in pairs) != 0:
+        a = sum(nb * nb for _, nb in pairs) / sum(nl * nb for nl, nb in pairs)
+        print(f"Eq. 5.29 over {len(pairs)} runs at rho_I = rho_p: F_nb = a F_net-lift with a = {a:.3g} "
+              f"(least squares of F_net-lift on F_nb through the origin; the thesis: 0.55 +- 0.035)")
+        print("  (F_net-lift, F_nb)/(m_I g_y): " + ", ".join(f"({nl:+.3f}, {nb:+.3f})" for nl, nb in pairs))
     if runs:
         material = read_prm(study["prm"])
         plot_lift(study, runs, material)
