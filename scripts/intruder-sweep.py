@@ -163,8 +163,7 @@ def sweep(study):
 
 
 def by_size(runs, density):
-    """Per d_I/d_p at one density: the mean over seeds of each figure, and
-    its error (the batch-means SE for one seed, else the SE over seeds)."""
+    """Per d_I/d_p at one density: the summaries of its runs (seeds)."""
     out = {}
     for D in sorted({D for D, r, _, _ in runs if r == density}):
         ss = [s for d, r, _, s in runs if d == D and r == density]
@@ -173,10 +172,14 @@ def by_size(runs, density):
 
 
 def mean_err(ss, key, se_key=None):
+    """The mean over runs (seeds) and its error: the larger of the SE over
+    the seeds and the runs' own SEs combined (two seeds alone give a
+    scatter that can be far below the runs' errors)."""
     values = [s[key] for s in ss]
+    own = math.sqrt(sum(s[se_key] ** 2 for s in ss)) / len(ss) if se_key else 0.0
     if len(values) > 1:
-        return statistics.mean(values), statistics.stdev(values) / math.sqrt(len(values))
-    return values[0], (ss[0][se_key] if se_key else 0.0)
+        return statistics.mean(values), max(own, statistics.stdev(values) / math.sqrt(len(values)))
+    return values[0], own
 
 
 def finish(study, fig, ax, ylabel, title, suffix):
