@@ -188,7 +188,7 @@ def finish(study, fig, ax, ylabel, title, suffix):
     ax.set_ylabel(ylabel)
     ax.set_title(title)
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1))  # beside the axes: no point hidden
     save_figure(fig, study["report"], f"{study['name']}-{suffix}.png")
 
 
