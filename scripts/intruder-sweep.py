@@ -137,7 +137,8 @@ def sweep(study):
                     runs.append((size, density, seed, s))
     header = ["size_ratio", "density_ratio", "seed"] + [c for c, _ in COLUMNS]
     rows = [[D, r, seed] + [s.get(k, "") for _, k in COLUMNS] for D, r, seed, s in runs]
-    write_table(study["report"], study["name"] + ".csv", header, rows, quiet=True)
+    if runs:  # a --report without runs keeps the table and plots that are there
+        write_table(study["report"], study["name"] + ".csv", header, rows, quiet=True)
     print(f"{len(runs)} of {len(study['sizes']) * len(study['densities']) * len(study['seeds'])} runs exist")
     print("  d_I/d_p rho_I/rho_p seed  F_lift/(m_I g_y)      model   Jing  dP/P_0          dT/T_0")
     for D, r, seed, s in runs:
