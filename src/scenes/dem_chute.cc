@@ -3,14 +3,15 @@
 // and y, over a rough base of glued spheres, gravity tilted by θ. The layer
 // runs until the shared steady-state detector (calibration/steady_state.h)
 // accepts its mean velocity and kinetic energy, then the Gaussian z-profiles
-// of φ, u_x and σ are time-averaged. From them: the bulk solid fraction, the
-// free surface, a fit of the Bagnold shape u = u_0 + A [1 − (1 − z/h)^{3/2}]
-// (Levenberg–Marquardt of the calibration module) with its residual, the
-// local μ(I), and the continuum μ(I) chute (continuum::BagnoldProfile, the
-// exact solution the chute_flow scene reproduces) with the constants of the
-// included calibration.prm (docs/theory/dem.md §11).
+// of φ, u_x and σ are time-averaged. From them (calibration/chute_profile.h):
+// the bulk solid fraction, the free surface, the local μ(I), a fit of the
+// Bagnold shape u = u_0 + A [1 − (1 − z/h)^{3/2}] (calibration/bagnold_fit.h)
+// with its residual, and the continuum μ(I) chute (continuum::BagnoldProfile,
+// the exact solution the chute_flow scene reproduces) with the constants of
+// the included calibration.prm (docs/theory/dem.md §11).
 #include <granular/analysis/linear_fit.h>
 #include <granular/calibration/bagnold_fit.h>
+#include <granular/calibration/chute_profile.h>
 #include <granular/calibration/dem_snapshot.h>
 #include <granular/calibration/steady_state.h>
 #include <granular/cg/coarse_grainer.h>
@@ -66,6 +67,8 @@ namespace granular
       unsigned seed = 1;
     };
 
+    /// The phases of run(), in order: setup, run_to_steady, average, analyse,
+    /// write_outputs and write_summary; write_interrupted on a signal.
     class DemChuteScene : public Scene
     {
     public:
@@ -74,10 +77,56 @@ namespace granular
       void run(RunContext &ctx) override;
 
     private:
+      void setup(RunContext &ctx);
+      void run_to_steady(RunContext &ctx);
+      void average(RunContext &ctx);
+      void analyse();
+      void write_outputs(RunContext &ctx) const;
+      void write_summary(RunContext &ctx) const;
+      void write_interrupted(RunContext &ctx);
+
+      void                         snapshot(RunContext &ctx);
+      /// What a row of the series holds besides the time.
+      struct SeriesRow
+      {
+        dem::FlowState               flow;
+        std::array<dem::Layering, 2> layering;
+      };
+      SeriesRow                    record_series_row();
+      std::array<dem::Layering, 2> layering_now() const;
+      std::string                  layering_text(const std::array<dem::Layering, 2> &l) const;
+
       ChuteSettings                c;
       dem::DemParameters           dem_prm;
       rheology::MuOfIParameters    law;
       std::optional<rheology::LinearDilatancy> dilatancy;
+
+      // setup()
+      std::chrono::steady_clock::time_point t_wall0;
+      double                            d = 0, rho_p = 0, g = 0, theta = 0, tau = 0, dt = 0, z_base = 0;
+      std::optional<dem::Chute>         chute;
+      std::optional<io::PvdCollection>  pvd;
+      int                               n_snapshots = 0;
+      io::Table   series_table{{"time_s", "time_tau", "mean_velocity_m_per_s", "kinetic_energy_J_per_kg",
+                                "layering_base", "layering_bulk"}};
+      std::string phase = "run to steady state"; ///< for the interrupted summary
+
+      // run_to_steady()
+      calibration::SteadyState su, sk; ///< of U(t) and KE(t)
+      double                   t_steady = 0, t_detect = 0;
+
+      // average(): the CG profiles and, per frame, U and the layering orders
+      std::optional<cg::CoarseGrainer> grainer;
+      std::optional<cg::TimeAverage>   avg;
+      std::vector<double>              t_avg, U_avg, layering_base_avg, layering_bulk_avg;
+
+      // analyse()
+      calibration::ChuteProfile profile;
+      calibration::ChuteSurface surface;
+      calibration::ChuteBulk    bulk;
+      calibration::BagnoldFit   fit;
+      double                    H = 0, acceleration = 0, I_fit = 0;
+      std::optional<continuum::BagnoldProfile> continuum_chute;
     };
 
     void DemChuteScene::declare_parameters(ParameterHandler &prm) const
@@ -177,335 +226,244 @@ namespace granular
       return s.str();
     }
 
-    /// Height where φ, coming down from above, first reaches `level` (linear
-    /// interpolation); the top of the profile if it never does.
-    double crossing_from_above(const std::vector<double> &z, const std::vector<double> &phi, double level)
-    {
-      for (std::size_t k = z.size() - 1; k > 0; --k)
-        if (phi[k - 1] >= level && phi[k] < level)
-          return z[k - 1] + (level - phi[k - 1]) / (phi[k] - phi[k - 1]) * (z[k] - z[k - 1]);
-      return z.back();
-    }
-
     void DemChuteScene::run(RunContext &ctx)
     {
-      const auto   t_wall0 = std::chrono::steady_clock::now();
-      const double d = dem_prm.sizes[0].diameter, rho_p = dem_prm.species[0].density;
-      const double g = dem_prm.settings.gravity.norm(), theta = c.geometry.inclination * M_PI / 180.0;
-      const double tau = std::sqrt(d / g); // time unit
-      std::mt19937_64 rng(c.seed);
-
-      // --- the chute (dem/chute.h): a touching square lattice of glued
-      // spheres at random heights or spheres placed at random, a flat wall
-      // under it, the spheres on a loose lattice above.
-      dem::Chute chute = dem::build_chute(c.geometry, dem_prm.species, dem_prm.sizes[0], dem_prm.springs,
-                                          dem_prm.model, dem_prm.settings, rng);
-      dem::DemSystem                &sys        = chute.system;
-      const dem::RoughBaseResult    &base_built = chute.base;
-      const double                   z_base     = base_built.mean_top; // the floor level
-      const std::size_t              n_base     = base_built.count, n_mobile = chute.n_mobile;
-      const double dt = sys.time_step();
-      ctx.log() << "dem_chute: " << n_mobile << " spheres over " << n_base << " glued base spheres ("
-                << (c.geometry.base == dem::RoughBase::Kind::random ? "random, coverage " + fmt(base_built.coverage, 3)
-                                                           : std::string("lattice"))
-                << ", d_w = " << c.geometry.base_diameter << " d), theta = " << c.geometry.inclination << " deg, dt = " << dt
-                << " s, sqrt(d/g) = " << tau << " s\n";
-
-      const auto &p = sys.particles();
-      auto        mean_state = [&](double &U, double &ke) {
-        const dem::FlowState f = dem::mean_flow_state(p);
-        U                      = f.mean_velocity;
-        ke                     = f.kinetic_energy;
-      };
-
-      std::filesystem::create_directories(ctx.path("snapshots"));
-      io::PvdCollection pvd(ctx.path("dem-chute.pvd"));
-      int  n_snapshots = 0;
-      auto snapshot    = [&] {
-        if (!ctx.is_root())
-          return;
-        const std::string name = "snapshots/particles_" + std::to_string(n_snapshots++) + ".vtu";
-        dem::write_vtu(ctx.path(name), p);
-        pvd.add(sys.time(), name);
-      };
-      snapshot();
-
-      // Layering of the flow (dem/layering.h) within Bulk margin of the base
-      // and in the bulk above it (to the nominal Depth minus the margin),
-      // layer spacings 0.6-1.2 d: an ordered flow over an ordered base shows
-      // here while it fails to settle.
-      const double mb_layers = c.bulk_margin * d;
-      auto         layering_now = [&] {
-        return std::array<dem::Layering, 2>{
-          {dem::layering(p, 2, z_base, z_base + mb_layers, 0.6 * d, 1.2 * d, 121),
-           dem::layering(p, 2, z_base + mb_layers, z_base + c.geometry.depth * d - mb_layers, 0.6 * d, 1.2 * d, 121)}};
-      };
-      auto layering_text = [&](const std::array<dem::Layering, 2> &l) {
-        return "layering order " + fmt(l[0].order, 3) + " near the base, " + fmt(l[1].order, 3) +
-               " in the bulk (spacing " + fmt(l[1].spacing / d, 3) + " d; 1 for spheres in planes)";
-      };
-
-      // --- run to steady state: U(t) and KE(t) every Output interval.
-      const std::size_t steps_out = std::max<std::size_t>(1, std::size_t(std::round(c.output_interval * tau / dt)));
-      io::Table series_table({"time_s", "time_tau", "mean_velocity_m_per_s", "kinetic_energy_J_per_kg",
-                              "layering_base", "layering_bulk"});
-      std::vector<double> ts, Us, kes;
-      calibration::SteadyState su, sk;
-      double next_snapshot = c.snapshot_interval;
-
+      setup(ctx);
       // SIGINT/SIGTERM (core/interrupt.h): the series so far, a last snapshot,
       // the DEM state (DemSystem::load_checkpoint reads it) and the figures
       // reached go out before the driver marks the summary "interrupted".
-      std::string phase = "run to steady state";
-      auto        write_interrupted = [&] {
-        double U = 0, ke = 0;
-        mean_state(U, ke);
-        const auto lay = layering_now();
-        io::Json  &s   = ctx.summary();
-        s["interrupted_during"]          = phase;
-        s["time_reached_tau"]            = sys.time() / tau;
-        s["steps"]                       = double(sys.step_count());
-        s["n_spheres"]                   = double(n_mobile);
-        s["n_base_spheres"]              = double(n_base);
-        s["base_coverage"]               = base_built.coverage;
-        s["mean_velocity_last_m_per_s"]  = U;
-        s["kinetic_energy_last_J_per_kg"] = ke;
-        s["layering_order_base"]         = lay[0].order;
-        s["layering_order_bulk"]         = lay[1].order;
-        s["state_checkpoint"]            = "dem-chute-state.ckp";
-        if (ctx.is_root())
-          {
-            series_table.write_csv(ctx.path("dem-chute-series.csv"));
-            sys.save_checkpoint(ctx.path("dem-chute-state.ckp"), {{"time_tau", {sys.time() / tau}}});
-          }
-        snapshot();
-        ctx.log() << "dem_chute: stopped at t = " << fmt(sys.time() / tau) << " sqrt(d/g), U = " << fmt(U)
-                  << " m/s, " << layering_text(lay) << "; series, snapshot and dem-chute-state.ckp written\n";
-      };
       try
         {
-          Progress progress("dem_chute to steady state", c.maximum_time, ctx.is_root());
-          const bool steady = calibration::run_until_steady(
-            [&] {
-              sys.run(steps_out);
-              if (!sys.lost_particles().empty())
-                throw NumericalFailure("dem_chute: particle " + std::to_string(sys.lost_particles().front()) +
-                                       " left the box (the layer is not confined: inclination too steep?)");
-              double U, ke;
-              mean_state(U, ke);
-              const double t   = sys.time() / tau;
-              const auto   lay = layering_now();
-              ts.push_back(sys.time());
-              Us.push_back(U);
-              kes.push_back(ke);
-              series_table.add_row({sys.time(), t, U, ke, lay[0].order, lay[1].order});
-              progress.update(t, "U = " + fmt(U) + " m/s, KE/m = " + fmt(ke) + " m^2/s^2");
-              if (c.snapshot_interval > 0 && t >= next_snapshot)
-                {
-                  snapshot();
-                  next_snapshot += c.snapshot_interval;
-                }
-              return t;
-            },
-            [&] {
-              su = calibration::detect_steady_state(ts, Us);
-              sk = calibration::detect_steady_state(ts, kes);
-              return su.steady && sk.steady;
-            },
-            {c.minimum_time, c.check_interval, c.maximum_time});
-          if (!steady)
-            {
-              if (ctx.is_root())
-                series_table.write_csv(ctx.path("dem-chute-series.csv"));
-              throw NumericalFailure("dem_chute: no steady state within the time limit (Maximum time = " +
-                                     fmt(c.maximum_time) + " sqrt(d/g) = " + fmt(c.maximum_time * tau) +
-                                     " s; an accelerating layer has none). Diagnostics:\n  mean velocity: " +
-                                     su.diagnostics + "\n  kinetic energy: " + sk.diagnostics + "\n  " +
-                                     layering_text(layering_now()) +
-                                     ": a bulk order that grows over the series (dem-chute-series.csv, "
-                                     "layering_bulk) means the flow is ordering into layers that slide on "
-                                     "one another, which an ordered base favours (DEM chute/Base = random)");
-            }
-          progress.finish("steady: U = " + fmt(su.mean) + " +- " + fmt(su.standard_error, 2) + " m/s");
+          run_to_steady(ctx);
+          phase = "averaging";
+          average(ctx);
         }
       catch (const Interrupted &)
         {
-          write_interrupted();
+          write_interrupted(ctx);
           throw;
         }
-      const double t_steady = std::max(su.start_time, sk.start_time);
-      const double t_detect = sys.time();
+      snapshot(ctx);
+      analyse();
+      write_outputs(ctx);
+      write_summary(ctx);
+    }
+
+    /// The chute (dem/chute.h): a touching square lattice of glued spheres at
+    /// random heights or spheres placed at random, a flat wall under it, the
+    /// spheres on a loose lattice above; the first snapshot.
+    void DemChuteScene::setup(RunContext &ctx)
+    {
+      t_wall0 = std::chrono::steady_clock::now();
+      d       = dem_prm.sizes[0].diameter;
+      rho_p   = dem_prm.species[0].density;
+      g       = dem_prm.settings.gravity.norm();
+      theta   = c.geometry.inclination * M_PI / 180.0;
+      tau     = std::sqrt(d / g); // time unit
+      std::mt19937_64 rng(c.seed);
+      chute.emplace(dem::build_chute(c.geometry, dem_prm.species, dem_prm.sizes[0], dem_prm.springs,
+                                     dem_prm.model, dem_prm.settings, rng));
+      const dem::RoughBaseResult &base = chute->base;
+      z_base = base.mean_top; // the floor level
+      dt     = chute->system.time_step();
+      ctx.log() << "dem_chute: " << chute->n_mobile << " spheres over " << base.count << " glued base spheres ("
+                << (c.geometry.base == dem::RoughBase::Kind::random ? "random, coverage " + fmt(base.coverage, 3)
+                                                                    : std::string("lattice"))
+                << ", d_w = " << c.geometry.base_diameter << " d), theta = " << c.geometry.inclination
+                << " deg, dt = " << dt << " s, sqrt(d/g) = " << tau << " s\n";
+
+      std::filesystem::create_directories(ctx.path("snapshots"));
+      pvd.emplace(ctx.path("dem-chute.pvd"));
+      snapshot(ctx);
+    }
+
+    void DemChuteScene::snapshot(RunContext &ctx)
+    {
+      if (!ctx.is_root())
+        return;
+      const std::string name = "snapshots/particles_" + std::to_string(n_snapshots++) + ".vtu";
+      dem::write_vtu(ctx.path(name), chute->system.particles());
+      pvd->add(chute->system.time(), name);
+    }
+
+    // Layering of the flow (dem/chute.h) within Bulk margin of the base and
+    // in the bulk above it (to the nominal Depth minus the margin): an
+    // ordered flow over an ordered base shows here while it fails to settle.
+    std::array<dem::Layering, 2> DemChuteScene::layering_now() const
+    {
+      return dem::chute_layering(chute->system.particles(), z_base, c.bulk_margin * d,
+                                 z_base + c.geometry.depth * d, d);
+    }
+
+    std::string DemChuteScene::layering_text(const std::array<dem::Layering, 2> &l) const
+    {
+      return "layering order " + fmt(l[0].order, 3) + " near the base, " + fmt(l[1].order, 3) +
+             " in the bulk (spacing " + fmt(l[1].spacing / d, 3) + " d; 1 for spheres in planes)";
+    }
+
+    DemChuteScene::SeriesRow DemChuteScene::record_series_row()
+    {
+      const dem::DemSystem &sys = chute->system;
+      const SeriesRow       row{dem::mean_flow_state(sys.particles()), layering_now()};
+      series_table.add_row({sys.time(), sys.time() / tau, row.flow.mean_velocity, row.flow.kinetic_energy,
+                            row.layering[0].order, row.layering[1].order});
+      return row;
+    }
+
+    /// U(t) and KE(t) every Output interval until both are steady.
+    void DemChuteScene::run_to_steady(RunContext &ctx)
+    {
+      dem::DemSystem     &sys       = chute->system;
+      const std::size_t   steps_out = std::max<std::size_t>(1, std::size_t(std::round(c.output_interval * tau / dt)));
+      std::vector<double> ts, Us, kes;
+      double              next_snapshot = c.snapshot_interval;
+      Progress            progress("dem_chute to steady state", c.maximum_time, ctx.is_root());
+      const bool          steady = calibration::run_until_steady(
+        [&] {
+          sys.run(steps_out);
+          if (!sys.lost_particles().empty())
+            throw NumericalFailure("dem_chute: particle " + std::to_string(sys.lost_particles().front()) +
+                                   " left the box (the layer is not confined: inclination too steep?)");
+          const dem::FlowState f = record_series_row().flow;
+          const double         t = sys.time() / tau;
+          ts.push_back(sys.time());
+          Us.push_back(f.mean_velocity);
+          kes.push_back(f.kinetic_energy);
+          progress.update(t, "U = " + fmt(f.mean_velocity) + " m/s, KE/m = " + fmt(f.kinetic_energy) + " m^2/s^2");
+          if (c.snapshot_interval > 0 && t >= next_snapshot)
+            {
+              snapshot(ctx);
+              next_snapshot += c.snapshot_interval;
+            }
+          return t;
+        },
+        [&] {
+          su = calibration::detect_steady_state(ts, Us);
+          sk = calibration::detect_steady_state(ts, kes);
+          return su.steady && sk.steady;
+        },
+        {c.minimum_time, c.check_interval, c.maximum_time});
+      if (!steady)
+        {
+          if (ctx.is_root())
+            series_table.write_csv(ctx.path("dem-chute-series.csv"));
+          throw NumericalFailure("dem_chute: no steady state within the time limit (Maximum time = " +
+                                 fmt(c.maximum_time) + " sqrt(d/g) = " + fmt(c.maximum_time * tau) +
+                                 " s; an accelerating layer has none). Diagnostics:\n  mean velocity: " +
+                                 su.diagnostics + "\n  kinetic energy: " + sk.diagnostics + "\n  " +
+                                 layering_text(layering_now()) +
+                                 ": a bulk order that grows over the series (dem-chute-series.csv, "
+                                 "layering_bulk) means the flow is ordering into layers that slide on "
+                                 "one another, which an ordered base favours (DEM chute/Base = random)");
+        }
+      progress.finish("steady: U = " + fmt(su.mean) + " +- " + fmt(su.standard_error, 2) + " m/s");
+      t_steady = std::max(su.start_time, sk.start_time);
+      t_detect = sys.time();
       ctx.log() << "  steady from t = " << fmt(t_steady / tau) << " sqrt(d/g) (detected at "
                 << fmt(t_detect / tau) << "): U = " << fmt(su.mean) << " +- " << fmt(su.standard_error, 2)
                 << " m/s\n";
+    }
 
-      // --- time-averaged CG z-profiles over the averaging window.
-      double z_top = 0;
-      for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.moving(i))
-          z_top = std::max(z_top, p.x[i].z());
-      const double z_lo = z_base - 0.5 * d, z_hi = z_top + 3.0 * d;
-      cg::CoarseGrainingOptions o;
-      o.kernel            = cg::KernelType::gaussian;
-      o.width             = c.cg_width * d;
-      o.velocity_gradient = true;
-      const int n_points  = 1 + int(std::ceil((z_hi - z_lo) / (0.25 * d)));
-      const cg::CoarseGrainer grainer(o, cg::EvaluationSet::profile(2, z_lo, z_hi, n_points));
-      cg::TimeAverage         avg(std::size_t(n_points), 3, true);
-      std::vector<double>     t_avg, U_avg; // mean velocity over the averaging window
+    /// Time-averaged CG z-profiles over the averaging window.
+    void DemChuteScene::average(RunContext &ctx)
+    {
+      dem::DemSystem &sys = chute->system;
+      grainer.emplace(calibration::chute_profile_grainer(sys.particles(), z_base, d, c.cg_width * d));
+      avg.emplace(grainer->evaluation_set().points.size(), 3, true);
       const std::size_t steps_avg = std::max<std::size_t>(1, std::size_t(std::round(c.averaging_interval * tau / dt)));
       const std::size_t n_frames  = std::max<std::size_t>(2, std::size_t(std::round(c.averaging_time / c.averaging_interval)));
-      std::vector<double>     layering_base_avg, layering_bulk_avg;
-      phase = "averaging";
-      try
+      Progress progress("dem_chute averaging", double(n_frames), ctx.is_root());
+      for (std::size_t k = 0; k < n_frames; ++k)
         {
-          Progress progress("dem_chute averaging", double(n_frames), ctx.is_root());
-          for (std::size_t k = 0; k < n_frames; ++k)
-            {
-              sys.run(steps_avg);
-              if (!sys.lost_particles().empty())
-                throw NumericalFailure("dem_chute: particle " + std::to_string(sys.lost_particles().front()) +
-                                       " left the box while averaging");
-              avg.add(grainer.evaluate(calibration::dem_snapshot(sys)), sys.time());
-              double U, ke;
-              mean_state(U, ke);
-              const auto lay = layering_now();
-              series_table.add_row({sys.time(), sys.time() / tau, U, ke, lay[0].order, lay[1].order});
-              t_avg.push_back(sys.time());
-              U_avg.push_back(U);
-              layering_base_avg.push_back(lay[0].order);
-              layering_bulk_avg.push_back(lay[1].order);
-              progress.update(double(k + 1), "U = " + fmt(U) + " m/s");
-            }
-          progress.finish();
+          sys.run(steps_avg);
+          if (!sys.lost_particles().empty())
+            throw NumericalFailure("dem_chute: particle " + std::to_string(sys.lost_particles().front()) +
+                                   " left the box while averaging");
+          avg->add(grainer->evaluate(calibration::dem_snapshot(sys)), sys.time());
+          const SeriesRow row = record_series_row();
+          const double    U   = row.flow.mean_velocity;
+          t_avg.push_back(sys.time());
+          U_avg.push_back(U);
+          layering_base_avg.push_back(row.layering[0].order);
+          layering_bulk_avg.push_back(row.layering[1].order);
+          progress.update(double(k + 1), "U = " + fmt(U) + " m/s");
         }
-      catch (const Interrupted &)
-        {
-          write_interrupted();
-          throw;
-        }
-      snapshot();
+      progress.finish();
+    }
 
+    /// The averaged profiles: bulk φ and free surface, bulk friction and I,
+    /// the Bagnold fit, the continuum chute of the same depth and φ_b.
+    void DemChuteScene::analyse()
+    {
       // Residual acceleration over the averaging window, two ways: the
-      // least-squares slope of U(t), and the momentum balance of the profiles,
-      // dU/dt = g cosθ (tanθ − τ/σ_zz) (zero in steady uniform flow).
-      const double acceleration = analysis::fit_line(t_avg, U_avg).slope;
+      // least-squares slope of U(t) here, and the momentum balance of the
+      // profiles, dU/dt = g cosθ (tanθ − τ/σ_zz) (zero in steady uniform
+      // flow), in the summary.
+      acceleration = analysis::fit_line(t_avg, U_avg).slope;
 
-      // --- analysis of the averaged profiles
-      const auto  &pts = grainer.evaluation_set().points;
-      std::vector<double> z(pts.size()), phi(pts.size()), ux(pts.size()), szz(pts.size()), tau_xz(pts.size()),
-        P(pts.size()), dudz(pts.size());
-      const std::size_t c_phi = avg.column("phi"), c_u = avg.column("ux_m_per_s"), c_szz = avg.column("szz_Pa"),
-                        c_sxz = avg.column("sxz_Pa"), c_P = avg.column("P_Pa"),
-                        c_g = avg.column("dux_dz_per_s");
-      for (std::size_t k = 0; k < pts.size(); ++k)
-        {
-          z[k]      = pts[k].z();
-          phi[k]    = avg.mean(k, c_phi);
-          ux[k]     = avg.mean(k, c_u);
-          szz[k]    = avg.mean(k, c_szz);
-          // Compressive-positive σ, first index the force: the x-momentum balance
-          // is ∂_z σ_xz = ρ g sinθ, so τ = −σ_xz (not the symmetric part).
-          tau_xz[k] = -avg.mean(k, c_sxz);
-          P[k]      = avg.mean(k, c_P);
-          dudz[k]   = avg.mean(k, c_g);
-        }
-      // Bulk φ and free surface h (φ = φ_b/2), iterated from a mass-based guess.
-      double h = z_base + c.geometry.depth * d, phi_b = c.geometry.initial_solid_fraction;
-      const double mb = c.bulk_margin * d;
-      auto in_bulk = [&](double zz) { return zz >= z_base + mb && zz <= h - mb; };
-      for (int it = 0; it < 4; ++it)
-        {
-          double s = 0;
-          int    n = 0;
-          for (std::size_t k = 0; k < z.size(); ++k)
-            if (in_bulk(z[k]))
-              {
-                s += phi[k];
-                ++n;
-              }
-          if (n == 0)
-            throw NumericalFailure("dem_chute: no profile point in the bulk (flow depth " +
-                                   fmt((h - z_base) / d) + " d, Bulk margin " + fmt(c.bulk_margin) + " d)");
-          phi_b = s / n;
-          h     = crossing_from_above(z, phi, 0.5 * phi_b);
-        }
-      const double H = h - z_base;
+      profile = calibration::chute_profile(*grainer, *avg);
+      // h (φ = φ_b/2) iterated from a mass-based guess.
+      surface = calibration::chute_free_surface(profile, z_base, c.bulk_margin * d, z_base + c.geometry.depth * d,
+                                                c.geometry.initial_solid_fraction);
+      if (!surface.found)
+        throw NumericalFailure("dem_chute: no profile point in the bulk (flow depth " +
+                               fmt((surface.height - z_base) / d) + " d, Bulk margin " + fmt(c.bulk_margin) + " d)");
+      const double h = surface.height, phi_b = surface.solid_fraction;
+      H              = h - z_base;
+      // Local μ and I with P = tr σ/3 as in the shear-cell calibration.
+      bulk = calibration::chute_bulk(profile, surface, z_base, c.bulk_margin * d, d, rho_p, g, theta, law);
 
-      // Bulk friction τ/σ_zz (= tan θ in steady uniform flow), local μ and I
-      // with P = tr σ/3 as in the shear-cell calibration, hydrostatic check.
-      double mu_zz = 0, mu_P = 0, I_loc = 0, mu_res = 0, hydro_err = 0;
-      int    nb = 0;
-      for (std::size_t k = 0; k < z.size(); ++k)
-        if (in_bulk(z[k]))
-          {
-            const double I = std::abs(dudz[k]) * d / std::sqrt(P[k] / rho_p);
-            mu_zz += tau_xz[k] / szz[k];
-            mu_P += tau_xz[k] / P[k];
-            I_loc += I;
-            mu_res += tau_xz[k] / P[k] - law.friction(I);
-            const double hydro = rho_p * phi_b * g * std::cos(theta) * (h - z[k]);
-            hydro_err          = std::max(hydro_err, std::abs(szz[k] - hydro) / hydro);
-            ++nb;
-          }
-      mu_zz /= nb;
-      mu_P /= nb;
-      I_loc /= nb;
-      mu_res /= nb;
-
-      // Bagnold fit u = u_0 + A [1 − (1 − ζ)^{3/2}], ζ = (z − z_base)/H, over
-      // [z_base + fit margin, h − fit margin] (calibration/bagnold_fit.h).
-      const calibration::BagnoldFit fit =
-        calibration::fit_bagnold_profile(z, ux, z_base, H, z_base + c.fit_margin * d, h - c.fit_margin * d);
+      // Bagnold fit over [z_base + fit margin, h − fit margin].
+      fit = calibration::fit_bagnold_profile(profile.z, profile.velocity, z_base, H, z_base + c.fit_margin * d,
+                                             h - c.fit_margin * d);
       if (fit.n_points < 4)
         throw NumericalFailure("dem_chute: fewer than 4 profile points for the Bagnold fit");
       if (!fit.converged)
         throw NumericalFailure("dem_chute: the Bagnold fit did not converge (" + fit.reason + ")");
-      const double u0 = fit.slip, amp = fit.amplitude, u_surface = fit.surface_velocity;
-      const double res_max = fit.residual_max, res_rms = fit.residual_rms;
-      auto shape = [&](double zz) { return calibration::bagnold_shape(zz, z_base, H); };
-      const double I_fit = calibration::bagnold_inertial_number(amp, d, phi_b, g, theta, H);
+      I_fit = calibration::bagnold_inertial_number(fit.amplitude, d, phi_b, g, theta, H);
 
-      // The continuum μ(I) chute with the calibrated constants, same H and φ_b.
-      // The inputs are checked before the run; what the flow measured can
-      // still give no layer (no grains left, φ outside (0, 1)).
-      const auto continuum = [&] {
-        try
-          {
-            return continuum::BagnoldProfile(law, continuum::ChuteGeometry{H, theta, phi_b, g});
-          }
-        catch (const InputError &e)
-          {
-            throw NumericalFailure("dem_chute: the measured flow (depth H = " + fmt(H) + " m, bulk phi = " +
-                                   fmt(phi_b) + ") gives no continuum Bagnold profile: " + e.what());
-          }
-      }();
-      const double u_cont_surface = continuum.surface_velocity();
+      // The continuum μ(I) chute with the calibrated constants. The inputs
+      // are checked before the run; what the flow measured can still give
+      // no layer (no grains left, φ outside (0, 1)).
+      try
+        {
+          continuum_chute.emplace(law, continuum::ChuteGeometry{H, theta, phi_b, g});
+        }
+      catch (const InputError &e)
+        {
+          throw NumericalFailure("dem_chute: the measured flow (depth H = " + fmt(H) + " m, bulk phi = " +
+                                 fmt(phi_b) + ") gives no continuum Bagnold profile: " + e.what());
+        }
+    }
 
-      // --- outputs
-      io::Table profile({"z_m", "z_above_base_d", "phi", "ux_m_per_s", "ux_bagnold_fit_m_per_s",
-                         "ux_continuum_m_per_s", "szz_Pa", "szz_hydrostatic_Pa", "tau_Pa", "P_Pa",
-                         "dux_dz_per_s", "inertial_number", "friction_tau_over_P"});
+    void DemChuteScene::write_outputs(RunContext &ctx) const
+    {
+      const calibration::ChuteProfile &p = profile;
+      const double h = surface.height, phi_b = surface.solid_fraction;
+      io::Table    table({"z_m", "z_above_base_d", "phi", "ux_m_per_s", "ux_bagnold_fit_m_per_s",
+                          "ux_continuum_m_per_s", "szz_Pa", "szz_hydrostatic_Pa", "tau_Pa", "P_Pa",
+                          "dux_dz_per_s", "inertial_number", "friction_tau_over_P"});
       // Plotted DEM points: where there are grains (φ > 0.01); above the surface
       // the averaged u mixes frames with and without a particle in reach.
       std::vector<double> zd, u_fit_curve, u_cont_curve, hydro_curve, zd_dem, ux_dem, phi_dem, szz_dem, tau_dem;
-      for (std::size_t k = 0; k < z.size(); ++k)
+      for (std::size_t k = 0; k < p.z.size(); ++k)
         {
-          const double zeta  = z[k] - z_base;
+          const double zeta   = p.z[k] - z_base;
           const double inside = zeta >= 0 && zeta <= H;
-          const double ufit  = inside ? u0 + amp * shape(z[k]) : 0.0;
-          const double ucont = inside ? continuum.velocity(zeta) : 0.0;
-          const double hyd   = z[k] <= h ? rho_p * phi_b * g * std::cos(theta) * (h - z[k]) : 0.0;
-          const double I     = P[k] > 0 ? std::abs(dudz[k]) * d / std::sqrt(P[k] / rho_p) : 0.0;
-          profile.add_row({z[k], zeta / d, phi[k], ux[k], ufit, ucont, szz[k], hyd, tau_xz[k], P[k], dudz[k], I,
-                           P[k] > 0 ? tau_xz[k] / P[k] : 0.0});
-          if (phi[k] > 0.01)
+          const double ufit   = inside ? fit.slip + fit.amplitude * calibration::bagnold_shape(p.z[k], z_base, H) : 0.0;
+          const double ucont  = inside ? continuum_chute->velocity(zeta) : 0.0;
+          const double hyd    = p.z[k] <= h ? rho_p * phi_b * g * std::cos(theta) * (h - p.z[k]) : 0.0;
+          const double P      = p.pressure[k];
+          const double I      = P > 0 ? std::abs(p.shear_rate[k]) * d / std::sqrt(P / rho_p) : 0.0;
+          table.add_row({p.z[k], zeta / d, p.solid_fraction[k], p.velocity[k], ufit, ucont, p.normal_stress[k], hyd,
+                         p.shear_stress[k], P, p.shear_rate[k], I, P > 0 ? p.shear_stress[k] / P : 0.0});
+          if (p.solid_fraction[k] > 0.01)
             {
               zd_dem.push_back(zeta / d);
-              ux_dem.push_back(ux[k]);
-              phi_dem.push_back(phi[k]);
-              szz_dem.push_back(szz[k]);
-              tau_dem.push_back(tau_xz[k]);
+              ux_dem.push_back(p.velocity[k]);
+              phi_dem.push_back(p.solid_fraction[k]);
+              szz_dem.push_back(p.normal_stress[k]);
+              tau_dem.push_back(p.shear_stress[k]);
             }
           if (inside)
             {
@@ -515,35 +473,46 @@ namespace granular
               hydro_curve.push_back(hyd);
             }
         }
-      if (ctx.is_root())
-        {
-          profile.write_csv(ctx.path("dem-chute-profile.csv"));
-          cg::write_fields(ctx.path("dem-chute-cg.csv"), grainer, avg);
-          series_table.write_csv(ctx.path("dem-chute-series.csv"));
-          io::Plot pu("DEM chute, theta = " + fmt(c.geometry.inclination, 3) + " deg: velocity", "u_x [m/s]",
-                      "(z - z_base) / d");
-          pu.add({"DEM (CG, w = " + fmt(c.cg_width, 2) + " d)", ux_dem, zd_dem, "o"})
-            .add({"Bagnold fit u_0 + A[1-(1-z/h)^1.5]", u_fit_curve, zd, "-"})
-            .add({"continuum mu(I) (calibration.prm), I = " + fmt(continuum.inertial_number(), 3),
-                  u_cont_curve, zd, "--"});
-          pu.write_png(ctx.path("dem-chute-velocity.png"));
-          const std::vector<double> phi_line(zd.size(), phi_b),
-            phi_I(zd.size(), dilatancy->solid_fraction(continuum.inertial_number()));
-          io::Plot pp("DEM chute: solid fraction", "phi", "(z - z_base) / d");
-          pp.add({"DEM (CG)", phi_dem, zd_dem, "o"})
-            .add({"bulk phi = " + fmt(phi_b, 3), phi_line, zd, "-"})
-            .add({"continuum phi(I) (calibration.prm)", phi_I, zd, "--"});
-          pp.write_png(ctx.path("dem-chute-phi.png"));
-          io::Plot ps("DEM chute: stress", "stress [Pa]", "(z - z_base) / d");
-          ps.add({"sigma_zz (CG)", szz_dem, zd_dem, "o"})
-            .add({"tau = -sigma_xz (CG)", tau_dem, zd_dem, "s"})
-            .add({"rho_p phi g cos(theta) (h - z)", hydro_curve, zd, "-"});
-          ps.write_png(ctx.path("dem-chute-stress.png"));
-        }
+      if (!ctx.is_root())
+        return;
+      table.write_csv(ctx.path("dem-chute-profile.csv"));
+      cg::write_fields(ctx.path("dem-chute-cg.csv"), *grainer, *avg);
+      series_table.write_csv(ctx.path("dem-chute-series.csv"));
+      io::Plot pu("DEM chute, theta = " + fmt(c.geometry.inclination, 3) + " deg: velocity", "u_x [m/s]",
+                  "(z - z_base) / d");
+      pu.add({"DEM (CG, w = " + fmt(c.cg_width, 2) + " d)", ux_dem, zd_dem, "o"})
+        .add({"Bagnold fit u_0 + A[1-(1-z/h)^1.5]", u_fit_curve, zd, "-"})
+        .add({"continuum mu(I) (calibration.prm), I = " + fmt(continuum_chute->inertial_number(), 3), u_cont_curve, zd,
+              "--"});
+      pu.write_png(ctx.path("dem-chute-velocity.png"));
+      const std::vector<double> phi_line(zd.size(), phi_b),
+        phi_I(zd.size(), dilatancy->solid_fraction(continuum_chute->inertial_number()));
+      io::Plot pp("DEM chute: solid fraction", "phi", "(z - z_base) / d");
+      pp.add({"DEM (CG)", phi_dem, zd_dem, "o"})
+        .add({"bulk phi = " + fmt(phi_b, 3), phi_line, zd, "-"})
+        .add({"continuum phi(I) (calibration.prm)", phi_I, zd, "--"});
+      pp.write_png(ctx.path("dem-chute-phi.png"));
+      io::Plot ps("DEM chute: stress", "stress [Pa]", "(z - z_base) / d");
+      ps.add({"sigma_zz (CG)", szz_dem, zd_dem, "o"})
+        .add({"tau = -sigma_xz (CG)", tau_dem, zd_dem, "s"})
+        .add({"rho_p phi g cos(theta) (h - z)", hydro_curve, zd, "-"});
+      ps.write_png(ctx.path("dem-chute-stress.png"));
+    }
 
-      io::Json &s = ctx.summary();
-      s["n_spheres"]                  = double(n_mobile);
-      s["n_base_spheres"]             = double(n_base);
+    double mean_of(const std::vector<double> &x)
+    {
+      double m = 0;
+      for (const double v : x)
+        m += v / double(x.size());
+      return m;
+    }
+
+    void DemChuteScene::write_summary(RunContext &ctx) const
+    {
+      const double u_surface = fit.surface_velocity, u_cont_surface = continuum_chute->surface_velocity();
+      io::Json    &s = ctx.summary();
+      s["n_spheres"]                  = double(chute->n_mobile);
+      s["n_base_spheres"]             = double(chute->base.count);
       s["inclination_deg"]            = c.geometry.inclination;
       s["tan_inclination"]            = std::tan(theta);
       s["time_step_s"]                = dt;
@@ -552,58 +521,83 @@ namespace granular
       s["steady_detected_tau"]        = t_detect / tau;
       s["mean_velocity_m_per_s"]      = su.mean;
       s["mean_velocity_standard_error"] = su.standard_error;
-      s["averaging_frames"]           = double(avg.n_samples());
-      s["averaging_time_tau"]         = (avg.last_time() - avg.first_time()) / tau;
+      s["averaging_frames"]           = double(avg->n_samples());
+      s["averaging_time_tau"]         = (avg->last_time() - avg->first_time()) / tau;
       s["cg_width_d"]                 = c.cg_width;
       s["base_height_m"]              = z_base;
-      s["surface_height_m"]           = h;
+      s["surface_height_m"]           = surface.height;
       s["flow_depth_d"]               = H / d;
-      s["solid_fraction_bulk"]        = phi_b;
+      s["solid_fraction_bulk"]        = surface.solid_fraction;
       s["solid_fraction_thesis"]      = 0.55; // thesis Fig. 3.3 caption and Fig. 5.5b (LIGGGHTS, same set-up)
-      s["friction_tau_over_szz"]      = mu_zz;
+      s["friction_tau_over_szz"]      = bulk.friction_normal;
       s["acceleration_fit_m_per_s2"]  = acceleration;
-      s["acceleration_momentum_balance_m_per_s2"] = g * std::cos(theta) * (std::tan(theta) - mu_zz);
-      s["friction_tau_over_P"]        = mu_P;
-      s["inertial_number_local_bulk"] = I_loc;
-      s["mu_of_I_residual_bulk"]      = mu_res;
-      s["hydrostatic_error_max_relative"] = hydro_err;
-      s["bagnold_slip_m_per_s"]       = u0;
-      s["bagnold_amplitude_m_per_s"]  = amp;
+      s["acceleration_momentum_balance_m_per_s2"] = g * std::cos(theta) * (std::tan(theta) - bulk.friction_normal);
+      s["friction_tau_over_P"]        = bulk.friction_pressure;
+      s["inertial_number_local_bulk"] = bulk.inertial_number;
+      s["mu_of_I_residual_bulk"]      = bulk.friction_residual;
+      s["hydrostatic_error_max_relative"] = bulk.hydrostatic_error;
+      s["bagnold_slip_m_per_s"]       = fit.slip;
+      s["bagnold_amplitude_m_per_s"]  = fit.amplitude;
       s["surface_velocity_dem_m_per_s"] = u_surface;
       s["surface_velocity_over_sqrt_gd"] = u_surface / std::sqrt(g * d);
-      s["bagnold_residual_rms_relative"] = res_rms / u_surface;
-      s["bagnold_residual_max_relative"] = res_max / u_surface;
+      s["bagnold_residual_rms_relative"] = fit.residual_rms / u_surface;
+      s["bagnold_residual_max_relative"] = fit.residual_max / u_surface;
       s["inertial_number_bagnold_fit"] = I_fit;
       s["continuum_mu_s"]             = law.mu_s;
       s["continuum_mu_2"]             = law.mu_2;
       s["continuum_I_0"]              = law.I_0;
-      s["continuum_flowing"]          = continuum.flowing();
-      s["inertial_number_continuum"]  = continuum.inertial_number();
+      s["continuum_flowing"]          = continuum_chute->flowing();
+      s["inertial_number_continuum"]  = continuum_chute->inertial_number();
       s["surface_velocity_continuum_m_per_s"] = u_cont_surface;
       s["velocity_ratio_dem_to_continuum"] = u_cont_surface > 0 ? u_surface / u_cont_surface : 0.0;
-      s["solid_fraction_continuum"]   = dilatancy->solid_fraction(continuum.inertial_number());
+      s["solid_fraction_continuum"]   = dilatancy->solid_fraction(continuum_chute->inertial_number());
       s["snapshots"]                  = double(n_snapshots);
       s["base"]                       = c.geometry.base == dem::RoughBase::Kind::random ? "random" : "lattice";
-      s["base_coverage"]              = base_built.coverage;
-      auto mean_of = [](const std::vector<double> &x) {
-        double m = 0;
-        for (const double v : x)
-          m += v / double(x.size());
-        return m;
-      };
+      s["base_coverage"]              = chute->base.coverage;
       // Over the averaging window (dem/layering.h; docs/theory/dem.md §11).
       s["layering_order_base"]        = mean_of(layering_base_avg);
       s["layering_order_bulk"]        = mean_of(layering_bulk_avg);
       s["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
 
-      ctx.log() << "  flow depth " << fmt(H / d) << " d, bulk phi = " << fmt(phi_b) << ", tau/szz = " << fmt(mu_zz)
-                << " (tan theta = " << fmt(std::tan(theta)) << "), hydrostatic within " << fmt(100 * hydro_err, 2)
-                << " %\n  Bagnold fit: u_0 = " << fmt(u0) << " m/s, A = " << fmt(amp) << " m/s, rms residual "
-                << fmt(100 * res_rms / u_surface, 2) << " % of u_s, I = " << fmt(I_fit) << "\n  continuum mu(I): I = "
-                << fmt(continuum.inertial_number()) << ", u_s = " << fmt(u_cont_surface) << " m/s (DEM "
-                << fmt(u_surface) << " m/s); local DEM I = " << fmt(I_loc) << ", mu - mu_cal(I) = " << fmt(mu_res)
-                << "\n  layering order " << fmt(mean_of(layering_base_avg), 3) << " near the base, "
-                << fmt(mean_of(layering_bulk_avg), 3) << " in the bulk\n";
+      ctx.log() << "  flow depth " << fmt(H / d) << " d, bulk phi = " << fmt(surface.solid_fraction)
+                << ", tau/szz = " << fmt(bulk.friction_normal) << " (tan theta = " << fmt(std::tan(theta))
+                << "), hydrostatic within " << fmt(100 * bulk.hydrostatic_error, 2)
+                << " %\n  Bagnold fit: u_0 = " << fmt(fit.slip) << " m/s, A = " << fmt(fit.amplitude)
+                << " m/s, rms residual " << fmt(100 * fit.residual_rms / u_surface, 2) << " % of u_s, I = "
+                << fmt(I_fit) << "\n  continuum mu(I): I = " << fmt(continuum_chute->inertial_number())
+                << ", u_s = " << fmt(u_cont_surface) << " m/s (DEM " << fmt(u_surface)
+                << " m/s); local DEM I = " << fmt(bulk.inertial_number)
+                << ", mu - mu_cal(I) = " << fmt(bulk.friction_residual) << "\n  layering order "
+                << fmt(mean_of(layering_base_avg), 3) << " near the base, " << fmt(mean_of(layering_bulk_avg), 3)
+                << " in the bulk\n";
+    }
+
+    void DemChuteScene::write_interrupted(RunContext &ctx)
+    {
+      dem::DemSystem      &sys = chute->system;
+      const dem::FlowState f   = dem::mean_flow_state(sys.particles());
+      const auto           lay = layering_now();
+      io::Json            &s   = ctx.summary();
+      s["interrupted_during"]          = phase;
+      s["time_reached_tau"]            = sys.time() / tau;
+      s["steps"]                       = double(sys.step_count());
+      s["n_spheres"]                   = double(chute->n_mobile);
+      s["n_base_spheres"]              = double(chute->base.count);
+      s["base_coverage"]               = chute->base.coverage;
+      s["mean_velocity_last_m_per_s"]  = f.mean_velocity;
+      s["kinetic_energy_last_J_per_kg"] = f.kinetic_energy;
+      s["layering_order_base"]         = lay[0].order;
+      s["layering_order_bulk"]         = lay[1].order;
+      s["state_checkpoint"]            = "dem-chute-state.ckp";
+      if (ctx.is_root())
+        {
+          series_table.write_csv(ctx.path("dem-chute-series.csv"));
+          sys.save_checkpoint(ctx.path("dem-chute-state.ckp"), {{"time_tau", {sys.time() / tau}}});
+        }
+      snapshot(ctx);
+      ctx.log() << "dem_chute: stopped at t = " << fmt(sys.time() / tau) << " sqrt(d/g), U = "
+                << fmt(f.mean_velocity) << " m/s, " << layering_text(lay)
+                << "; series, snapshot and dem-chute-state.ckp written\n";
     }
   } // namespace
 

@@ -13,10 +13,12 @@
  * (parameters.h).
  */
 
+#include <granular/dem/layering.h>
 #include <granular/dem/material.h>
 #include <granular/dem/rough_base.h>
 #include <granular/dem/system.h>
 
+#include <array>
 #include <random>
 #include <vector>
 
@@ -65,6 +67,15 @@ namespace granular::dem
     double kinetic_energy = 0.0;
   };
   FlowState mean_flow_state(const ParticleSet &particles);
+
+  /**
+   * Layering (layering.h) of the flow along z, layer spacings 0.6–1.2 d
+   * (121 samples): [0] within `margin` [m] above the base z_base, [1] in
+   * the bulk above that up to `top` − margin. An ordered flow over an
+   * ordered base shows here while it fails to settle.
+   */
+  std::array<Layering, 2> chute_layering(const ParticleSet &particles, double z_base, double margin, double top,
+                                         double diameter);
 } // namespace granular::dem
 
 #endif
