@@ -8,20 +8,17 @@
 // (away from the walls) is coarse grained at every output step. Then the
 // μ(I) and φ(I) fits, calibration.prm and the plots
 // (docs/theory/calibration.md §10).
-#include <granular/analysis/linear_fit.h>
 #include <granular/calibration/calibration.h>
-#include <granular/calibration/dem_snapshot.h>
 #include <granular/calibration/report.h>
-#include <granular/cg/coarse_grainer.h>
+#include <granular/calibration/shear_cell_bulk.h>
 #include <granular/core/errors.h>
 #include <granular/core/interrupt.h>
 #include <granular/core/progress.h>
 #include <granular/core/run_context.h>
 #include <granular/core/scene.h>
-#include <granular/dem/bed.h>
 #include <granular/dem/parameters.h>
-#include <granular/dem/rough_base.h>
 #include <granular/dem/servo.h>
+#include <granular/dem/shear_cell.h>
 #include <granular/dem/system.h>
 #include <granular/io/csv.h>
 
@@ -32,7 +29,7 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
-#include <limits>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -43,6 +40,7 @@ namespace granular
     using dealii::ParameterHandler;
     namespace Patterns = dealii::Patterns;
     using dem::Vector3;
+
 
     struct CellSettings
     {
@@ -61,12 +59,11 @@ namespace granular
       double reference_shear_rate = 0, reference_pressure = 0; // 0: no reference state
     };
 
-    /// The bulk fields of one output step.
-    struct BulkState
-    {
-      double tau = 0, pressure = 0, phi = 0, shear_rate = 0;
-    };
+    const std::vector<std::string> series_columns{"time_s", "strain", "tau_Pa", "P_Pa", "phi",
+                                                  "shear_rate_per_s", "wall_gap_m", "wall_normal_stress_Pa"};
 
+    /// The phases of run(), in order: setup, compact, run_rate for each
+    /// inertial number, calibrate; write_interrupted on a signal.
     class DemShearCellScene : public Scene
     {
     public:
@@ -75,8 +72,49 @@ namespace granular
       void run(RunContext &ctx) override;
 
     private:
+      /// One rate's run to steady state.
+      struct RateRun
+      {
+        double                      I_target = 0, gamma = 0; ///< [-], [1/s]
+        std::size_t                 steps_per_output = 1;
+        double                      t0 = 0;                  ///< [s] start time
+        calibration::ShearCellSeries series;
+        calibration::SeriesAnalysis  analysis;
+        std::vector<double>          wall_stress;            ///< [Pa] per output
+        double                       V = 0;                  ///< [m/s] the imposed wall speed
+      };
+
+      void setup(RunContext &ctx);
+      void compact(RunContext &ctx);
+      void run_rate(RunContext &ctx, std::size_t r);
+      /// One output interval of `run`; returns the strain reached.
+      double advance(RateRun &run, Progress &progress);
+      /// The series analysis with the servo's check.
+      bool   is_steady(RateRun &run) const;
+      void   record_rate(RunContext &ctx, const RateRun &run, double seconds);
+      void   calibrate(RunContext &ctx);
+      void   write_interrupted(RunContext &ctx);
+      /// The grains and contact law, for calibration.prm.
+      std::string describe_grains() const;
+
       CellSettings       c;
       dem::DemParameters dem_prm; // the grains, contact law and integration (subsection DEM)
+
+      // setup()
+      double                        d = 0, rho_p = 0, A = 0, dt = 0;
+      double                        k_contact = 0; ///< [N/m] of a typical contact
+      std::optional<dem::ShearCell> cell;
+      std::optional<dem::LoadServo> servo;
+      std::chrono::steady_clock::time_point t_start;
+
+      // run_rate(): the rates done and the one being run (what the
+      // interrupted summary reports)
+      std::vector<calibration::SteadyShearSample> samples;
+      double      V_previous = 0; ///< [m/s] wall speed at the end of the previous rate
+      io::Json    rates = io::Json::array();
+      io::Table   table{series_columns};
+      std::size_t current_rate = 0;
+      std::string phase        = "compaction";
     };
 
     // The entries of the scene's own material subsection before it read the
@@ -250,39 +288,6 @@ namespace granular
                          std::to_string(0.6 * c.height) + " d)");
     }
 
-    /// Bulk τ = -σ_xz (symmetric part), P = tr σ / 3, φ, γ̇ = slope of u_x(z)
-    /// from a Gaussian z-profile over [z_lo, z_hi].
-    BulkState coarse_grain_bulk(const dem::DemSystem &sys, double z_lo, double z_hi, double width)
-    {
-      const int n = std::max(4, int(std::ceil((z_hi - z_lo) / (0.5 * width))) + 1);
-      cg::CoarseGrainingOptions o;
-      o.kernel = cg::KernelType::gaussian;
-      o.width  = width;
-      const cg::CoarseGrainer grainer(o, cg::EvaluationSet::profile(2, z_lo, z_hi, n));
-      const auto              fields = grainer.evaluate(calibration::dem_snapshot(sys));
-      const auto             &z      = grainer.evaluation_set().points;
-      BulkState               b;
-      std::vector<double>     zs, us;
-      for (std::size_t k = 0; k < fields.size(); ++k)
-        {
-          const Eigen::Matrix3d s = fields[k].stress();
-          b.tau += -0.5 * (s(0, 2) + s(2, 0));
-          b.pressure += fields[k].pressure(3);
-          b.phi += fields[k].solid_fraction;
-          zs.push_back(z[k].z());
-          us.push_back(fields[k].velocity.x());
-        }
-      const double m = double(fields.size());
-      b.tau /= m;
-      b.pressure /= m;
-      b.phi /= m;
-      // A non-finite velocity is left to the caller's check of tau and P.
-      b.shear_rate = std::all_of(us.begin(), us.end(), [](double u) { return std::isfinite(u); })
-                       ? analysis::fit_line(zs, us).slope
-                       : std::numeric_limits<double>::quiet_NaN();
-      return b;
-    }
-
     std::string fmt(double x, int precision = 4)
     {
       std::ostringstream s;
@@ -292,88 +297,57 @@ namespace granular
 
     void DemShearCellScene::run(RunContext &ctx)
     {
+      setup(ctx);
+      // SIGINT/SIGTERM (core/interrupt.h): the series of the rate being run,
+      // the rates done, and the DEM state with the servo's velocity and the
+      // rate index (DemSystem::load_checkpoint reads it) go out before the
+      // driver marks the summary "interrupted".
+      try
+        {
+          compact(ctx);
+          for (std::size_t r = 0; r < c.inertial_numbers.size(); ++r)
+            run_rate(ctx, r);
+        }
+      catch (const Interrupted &)
+        {
+          write_interrupted(ctx);
+          throw;
+        }
+      calibrate(ctx);
+    }
+
+    /// The cell (dem/shear_cell.h): glued bottom layer at z ~ 0, loose
+    /// lattice, glued top layer; the servo that holds the top wall at P A.
+    void DemShearCellScene::setup(RunContext &ctx)
+    {
+      const dem::Material &material = dem_prm.species[0];
+      d     = dem_prm.sizes[0].diameter;
+      rho_p = material.density;
+      A     = c.length_x * d * (c.length_y * d);
+      std::mt19937_64 rng(c.seed);
+      // Hertz: the tangent stiffness at the overlap that carries F = P d².
+      k_contact = dem::typical_contact_stiffness(dem_prm.model, material, dem_prm.springs, d, c.pressure * d * d);
+      cell.emplace(dem::build_shear_cell({c.length_x, c.length_y, c.height, c.wall_roughness}, dem_prm.species,
+                                         dem_prm.sizes[0], dem_prm.springs, dem_prm.model, dem_prm.settings,
+                                         std::sqrt(c.pressure / rho_p), rng));
+      const double M = c.wall_mass_factor * cell->top_mass;
+      const double K = k_contact * A / (d * c.height * d);
+      servo.emplace(dem::ServoSettings{c.pressure * A, M, dem::servo_damping(K, M, c.damping_ratio)});
+      dt = cell->system.time_step();
+      ctx.log() << "dem_shear_cell: " << cell->n_mobile << " mobile spheres, 2 x " << cell->n_wall
+                << " glued wall spheres, " << (dem_prm.model.normal == "hooke" ? "lsd" : "hertz")
+                << ", dt = " << dt << " s, k_n/(P d) = " << k_contact / (c.pressure * d) << "\n";
+      t_start = std::chrono::steady_clock::now();
+    }
+
+    std::string DemShearCellScene::describe_grains() const
+    {
       const dem::Material            &material = dem_prm.species[0];
       const dem::SpringCoefficients  &springs  = dem_prm.springs;
       const dem::ContactModelKeywords &law     = dem_prm.model;
-      const double d = dem_prm.sizes[0].diameter, polydispersity = dem_prm.sizes[0].polydispersity;
-      const double rho_p = material.density;
-      const double Lx = c.length_x * d, Ly = c.length_y * d, A = Lx * Ly;
-      const double d_max = d * (1.0 + polydispersity);
-      std::mt19937_64 rng(c.seed);
-      std::uniform_real_distribution<double> unit(-1.0, 1.0);
-
-      // --- geometry: glued bottom layer at z ~ 0, loose lattice, glued top layer
-      dem::Domain box;
-      box.lo       = Vector3(0, 0, -2.0 * d);
-      box.hi       = Vector3(Lx, Ly, 3.0 * c.height * d + 4.0 * d);
-      box.periodic = {{true, true, false}};
-      const bool        lsd         = law.normal == "hooke";
-      const std::string contact_law = lsd ? "lsd" : "hertz";
-      // Normal stiffness of a typical contact: k_n for LSD; for Hertz the tangent
-      // stiffness dF/dδ at the overlap that carries F = P d²: 2 Y* sqrt(R* δ) with
-      // Y* = E/(2(1 − ν²)) and R* = d/4 for two spheres of the mean size
-      // (hertz/material), 3/2 K_n sqrt(δ) for the tabulated constant (hertz).
-      double k_contact = springs.k_n;
-      if (law.normal == "hertz/material")
-        {
-          const double Y = material.youngs_modulus / (2.0 * (1.0 - material.poisson_ratio * material.poisson_ratio));
-          const double R = 0.25 * d, F = c.pressure * d * d;
-          const double delta = std::pow(3.0 * F / (4.0 * Y * std::sqrt(R)), 2.0 / 3.0);
-          k_contact = 2.0 * Y * std::sqrt(R * delta);
-        }
-      else if (law.normal == "hertz")
-        k_contact = 1.5 * springs.K_n * std::sqrt(std::pow(c.pressure * d * d / springs.K_n, 2.0 / 3.0));
-      dem::DemSystem sys(box, dem_prm.species, springs, law, dem_prm.settings);
-
-      const int nwx = std::max(1, int(std::round(c.length_x))), nwy = std::max(1, int(std::round(c.length_y)));
-      auto add_wall_layer = [&](double z0) {
-        return dem::add_staggered_glued_layer(sys, box.lo, box.hi, nwx, nwy, z0, 0.5 * d,
-                                              c.wall_roughness * d, 0, rng);
-      };
-      add_wall_layer(0.0);
-      const int    nmx = std::max(1, int(std::floor(Lx / (1.05 * d_max))));
-      const int    nmy = std::max(1, int(std::floor(Ly / (1.05 * d_max))));
-      const double sz  = 1.05 * d_max;
-      const int    nmz = std::max(2, int(std::round(c.height * d / sz)));
-      const double z_first = (0.5 + c.wall_roughness) * d + 0.5 * d_max + 0.05 * d;
-      dem::LooseLattice lattice; // dem/bed.h: nmx x nmy sites per layer, sz apart
-      lattice.lo      = Vector3(0, 0, z_first);
-      lattice.hi      = Vector3(Lx, Ly, 0);
-      lattice.spacing = sz;
-      for (const Vector3 &site : lattice.sites(std::size_t(nmx * nmy * nmz)))
-        {
-          const double  r = 0.5 * d * (1.0 + polydispersity * unit(rng));
-          const Vector3 v = 0.01 * std::sqrt(c.pressure / rho_p) * Vector3(unit(rng), unit(rng), unit(rng));
-          sys.add_particle(0, r, site, v);
-        }
-      const double z_top0 = z_first + (nmz - 1) * sz + 0.5 * d_max + (0.5 + c.wall_roughness) * d + 0.05 * d;
-      const auto   top_members = add_wall_layer(z_top0);
-      const std::size_t top      = sys.add_glued_group(top_members);
-      const std::size_t n_mobile = std::size_t(nmx * nmy * nmz);
-
-      auto wall_z = [&](std::size_t first, std::size_t count) {
-        double z = 0;
-        for (std::size_t k = 0; k < count; ++k)
-          z += sys.particles().x[first + k].z();
-        return z / double(count);
-      };
-      const std::size_t n_wall = std::size_t(nwx * nwy);
-      const std::size_t first_top = top_members.front();
-      const double      z_bottom  = wall_z(0, n_wall);
-
-      double wall_mass = 0;
-      for (const auto i : top_members)
-        wall_mass += sys.particles().mass[i];
-      const double M = c.wall_mass_factor * wall_mass;
-      const double K = k_contact * A / (d * c.height * d);
-      dem::LoadServo servo({c.pressure * A, M, dem::servo_damping(K, M, c.damping_ratio)});
-      const double dt = sys.time_step();
-
-      const calibration::GrainProperties grains{d, rho_p}; // mean diameter of d(1 ± p)
-      const double shear_rate_unit = std::sqrt(c.pressure / rho_p) / d;
       std::ostringstream source;
       const std::string  keywords = law.normal + "/" + law.damping + "/" + law.tangential + "/" + law.friction;
-      if (lsd)
+      if (law.normal == "hooke")
         source << "dem_shear_cell: LSD (" << keywords << "), e = " << material.restitution
                << ", mu_p = " << material.friction << ", k_n = " << springs.k_n
                << " N/m, k_t/k_n = " << fmt(springs.k_t / springs.k_n) << ", d = ";
@@ -384,209 +358,173 @@ namespace granular
       else
         source << "dem_shear_cell: Hertz (" << keywords << "), K_n = " << springs.K_n
                << " N/m^1.5, e = " << material.restitution << ", mu_p = " << material.friction << ", d = ";
-      source << d << " m +- " << polydispersity << " d, rho_p = " << rho_p
+      source << d << " m +- " << dem_prm.sizes[0].polydispersity << " d, rho_p = " << rho_p
              << " kg/m^3, P = " << c.pressure << " Pa, cell " << c.length_x << " x " << c.length_y
-             << " d, " << n_mobile << " spheres between rough walls, Gaussian CG z-profile w = "
+             << " d, " << cell->n_mobile << " spheres between rough walls, Gaussian CG z-profile w = "
              << c.cg_width << " d over the bulk " << c.wall_margin << " d from the walls";
+      return source.str();
+    }
 
-      ctx.log() << "dem_shear_cell: " << n_mobile << " mobile spheres, 2 x " << n_wall
-                << " glued wall spheres, " << contact_law << ", dt = " << dt << " s, k_n/(P d) = "
-                << k_contact / (c.pressure * d) << "\n";
-
-      std::vector<calibration::SteadyShearSample> samples;
-      double V_previous = 0; // wall speed at the end of the previous rate [m/s]
-      io::Json rates = io::Json::array();
-      const auto t_start = std::chrono::steady_clock::now();
-
-      // SIGINT/SIGTERM (core/interrupt.h): the series of the rate being run,
-      // the rates done, and the DEM state with the servo's velocity and the
-      // rate index (DemSystem::load_checkpoint reads it) go out before the
-      // driver marks the summary "interrupted".
-      // The series of the rate being run lives out here: the handler runs
-      // after the loop's locals are gone.
-      const std::vector<std::string> series_columns{"time_s", "strain", "tau_Pa", "P_Pa", "phi",
-                                                    "shear_rate_per_s", "wall_gap_m", "wall_normal_stress_Pa"};
-      io::Table   table(series_columns);
-      std::size_t current_rate = 0;
-      std::string phase        = "compaction";
-      auto             write_interrupted = [&] {
-        io::Json &summary                 = ctx.summary();
-        summary["interrupted_during"]     = phase;
-        summary["rates"]                  = rates;
-        summary["rates_done"]             = double(samples.size());
-        summary["n_mobile_spheres"]       = double(n_mobile);
-        summary["time_step_s"]            = dt;
-        summary["time_reached_s"]         = sys.time();
-        summary["steps"]                  = double(sys.step_count());
-        summary["state_checkpoint"]       = "dem-shear-cell-state.ckp";
-        if (!ctx.is_root())
-          return;
-        if (table.n_rows() > 0)
-          table.write_csv(ctx.path("shear_cell_series_" + std::to_string(current_rate) + ".csv"));
-        sys.save_checkpoint(ctx.path("dem-shear-cell-state.ckp"),
-                            {{"rate_index", {double(current_rate)}},
-                             {"servo_velocity", {servo.velocity()}},
-                             {"previous_wall_speed", {V_previous}}});
-        ctx.log() << "dem_shear_cell: stopped during " << phase << " at t = " << fmt(sys.time()) << " s after "
-                  << samples.size() << " of " << c.inertial_numbers.size()
-                  << " rates; series and dem-shear-cell-state.ckp written\n";
-      };
-      try
+    /// Compaction without shear: the servo presses the loose lattice down
+    /// until the wall force matches P A and the gap stops changing.
+    void DemShearCellScene::compact(RunContext &ctx)
+    {
+      dem::DemSystem   &sys        = cell->system;
+      const double      t_p        = d * std::sqrt(rho_p / c.pressure); // inertial time
+      const std::size_t n_chunk    = std::max<std::size_t>(1, std::size_t(std::round(t_p / dt)));
+      const std::size_t max_chunks = 20000;
+      Progress          progress("dem_shear_cell compaction", 1.0, ctx.is_root());
+      double            gap_old = cell->gap();
+      std::size_t       chunk = 0, quiet = 0;
+      for (; chunk < max_chunks && quiet < 5; ++chunk)
         {
-          // --- compaction without shear: the servo presses the loose lattice down
-          // until the wall force matches P A and the gap stops changing.
-          {
-            const double      t_p     = d * std::sqrt(rho_p / c.pressure); // inertial time
-            const std::size_t n_chunk = std::max<std::size_t>(1, std::size_t(std::round(t_p / dt)));
-            const std::size_t max_chunks = 20000;
-            Progress progress("dem_shear_cell compaction", 1.0, ctx.is_root());
-            double   gap_old = wall_z(first_top, n_wall) - z_bottom;
-            std::size_t chunk = 0, quiet = 0;
-            for (; chunk < max_chunks && quiet < 5; ++chunk)
-              {
-                double f_mean = 0;
-                for (std::size_t s = 0; s < n_chunk; ++s)
-                  {
-                    sys.step();
-                    const double f = sys.group_force(top).z();
-                    f_mean += f / double(n_chunk);
-                    sys.set_group_velocity(top, Vector3(0, 0, servo.update(f, dt)));
-                  }
-                const double gap = wall_z(first_top, n_wall) - z_bottom;
-                const bool   settled =
-                  std::abs(gap - gap_old) < 1e-3 * d && std::abs(f_mean / (c.pressure * A) - 1.0) < 0.05;
-                quiet   = settled ? quiet + 1 : 0;
-                gap_old = gap;
-                progress.update(0.0, "t = " + fmt(sys.time()) + " s, gap " + fmt(gap / d) +
-                                       " d, wall force / PA " + fmt(f_mean / (c.pressure * A)));
-              }
-            if (quiet < 5)
-              throw NumericalFailure("dem_shear_cell: the packing did not settle under P within " +
-                                     fmt(double(max_chunks) * t_p) + " s (gap " + fmt(gap_old / d) + " d)");
-            progress.finish("gap " + fmt(gap_old / d) + " d after " + fmt(sys.time()) + " s");
-          }
-
-          for (std::size_t r = 0; r < c.inertial_numbers.size(); ++r)
+          double f_mean = 0;
+          for (std::size_t s = 0; s < n_chunk; ++s)
             {
-              const double I_target = c.inertial_numbers[r];
-              const double gamma    = I_target * shear_rate_unit;
-              const double steps_per_output_d = c.strain_per_output / (gamma * dt);
-              const std::size_t steps_per_output = std::max<std::size_t>(1, std::size_t(std::round(steps_per_output_d)));
-              const auto   rate_start = std::chrono::steady_clock::now();
-              const double t0 = sys.time();
-              calibration::ShearCellSeries series;
-              series.label = "I = " + fmt(I_target, 3);
-              table        = io::Table(series_columns);
-              current_rate = r;
-              phase         = "rate " + std::to_string(r) + " (" + series.label + ")";
-              Progress progress("dem_shear_cell " + series.label, c.maximum_strain, ctx.is_root());
-              calibration::SeriesAnalysis analysis;
-              std::vector<double>         wall_stress;
-              double V = 0;
-              const bool steady = calibration::run_until_steady(
-                [&] {
-                  // Wall velocity: the imposed γ̇ times the current wall gap, reached by a
-                  // linear ramp from the previous rate's over Ramp strain (default 0.1; an impulsive
-                  // start at I ~ 1 crushes the first layer: overlap explosion).
-                  const double gap = wall_z(first_top, n_wall) - z_bottom;
-                  V = gamma * gap;
-                  double f_wall = 0; // mean wall force over the output interval
-                  for (std::size_t s = 0; s < steps_per_output; ++s)
-                    {
-                      sys.step();
-                      const double f    = sys.group_force(top).z();
-                      const double ramp = std::min(1.0, gamma * (sys.time() - t0) / c.ramp_strain);
-                      f_wall += f / double(steps_per_output);
-                      sys.set_group_velocity(top, Vector3(V_previous + ramp * (V - V_previous), 0,
-                                                          servo.update(f, dt)));
-                    }
-                  wall_stress.push_back(f_wall / A);
-                  const double z_t = wall_z(first_top, n_wall);
-                  const BulkState b = coarse_grain_bulk(sys, z_bottom + c.wall_margin * d,
-                                                        z_t - c.wall_margin * d, c.cg_width * d);
-                  const double t      = sys.time() - t0;
-                  const double strain = gamma * t;
-                  if (!(b.pressure > 0.0) || !std::isfinite(b.tau))
-                    throw NumericalFailure("dem_shear_cell " + series.label + ": bulk pressure " +
-                                           std::to_string(b.pressure) + " Pa at strain " +
-                                           std::to_string(strain) + " (the packing lost contact)");
-                  series.time.push_back(t);
-                  series.shear_stress.push_back(b.tau);
-                  series.pressure.push_back(b.pressure);
-                  series.solid_fraction.push_back(b.phi);
-                  series.shear_rate.push_back(std::max(0.0, b.shear_rate));
-                  table.add_row({t, strain, b.tau, b.pressure, b.phi, b.shear_rate, z_t - z_bottom,
-                                 wall_stress.back()});
-                  progress.update(strain, "step " + std::to_string(sys.step_count()) + ", gap " +
-                                            fmt((z_t - z_bottom) / d) + " d, phi " + fmt(b.phi) +
-                                            ", mu " + fmt(b.tau / b.pressure));
-                  return strain;
-                },
-                [&] {
-                  analysis = calibration::analyse_shear_cell_series(series, grains);
-                  if (analysis.steady)
-                    {
-                      // The servo must have caught up: the mean wall stress over the
-                      // window equals P within the tolerance plus 3 batch-means SEs
-                      // (collisional flows at large I have a very noisy wall force).
-                      const calibration::BatchMeans wall = calibration::batch_means(
-                        wall_stress, analysis.start_index, wall_stress.size(), 20);
-                      const double mean = wall.mean, se = wall.standard_error;
-                      if (std::abs(mean - c.pressure) <= c.pressure_tolerance * c.pressure + 3.0 * se)
-                        return true;
-                      analysis.steady = false;
-                      analysis.diagnostics += "wall normal stress: mean " + fmt(mean) + " +- " +
-                                              fmt(se, 2) + " Pa over the window, not within " +
-                                              fmt(c.pressure_tolerance) + " P + 3 SE of P = " +
-                                              fmt(c.pressure) + " Pa (servo still moving)\n";
-                    }
-                  return false;
-                },
-                {c.minimum_strain, c.check_interval, c.maximum_strain});
-              if (!steady)
-                {
-                  if (ctx.is_root())
-                    table.write_csv(ctx.path("shear_cell_series_" + std::to_string(r) + ".csv"));
-                  throw NumericalFailure(
-                    "dem_shear_cell " + series.label + ": no steady state within the time limit "
-                    "(Maximum strain = " + fmt(c.maximum_strain) + ", t = " + fmt(sys.time() - t0) +
-                    " s). Diagnostics:\n" + analysis.diagnostics);
-                }
-              const double seconds =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - rate_start).count();
-              progress.finish("steady after strain " + fmt(gamma * (sys.time() - t0)));
-              if (ctx.is_root())
-                table.write_csv(ctx.path("shear_cell_series_" + std::to_string(r) + ".csv"));
-              analysis.sample.label = series.label;
-              samples.push_back(analysis.sample);
-              V_previous = V;
-              const auto &s = analysis.sample;
-              ctx.log() << "  " << series.label << ": I = " << fmt(s.inertial_number.value) << ", mu = "
-                        << fmt(s.friction.value) << " +- " << fmt(s.friction.standard_error, 2)
-                        << ", phi = " << fmt(s.solid_fraction.value) << ", P = " << fmt(s.pressure.value)
-                        << " Pa, strain " << fmt(gamma * (sys.time() - t0)) << " in "
-                        << format_duration(seconds) << "\n";
-              io::Json row = io::Json::object();
-              row["target_inertial_number"]   = I_target;
-              row["inertial_number"]          = s.inertial_number.value;
-              row["friction"]                 = s.friction.value;
-              row["friction_standard_error"]  = s.friction.standard_error;
-              row["solid_fraction"]           = s.solid_fraction.value;
-              row["pressure_Pa"]              = s.pressure.value;
-              row["wall_speed_m_per_s"]       = V;
-              row["strain_run"]               = gamma * (sys.time() - t0);
-              row["steps"]                    = double(sys.step_count());
-              row["wall_time_s"]              = seconds;
-              rates.push_back(row);
+              sys.step();
+              const double f = sys.group_force(cell->top_group).z();
+              f_mean += f / double(n_chunk);
+              sys.set_group_velocity(cell->top_group, Vector3(0, 0, servo->update(f, dt)));
             }
+          const double gap = cell->gap();
+          const bool   settled =
+            std::abs(gap - gap_old) < 1e-3 * d && std::abs(f_mean / (c.pressure * A) - 1.0) < 0.05;
+          quiet   = settled ? quiet + 1 : 0;
+          gap_old = gap;
+          progress.update(0.0, "t = " + fmt(sys.time()) + " s, gap " + fmt(gap / d) + " d, wall force / PA " +
+                                 fmt(f_mean / (c.pressure * A)));
         }
-      catch (const Interrupted &)
-        {
-          write_interrupted();
-          throw;
-        }
+      if (quiet < 5)
+        throw NumericalFailure("dem_shear_cell: the packing did not settle under P within " +
+                               fmt(double(max_chunks) * t_p) + " s (gap " + fmt(gap_old / d) + " d)");
+      progress.finish("gap " + fmt(gap_old / d) + " d after " + fmt(sys.time()) + " s");
+    }
 
-      const calibration::CalibrationResult result = calibration::calibrate(samples, grains, source.str());
+    /// Rate r, started from the previous rate's steady state, until the
+    /// series analysis and the servo agree it is steady.
+    void DemShearCellScene::run_rate(RunContext &ctx, std::size_t r)
+    {
+      RateRun run;
+      run.I_target = c.inertial_numbers[r];
+      run.gamma    = run.I_target * (std::sqrt(c.pressure / rho_p) / d);
+      const double steps_per_output_d = c.strain_per_output / (run.gamma * dt);
+      run.steps_per_output = std::max<std::size_t>(1, std::size_t(std::round(steps_per_output_d)));
+      const auto rate_start = std::chrono::steady_clock::now();
+      run.t0           = cell->system.time();
+      run.series.label = "I = " + fmt(run.I_target, 3);
+      table            = io::Table(series_columns);
+      current_rate     = r;
+      phase            = "rate " + std::to_string(r) + " (" + run.series.label + ")";
+      Progress   progress("dem_shear_cell " + run.series.label, c.maximum_strain, ctx.is_root());
+      const bool steady = calibration::run_until_steady([&] { return advance(run, progress); },
+                                                        [&] { return is_steady(run); },
+                                                        {c.minimum_strain, c.check_interval, c.maximum_strain});
+      const std::string series_file = "shear_cell_series_" + std::to_string(r) + ".csv";
+      if (!steady)
+        {
+          if (ctx.is_root())
+            table.write_csv(ctx.path(series_file));
+          throw NumericalFailure("dem_shear_cell " + run.series.label + ": no steady state within the time limit "
+                                 "(Maximum strain = " + fmt(c.maximum_strain) + ", t = " +
+                                 fmt(cell->system.time() - run.t0) + " s). Diagnostics:\n" +
+                                 run.analysis.diagnostics);
+        }
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - rate_start).count();
+      progress.finish("steady after strain " + fmt(run.gamma * (cell->system.time() - run.t0)));
+      if (ctx.is_root())
+        table.write_csv(ctx.path(series_file));
+      record_rate(ctx, run, seconds);
+    }
+
+    double DemShearCellScene::advance(RateRun &run, Progress &progress)
+    {
+      dem::DemSystem &sys   = cell->system;
+      const double    gamma = run.gamma;
+      // Wall velocity: the imposed γ̇ times the current wall gap, reached by a
+      // linear ramp from the previous rate's over Ramp strain (default 0.1; an
+      // impulsive start at I ~ 1 crushes the first layer: overlap explosion).
+      run.V         = gamma * cell->gap();
+      double f_wall = 0; // mean wall force over the output interval
+      for (std::size_t s = 0; s < run.steps_per_output; ++s)
+        {
+          sys.step();
+          const double f    = sys.group_force(cell->top_group).z();
+          const double ramp = std::min(1.0, gamma * (sys.time() - run.t0) / c.ramp_strain);
+          f_wall += f / double(run.steps_per_output);
+          sys.set_group_velocity(cell->top_group,
+                                 Vector3(V_previous + ramp * (run.V - V_previous), 0, servo->update(f, dt)));
+        }
+      run.wall_stress.push_back(f_wall / A);
+      const double z_t = cell->top_height(), z_bottom = cell->z_bottom;
+      const calibration::BulkState b =
+        calibration::coarse_grain_bulk(sys, z_bottom + c.wall_margin * d, z_t - c.wall_margin * d, c.cg_width * d);
+      const double t      = sys.time() - run.t0;
+      const double strain = gamma * t;
+      if (!(b.pressure > 0.0) || !std::isfinite(b.tau))
+        throw NumericalFailure("dem_shear_cell " + run.series.label + ": bulk pressure " + std::to_string(b.pressure) +
+                               " Pa at strain " + std::to_string(strain) + " (the packing lost contact)");
+      calibration::ShearCellSeries &series = run.series;
+      series.time.push_back(t);
+      series.shear_stress.push_back(b.tau);
+      series.pressure.push_back(b.pressure);
+      series.solid_fraction.push_back(b.phi);
+      series.shear_rate.push_back(std::max(0.0, b.shear_rate));
+      table.add_row({t, strain, b.tau, b.pressure, b.phi, b.shear_rate, z_t - z_bottom, run.wall_stress.back()});
+      progress.update(strain, "step " + std::to_string(sys.step_count()) + ", gap " + fmt((z_t - z_bottom) / d) +
+                                " d, phi " + fmt(b.phi) + ", mu " + fmt(b.tau / b.pressure));
+      return strain;
+    }
+
+    bool DemShearCellScene::is_steady(RateRun &run) const
+    {
+      run.analysis = calibration::analyse_shear_cell_series(run.series, calibration::GrainProperties{d, rho_p});
+      if (!run.analysis.steady)
+        return false;
+      // The servo must have caught up: the mean wall stress over the window
+      // equals P within the tolerance plus 3 batch-means SEs (collisional
+      // flows at large I have a very noisy wall force).
+      const calibration::BatchMeans wall =
+        calibration::batch_means(run.wall_stress, run.analysis.start_index, run.wall_stress.size(), 20);
+      const double mean = wall.mean, se = wall.standard_error;
+      if (std::abs(mean - c.pressure) <= c.pressure_tolerance * c.pressure + 3.0 * se)
+        return true;
+      run.analysis.steady = false;
+      run.analysis.diagnostics += "wall normal stress: mean " + fmt(mean) + " +- " + fmt(se, 2) +
+                                  " Pa over the window, not within " + fmt(c.pressure_tolerance) +
+                                  " P + 3 SE of P = " + fmt(c.pressure) + " Pa (servo still moving)\n";
+      return false;
+    }
+
+    void DemShearCellScene::record_rate(RunContext &ctx, const RateRun &run, double seconds)
+    {
+      calibration::SteadyShearSample s = run.analysis.sample;
+      s.label                          = run.series.label;
+      samples.push_back(s);
+      V_previous            = run.V;
+      const double strain   = run.gamma * (cell->system.time() - run.t0);
+      ctx.log() << "  " << run.series.label << ": I = " << fmt(s.inertial_number.value) << ", mu = "
+                << fmt(s.friction.value) << " +- " << fmt(s.friction.standard_error, 2)
+                << ", phi = " << fmt(s.solid_fraction.value) << ", P = " << fmt(s.pressure.value)
+                << " Pa, strain " << fmt(strain) << " in " << format_duration(seconds) << "\n";
+      io::Json row = io::Json::object();
+      row["target_inertial_number"]   = run.I_target;
+      row["inertial_number"]          = s.inertial_number.value;
+      row["friction"]                 = s.friction.value;
+      row["friction_standard_error"]  = s.friction.standard_error;
+      row["solid_fraction"]           = s.solid_fraction.value;
+      row["pressure_Pa"]              = s.pressure.value;
+      row["wall_speed_m_per_s"]       = run.V;
+      row["strain_run"]               = strain;
+      row["steps"]                    = double(cell->system.step_count());
+      row["wall_time_s"]              = seconds;
+      rates.push_back(row);
+    }
+
+    /// The μ(I) and φ(I) fits, calibration.prm and the plots.
+    void DemShearCellScene::calibrate(RunContext &ctx)
+    {
+      const calibration::GrainProperties   grains{d, rho_p}; // mean diameter of d(1 ± p)
+      const calibration::CalibrationResult result = calibration::calibrate(samples, grains, describe_grains());
       calibration::FragmentOptions          fo;
       if (c.reference_shear_rate > 0.0)
         fo.reference = calibration::ReferenceState{c.reference_shear_rate, c.reference_pressure};
@@ -595,10 +533,10 @@ namespace granular
       for (const auto &[key, value] : cal.members())
         summary[key] = value;
       summary["rates"]            = rates;
-      summary["n_mobile_spheres"] = double(n_mobile);
+      summary["n_mobile_spheres"] = double(cell->n_mobile);
       summary["time_step_s"]      = dt;
       summary["stiffness_number"] = k_contact / (c.pressure * d); // Hertz: tangent k at F = P d²
-      summary["contact_law"]      = contact_law;
+      summary["contact_law"]      = dem_prm.model.normal == "hooke" ? "lsd" : "hertz";
       summary["imposed_pressure_Pa"] = c.pressure;
       summary["dem_wall_time_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
@@ -608,6 +546,30 @@ namespace granular
                 << fmt(cal.at("mu_2").as_number()) << ", I_0 = " << fmt(cal.at("I_0").as_number())
                 << ", phi_max = " << fmt(cal.at("phi_max").as_number()) << " (95 % CIs in summary.json)\n"
                 << "  calibration.prm: " << ctx.path("calibration.prm").string() << "\n";
+    }
+
+    void DemShearCellScene::write_interrupted(RunContext &ctx)
+    {
+      io::Json &summary                 = ctx.summary();
+      summary["interrupted_during"]     = phase;
+      summary["rates"]                  = rates;
+      summary["rates_done"]             = double(samples.size());
+      summary["n_mobile_spheres"]       = double(cell->n_mobile);
+      summary["time_step_s"]            = dt;
+      summary["time_reached_s"]         = cell->system.time();
+      summary["steps"]                  = double(cell->system.step_count());
+      summary["state_checkpoint"]       = "dem-shear-cell-state.ckp";
+      if (!ctx.is_root())
+        return;
+      if (table.n_rows() > 0)
+        table.write_csv(ctx.path("shear_cell_series_" + std::to_string(current_rate) + ".csv"));
+      cell->system.save_checkpoint(ctx.path("dem-shear-cell-state.ckp"),
+                                   {{"rate_index", {double(current_rate)}},
+                                    {"servo_velocity", {servo->velocity()}},
+                                    {"previous_wall_speed", {V_previous}}});
+      ctx.log() << "dem_shear_cell: stopped during " << phase << " at t = " << fmt(cell->system.time())
+                << " s after " << samples.size() << " of " << c.inertial_numbers.size()
+                << " rates; series and dem-shear-cell-state.ckp written\n";
     }
   } // namespace
 
