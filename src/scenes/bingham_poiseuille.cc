@@ -39,6 +39,9 @@ namespace granular
     using dealii::ParameterHandler;
     namespace Patterns = dealii::Patterns;
 
+    /// The phases of run(): solve once per (mesh, ε), then write_study
+    /// (orders, table, summary) and write_profile (fields, the last run's
+    /// profile against the plug solution).
     class BinghamPoiseuilleScene : public Scene
     {
     public:
@@ -47,6 +50,19 @@ namespace granular
       void run(RunContext &ctx) override;
 
     private:
+      struct Result
+      {
+        double eps = 0, h = 0, l2 = 0, max = 0, wall = 0;
+        unsigned int cells = 0;
+        unsigned long dofs = 0;
+        continuum::SolveReport report;
+      };
+
+      /// The run on mesh m (cells doubled m times) at ε_k; keeps its problem.
+      Result solve(RunContext &ctx, unsigned int m, std::size_t k, const continuum::BinghamPoiseuille &exact);
+      void   write_study(RunContext &ctx, const std::vector<Result> &results) const;
+      void   write_profile(RunContext &ctx, const continuum::BinghamPoiseuille &exact) const;
+
       continuum::StokesSettings settings;
       std::vector<double>                     epsilons;
       std::vector<std::shared_ptr<rheology::ViscosityLaw>> laws; ///< one per ε
@@ -56,13 +72,7 @@ namespace granular
       bool         write_fields = true;
       std::string  output_format = "vtu"; ///< vtu | hdf5 | both
 
-      struct Result
-      {
-        double eps = 0, h = 0, l2 = 0, max = 0, wall = 0;
-        unsigned int cells = 0;
-        unsigned long dofs = 0;
-        continuum::SolveReport report;
-      };
+      std::unique_ptr<continuum::StokesProblem<2>> problem; ///< the last run's
     };
 
     void BinghamPoiseuilleScene::declare_parameters(ParameterHandler &prm) const
@@ -164,56 +174,66 @@ namespace granular
 
     void BinghamPoiseuilleScene::run(RunContext &ctx)
     {
-      const double                      H = half_width;
-      const continuum::BinghamPoiseuille exact(H, gradient, yield_stress, plastic_viscosity);
-      const double                      u_max = exact.velocity(0.0);
-      io::Json                         &s     = ctx.summary();
+      const continuum::BinghamPoiseuille exact(half_width, gradient, yield_stress, plastic_viscosity);
+      io::Json                         &s = ctx.summary();
       s["plug_half_width_m"]          = exact.plug_half_width();
       s["bingham_number"]             = exact.bingham_number();
-      s["centreline_velocity_exact_m_per_s"] = u_max;
+      s["centreline_velocity_exact_m_per_s"] = exact.velocity(0.0);
       s["flow_rate_exact_m2_per_s"]   = exact.flow_rate();
 
-      const auto bcs = continuum::parse_boundary_conditions("0: periodic, 1: periodic, 2: no slip, 3: no slip", 2);
-      std::vector<Result>                          results;
-      std::unique_ptr<continuum::StokesProblem<2>> problem;
+      std::vector<Result> results;
       for (unsigned int m = 0; m < n_meshes; ++m)
         for (std::size_t k = 0; k < epsilons.size(); ++k)
-          {
-            Result r;
-            r.eps   = epsilons[k];
-            r.cells = cells_across << m;
-            continuum::ViscosityLawMaterial<2>::Parameters p;
-            p.bulk_density = 1.0;
-            p.gravity[0]   = gradient; // ρ g = G with ρ = 1
-            auto material  = std::make_shared<continuum::ViscosityLawMaterial<2>>(laws[k], p);
-            continuum::BoxGeometry box;
-            box.lower       = {0.0, 0.0};
-            box.upper       = {2 * H * cells_along / r.cells, 2 * H};
-            box.repetitions = {cells_along, r.cells};
-            continuum::StokesSettings st   = settings;
-            st.final_regularisation_shear_rate = continuation_ratio * r.eps;
-            if (st.initial_regularisation_shear_rate < st.final_regularisation_shear_rate)
-              st.initial_regularisation_shear_rate = st.final_regularisation_shear_rate;
-            problem  = std::make_unique<continuum::StokesProblem<2>>(ctx.comm(), box, bcs, material, st);
-            r.report = problem->run();
-            r.h      = 2 * H / r.cells;
-            r.dofs   = problem->n_dofs();
-            r.wall   = r.report.wall_time;
-            const auto e = problem->velocity_error([&](const dealii::Point<2> &x) {
-              return dealii::Tensor<1, 2>({exact.velocity(x[1] - H), 0.0});
-            });
-            r.l2  = e.l2 / (std::sqrt(box.upper[0] * 2 * H) * u_max);
-            r.max = e.max / u_max;
-            if (!std::isfinite(r.max))
-              throw NumericalFailure("bingham_poiseuille: non-finite velocity error at eps = " + std::to_string(r.eps));
-            ctx.log() << "bingham_poiseuille: eps = " << r.eps << " 1/s, " << r.cells << " cells across, "
-                      << r.dofs << " DoFs: relative errors L2 " << r.l2 << " max " << r.max << "; "
-                      << r.report.nonlinear_iterations << " nonlinear / " << r.report.linear_iterations
-                      << " linear iterations, " << r.wall << " s\n";
-            results.push_back(r);
-          }
+          results.push_back(solve(ctx, m, k, exact));
+      write_study(ctx, results);
+      write_profile(ctx, exact);
+    }
 
-      // Rates: in ε on the finest mesh (last pair), in h at the smallest ε.
+    BinghamPoiseuilleScene::Result BinghamPoiseuilleScene::solve(RunContext &ctx, unsigned int m, std::size_t k,
+                                                                 const continuum::BinghamPoiseuille &exact)
+    {
+      const double H     = half_width;
+      const double u_max = exact.velocity(0.0);
+      const auto   bcs   = continuum::parse_boundary_conditions("0: periodic, 1: periodic, 2: no slip, 3: no slip", 2);
+      Result r;
+      r.eps   = epsilons[k];
+      r.cells = cells_across << m;
+      continuum::ViscosityLawMaterial<2>::Parameters p;
+      p.bulk_density = 1.0;
+      p.gravity[0]   = gradient; // ρ g = G with ρ = 1
+      auto material  = std::make_shared<continuum::ViscosityLawMaterial<2>>(laws[k], p);
+      continuum::BoxGeometry box;
+      box.lower       = {0.0, 0.0};
+      box.upper       = {2 * H * cells_along / r.cells, 2 * H};
+      box.repetitions = {cells_along, r.cells};
+      continuum::StokesSettings st   = settings;
+      st.final_regularisation_shear_rate = continuation_ratio * r.eps;
+      if (st.initial_regularisation_shear_rate < st.final_regularisation_shear_rate)
+        st.initial_regularisation_shear_rate = st.final_regularisation_shear_rate;
+      problem  = std::make_unique<continuum::StokesProblem<2>>(ctx.comm(), box, bcs, material, st);
+      r.report = problem->run();
+      r.h      = 2 * H / r.cells;
+      r.dofs   = problem->n_dofs();
+      r.wall   = r.report.wall_time;
+      const auto e = problem->velocity_error([&](const dealii::Point<2> &x) {
+        return dealii::Tensor<1, 2>({exact.velocity(x[1] - H), 0.0});
+      });
+      r.l2  = e.l2 / (std::sqrt(box.upper[0] * 2 * H) * u_max);
+      r.max = e.max / u_max;
+      if (!std::isfinite(r.max))
+        throw NumericalFailure("bingham_poiseuille: non-finite velocity error at eps = " + std::to_string(r.eps));
+      ctx.log() << "bingham_poiseuille: eps = " << r.eps << " 1/s, " << r.cells << " cells across, "
+                << r.dofs << " DoFs: relative errors L2 " << r.l2 << " max " << r.max << "; "
+                << r.report.nonlinear_iterations << " nonlinear / " << r.report.linear_iterations
+                << " linear iterations, " << r.wall << " s\n";
+      return r;
+    }
+
+    /// Rates in ε on the finest mesh (last pair), in h at the smallest ε: the
+    /// summary's figures of the last run and, for a study, the table and plots.
+    void BinghamPoiseuilleScene::write_study(RunContext &ctx, const std::vector<Result> &results) const
+    {
+      io::Json         &s  = ctx.summary();
       const std::size_t ne = epsilons.size();
       io::Table table({"epsilon_per_s", "cells_across", "h_m", "n_dofs", "error_l2_relative", "error_max_relative",
                        "epsilon_rate_max", "mesh_order_max", "wall_time_s", "nonlinear_iterations",
@@ -261,7 +281,34 @@ namespace granular
         s["observed_epsilon_rate_max"] = eps_rate;
       if (n_meshes > 1)
         s["observed_mesh_order_max"] = mesh_order;
+      if (!ctx.is_root() || results.size() < 2)
+        return;
+      table.write_csv(ctx.path("bingham-epsilon-study.csv"));
+      io::Plot pe("Bingham Poiseuille: error against epsilon", "epsilon [1/s]", "max relative velocity error [-]");
+      io::Plot pw("Bingham Poiseuille: error against wall time", "wall time [s]",
+                  "max relative velocity error [-]");
+      for (unsigned int m = 0; m < n_meshes; ++m)
+        {
+          std::vector<double> ev, wv, xv;
+          for (std::size_t k = 0; k < ne; ++k)
+            {
+              ev.push_back(results[m * ne + k].eps);
+              wv.push_back(results[m * ne + k].wall);
+              xv.push_back(results[m * ne + k].max);
+            }
+          const std::string label = std::to_string(cells_across << m) + " cells across";
+          pe.add({label, ev, xv, "o-"});
+          pw.add({label, wv, xv, "o-"});
+        }
+      pe.log_x().log_y().write_png(ctx.path("bingham-epsilon-study.png"));
+      pw.log_x().log_y().write_png(ctx.path("bingham-epsilon-walltime.png"));
+    }
 
+    /// The fields of the last run and its profile across the channel against
+    /// the plug solution.
+    void BinghamPoiseuilleScene::write_profile(RunContext &ctx, const continuum::BinghamPoiseuille &exact) const
+    {
+      const double H = half_width;
       io::Table profile = problem->line_profile(dealii::Point<2>(0, 0), dealii::Point<2>(0, 2 * H), profile_points);
       std::vector<std::string> names = profile.column_names();
       names.push_back("u_exact_m_per_s");
@@ -290,28 +337,6 @@ namespace granular
                     "(y - H)/H [-]");
       plot.add({"finite elements", uv, yv, "o"}).add({"exact plug solution", uev, yv, "-"});
       plot.write_png(ctx.path("bingham-profile.png"));
-      if (results.size() > 1)
-        {
-          table.write_csv(ctx.path("bingham-epsilon-study.csv"));
-          io::Plot pe("Bingham Poiseuille: error against epsilon", "epsilon [1/s]", "max relative velocity error [-]");
-          io::Plot pw("Bingham Poiseuille: error against wall time", "wall time [s]",
-                      "max relative velocity error [-]");
-          for (unsigned int m = 0; m < n_meshes; ++m)
-            {
-              std::vector<double> ev, wv, xv;
-              for (std::size_t k = 0; k < ne; ++k)
-                {
-                  ev.push_back(results[m * ne + k].eps);
-                  wv.push_back(results[m * ne + k].wall);
-                  xv.push_back(results[m * ne + k].max);
-                }
-              const std::string label = std::to_string(cells_across << m) + " cells across";
-              pe.add({label, ev, xv, "o-"});
-              pw.add({label, wv, xv, "o-"});
-            }
-          pe.log_x().log_y().write_png(ctx.path("bingham-epsilon-study.png"));
-          pw.log_x().log_y().write_png(ctx.path("bingham-epsilon-walltime.png"));
-        }
     }
   } // namespace
 
