@@ -83,6 +83,12 @@ namespace granular
                                         "run_linear",  "run_rejected"};
     const char *const output_figures[] = {"surface_fe", "surface_error", "l2_error", "max_error"};
 
+    /// The per-step series of the main run.
+    const std::vector<std::string> series_columns{"step", "time_s", "time_step_s", "cfl_time_step_s",
+                                                  "nonlinear_iterations", "linear_iterations",
+                                                  "rejected_attempts", "final_residual", "wall_time_s",
+                                                  "surface_velocity_m_per_s"};
+
     std::string output_key(std::size_t k, const char *figure)
     {
       return "output_" + std::to_string(k) + "_" + figure;
@@ -115,6 +121,12 @@ namespace granular
       Reference compute_reference(RunContext &ctx) const;
       RunResult run_transient(RunContext &ctx, const continuum::TimeSteppingSettings &s,
                               const Reference &ref, double scale, bool main_run) const;
+      // The parts of run_transient().
+      struct Transient;
+      void      resume(RunContext &ctx, continuum::TimeStepper<2> &stepper, Transient &run) const;
+      void      save(RunContext &ctx, continuum::TimeStepper<2> &stepper, const Transient &run) const;
+      void      record_output(continuum::StokesProblem<2> &problem, const Reference &ref, double scale,
+                              Transient &run) const;
       void      write_comparison(RunContext &ctx, const Reference &ref, const RunResult &r) const;
       void      write_study(RunContext &ctx, const std::vector<RunResult> &runs, double scale) const;
     };
@@ -241,129 +253,149 @@ namespace granular
       return ref;
     }
 
+    /// What a transient run carries from step to step (and, for the main
+    /// run, in its checkpoint besides the stepper's state).
+    struct ChuteStartupScene::Transient
+    {
+      RunResult    r;
+      io::Table    series{series_columns};
+      unsigned int next_output = 0, field_cycle = 0;
+      /// What the run had before its checkpoint (a resumed run carries on
+      /// from these, so its figures and files are the uninterrupted run's).
+      double                                wall_before = 0;
+      std::chrono::steady_clock::time_point start;
+
+      double wall_time() const
+      {
+        return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      }
+    };
+
+    void ChuteStartupScene::resume(RunContext &ctx, continuum::TimeStepper<2> &stepper, Transient &run) const
+    {
+      RunResult                         &r = run.r;
+      std::map<std::string, std::string> files;
+      const auto extra = stepper.load_checkpoint(ctx.output_dir(), &files);
+      run.next_output  = static_cast<unsigned int>(extra.at("next_output"));
+      run.field_cycle  = static_cast<unsigned int>(extra.at("field_cycle"));
+      r.steps          = static_cast<unsigned long>(extra.at("run_steps"));
+      r.nonlinear      = static_cast<unsigned long>(extra.at("run_nonlinear"));
+      r.linear         = static_cast<unsigned long>(extra.at("run_linear"));
+      r.rejected       = static_cast<unsigned long>(extra.at("run_rejected"));
+      run.wall_before  = extra.count("run_wall_time_s") ? extra.at("run_wall_time_s") : 0.0;
+      for (unsigned int k = 0; k < run.next_output; ++k)
+        {
+          r.surface_fe.push_back(extra.at(output_key(k, "surface_fe")));
+          r.surface_error.push_back(extra.at(output_key(k, "surface_error")));
+          r.l2_error.push_back(extra.at(output_key(k, "l2_error")));
+          r.max_error.push_back(extra.at(output_key(k, "max_error")));
+        }
+      r.profiles.resize(run.next_output);
+      // On resume the series' rows up to the checkpoint are kept.
+      scene_checkpoint::read_exact_text(files.at("chute-startup-series.csv"), run.series,
+                                        ctx.output_dir() / "checkpoint" / "chute-startup-series.csv");
+      ctx.log() << "chute_startup: resumed from the checkpoint at t = " << stepper.time() << " s, step "
+                << stepper.step_number() << "\n";
+    }
+
+    // The series travels in the checkpoint: a kill between its two writes
+    // loses nothing. So do the figures of the output times so far, so that a
+    // resumed run reports the uninterrupted run's.
+    void ChuteStartupScene::save(RunContext &ctx, continuum::TimeStepper<2> &stepper, const Transient &run) const
+    {
+      const RunResult              &r = run.r;
+      std::map<std::string, double> extra{
+        {"next_output", double(run.next_output)}, {"field_cycle", double(run.field_cycle)},
+        {"run_steps", double(r.steps)},           {"run_nonlinear", double(r.nonlinear)},
+        {"run_linear", double(r.linear)},         {"run_rejected", double(r.rejected)},
+        {"run_wall_time_s", run.wall_time()}};
+      for (unsigned int k = 0; k < run.next_output; ++k)
+        {
+          extra[output_key(k, "surface_fe")]    = r.surface_fe[k];
+          extra[output_key(k, "surface_error")] = r.surface_error[k];
+          extra[output_key(k, "l2_error")]      = r.l2_error[k];
+          extra[output_key(k, "max_error")]     = r.max_error[k];
+        }
+      stepper.save_checkpoint(ctx.output_dir(), extra,
+                              {{"parameters.txt", scene_checkpoint::as_lines(parameters)},
+                               {"chute-startup-series.csv", scene_checkpoint::exact_text(run.series)}});
+      if (ctx.is_root())
+        run.series.write_csv(ctx.path("chute-startup-series.csv"));
+    }
+
+    /// The FE profile at output time `run.next_output` against the reference:
+    /// surface, L2 (trapezoidal rule on the reference nodes) and max errors
+    /// relative to `scale`.
+    void ChuteStartupScene::record_output(continuum::StokesProblem<2> &problem, const Reference &ref, double scale,
+                                          Transient &run) const
+    {
+      const double               h = setup.depth;
+      const io::Table            profile =
+        problem.line_profile(dealii::Point<2>(0, 0), dealii::Point<2>(0, h), ref.z.size());
+      const std::vector<double>  u  = profile.column("u_x_m_per_s");
+      const std::vector<double> &ue = ref.u[run.next_output];
+      double                     l2 = 0, mx = 0;
+      for (std::size_t i = 0; i < u.size(); ++i)
+        {
+          const double e = u[i] - ue[i];
+          const double w = (i == 0 || i + 1 == u.size()) ? 0.5 : 1.0;
+          l2 += w * e * e * (ref.z[1] - ref.z[0]);
+          mx = std::max(mx, std::abs(e));
+        }
+      RunResult &r = run.r;
+      r.profiles.resize(run.next_output + 1);
+      r.profiles[run.next_output] = u;
+      r.surface_fe.push_back(u.back());
+      r.surface_error.push_back(std::abs(u.back() - ue.back()) / scale);
+      r.l2_error.push_back(std::sqrt(l2 / h) / scale);
+      r.max_error.push_back(mx / scale);
+      ++run.next_output;
+    }
+
     RunResult ChuteStartupScene::run_transient(RunContext &ctx, const continuum::TimeSteppingSettings &s,
                                                const Reference &ref, double scale, bool main_run) const
     {
       auto problem = continuum::make_chute_problem(ctx.comm(), setup, law, settings);
       continuum::TimeStepper<2> stepper(*problem, s);
-      RunResult                 r;
-      r.time_step = s.initial_time_step;
-
-      // The per-step series; on resume the rows up to the checkpoint are kept.
-      const std::vector<std::string> columns{"step", "time_s", "time_step_s", "cfl_time_step_s",
-                                             "nonlinear_iterations", "linear_iterations",
-                                             "rejected_attempts", "final_residual", "wall_time_s",
-                                             "surface_velocity_m_per_s"};
-      io::Table    series(columns);
-      unsigned int next_output = 0, field_cycle = 0;
-      // What the run had before its checkpoint (a resumed run carries on
-      // from these, so its figures and files are the uninterrupted run's).
-      double wall_before = 0;
+      Transient                 run;
+      RunResult                &r = run.r;
+      r.time_step               = s.initial_time_step;
       if (main_run && s.resume)
-        {
-          std::map<std::string, std::string> files;
-          const auto extra = stepper.load_checkpoint(ctx.output_dir(), &files);
-          next_output      = static_cast<unsigned int>(extra.at("next_output"));
-          field_cycle      = static_cast<unsigned int>(extra.at("field_cycle"));
-          r.steps          = static_cast<unsigned long>(extra.at("run_steps"));
-          r.nonlinear      = static_cast<unsigned long>(extra.at("run_nonlinear"));
-          r.linear         = static_cast<unsigned long>(extra.at("run_linear"));
-          r.rejected       = static_cast<unsigned long>(extra.at("run_rejected"));
-          wall_before      = extra.count("run_wall_time_s") ? extra.at("run_wall_time_s") : 0.0;
-          for (unsigned int k = 0; k < next_output; ++k)
-            {
-              r.surface_fe.push_back(extra.at(output_key(k, "surface_fe")));
-              r.surface_error.push_back(extra.at(output_key(k, "surface_error")));
-              r.l2_error.push_back(extra.at(output_key(k, "l2_error")));
-              r.max_error.push_back(extra.at(output_key(k, "max_error")));
-            }
-          r.profiles.resize(next_output);
-          scene_checkpoint::read_exact_text(files.at("chute-startup-series.csv"), series,
-                          ctx.output_dir() / "checkpoint" / "chute-startup-series.csv");
-          ctx.log() << "chute_startup: resumed from the checkpoint at t = " << stepper.time() << " s, step "
-                    << stepper.step_number() << "\n";
-        }
+        resume(ctx, stepper, run);
       else
         stepper.start_from_rest();
 
-      const double  h = setup.depth;
-      const auto    surface_velocity = [&] {
+      const double h = setup.depth;
+      const auto   surface_velocity = [&] {
         const io::Table top = problem->line_profile(dealii::Point<2>(0, h), dealii::Point<2>(0, h), 2);
         return top.at(0, top.column_index("u_x_m_per_s"));
       };
-      const auto    start = std::chrono::steady_clock::now();
-      Progress      progress("chute_startup", s.end_time, main_run && ctx.is_root());
-      const bool    write_fields = main_run && field_interval > 0;
+      run.start = std::chrono::steady_clock::now();
+      Progress   progress("chute_startup", s.end_time, main_run && ctx.is_root());
+      const bool write_fields = main_run && field_interval > 0;
       if (write_fields && stepper.step_number() == 0)
-        problem->output_results(ctx.output_dir(), "chute-startup", field_cycle++, stepper.time());
-
-      // The series travels in the checkpoint: a kill between its two writes
-      // loses nothing. So do the figures of the output times so far, so that
-      // a resumed run reports the uninterrupted run's.
-      const auto write_checkpoint = [&] {
-        std::map<std::string, double> extra{
-          {"next_output", double(next_output)}, {"field_cycle", double(field_cycle)},
-          {"run_steps", double(r.steps)},       {"run_nonlinear", double(r.nonlinear)},
-          {"run_linear", double(r.linear)},     {"run_rejected", double(r.rejected)},
-          {"run_wall_time_s",
-           wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
-        for (unsigned int k = 0; k < next_output; ++k)
-          {
-            extra[output_key(k, "surface_fe")]    = r.surface_fe[k];
-            extra[output_key(k, "surface_error")] = r.surface_error[k];
-            extra[output_key(k, "l2_error")]      = r.l2_error[k];
-            extra[output_key(k, "max_error")]     = r.max_error[k];
-          }
-        stepper.save_checkpoint(ctx.output_dir(), extra,
-                                {{"parameters.txt", scene_checkpoint::as_lines(parameters)},
-                                 {"chute-startup-series.csv", scene_checkpoint::exact_text(series)}});
-        if (ctx.is_root())
-          series.write_csv(ctx.path("chute-startup-series.csv"));
-      };
-      while (next_output < ref.times.size())
+        problem->output_results(ctx.output_dir(), "chute-startup", run.field_cycle++, stepper.time());
+      while (run.next_output < ref.times.size())
         {
-          const double              t_stop = ref.times[next_output];
-          const continuum::StepReport st   = stepper.step(t_stop);
+          const double                t_stop = ref.times[run.next_output];
+          const continuum::StepReport st     = stepper.step(t_stop);
           r.nonlinear += st.nonlinear_iterations;
           r.linear += st.linear_iterations;
           r.rejected += st.rejected_attempts;
           ++r.steps;
           if (main_run)
-            {
-              series.add_row({double(st.step), st.time, st.time_step, std::isfinite(st.cfl_time_step) ? st.cfl_time_step : 0.0,
-                              double(st.nonlinear_iterations), double(st.linear_iterations),
-                              double(st.rejected_attempts), st.final_residual, st.wall_time, surface_velocity()});
-            }
-          const bool at_output = st.time == t_stop;
-          if (at_output)
-            {
-              const io::Table profile = problem->line_profile(dealii::Point<2>(0, 0), dealii::Point<2>(0, h),
-                                                              ref.z.size());
-              const std::vector<double> u = profile.column("u_x_m_per_s");
-              const std::vector<double> &ue = ref.u[next_output];
-              // L2 over depth by the trapezoidal rule on the reference nodes.
-              double l2 = 0, mx = 0;
-              for (std::size_t i = 0; i < u.size(); ++i)
-                {
-                  const double e = u[i] - ue[i];
-                  const double w = (i == 0 || i + 1 == u.size()) ? 0.5 : 1.0;
-                  l2 += w * e * e * (ref.z[1] - ref.z[0]);
-                  mx = std::max(mx, std::abs(e));
-                }
-              r.profiles.resize(next_output + 1);
-              r.profiles[next_output] = u;
-              r.surface_fe.push_back(u.back());
-              r.surface_error.push_back(std::abs(u.back() - ue.back()) / scale);
-              r.l2_error.push_back(std::sqrt(l2 / h) / scale);
-              r.max_error.push_back(mx / scale);
-              ++next_output;
-            }
-          const bool last = next_output == ref.times.size();
+            run.series.add_row({double(st.step), st.time, st.time_step,
+                                std::isfinite(st.cfl_time_step) ? st.cfl_time_step : 0.0,
+                                double(st.nonlinear_iterations), double(st.linear_iterations),
+                                double(st.rejected_attempts), st.final_residual, st.wall_time, surface_velocity()});
+          if (st.time == t_stop)
+            record_output(*problem, ref, scale, run);
+          const bool last = run.next_output == ref.times.size();
           if (write_fields && (st.step % field_interval == 0 || last))
-            problem->output_results(ctx.output_dir(), "chute-startup", field_cycle++, stepper.time());
+            problem->output_results(ctx.output_dir(), "chute-startup", run.field_cycle++, stepper.time());
           const bool checkpoint_due = main_run && s.checkpoint_interval > 0 && st.step % s.checkpoint_interval == 0;
           if (checkpoint_due)
-            write_checkpoint();
+            save(ctx, stepper, run);
           // A stop request (SIGINT/SIGTERM) ends the run here, after a
           // checkpoint of this step; all ranks agree on it first.
           int stop = interrupt_signal();
@@ -371,7 +403,7 @@ namespace granular
           if (stop != 0)
             {
               if (main_run && s.checkpoint_interval > 0 && !checkpoint_due)
-                write_checkpoint();
+                save(ctx, stepper, run);
               throw Interrupted(stop);
             }
           if (main_run)
@@ -382,13 +414,12 @@ namespace granular
               progress.update(st.time, detail.str());
             }
         }
-      r.wall_time =
-        wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      r.wall_time = run.wall_time();
       if (main_run)
         {
           progress.finish();
           if (ctx.is_root())
-            series.write_csv(ctx.path("chute-startup-series.csv"));
+            run.series.write_csv(ctx.path("chute-startup-series.csv"));
         }
       return r;
     }
