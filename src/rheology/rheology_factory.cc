@@ -7,6 +7,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <string>
+#include <vector>
 
 namespace granular::rheology
 {
@@ -16,7 +17,6 @@ namespace granular::rheology
 
   namespace
   {
-    const char *law_names = "newtonian|bingham|herschel_bulkley|mu(I)";
     // Per-law subsections are named in prose ("Herschel-Bulkley", not the
     // selector value "herschel_bulkley"): deal.II 9.4 cannot read back a JSON
     // subsection whose name contains '_' (tested in test_factory.cc).
@@ -96,6 +96,8 @@ namespace granular::rheology
       prm.leave_subsection();
     }
 
+    // The readers below are called inside subsection Rheology.
+
     Regularization parse_regularization(ParameterHandler &prm)
     {
       Regularization reg;
@@ -106,13 +108,78 @@ namespace granular::rheology
       reg.validate();
       return reg;
     }
+
+    MuOfIParameters parse_mu_of_i(ParameterHandler &prm)
+    {
+      MuOfIParameters p;
+      {
+        const Subsection mu_of_i(prm, "mu(I)");
+        p.mu_s           = prm.get_double("Static friction coefficient");
+        p.mu_2           = prm.get_double("Limiting friction coefficient");
+        p.I_0            = prm.get_double("Reference inertial number");
+        p.grain_diameter = prm.get_double("Grain diameter");
+        p.grain_density  = prm.get_double("Grain density");
+        p.pressure_floor = prm.get_double("Pressure floor");
+      }
+      p.validate();
+      return p;
+    }
+
+    /// The yield-stress laws share tau_y and the regularisation (read first).
+    void parse_yield_stress_law(ParameterHandler &prm, RheologyParameters &p, const char *subsection,
+                                const char *consistency)
+    {
+      p.regularization = parse_regularization(prm);
+      const Subsection sub(prm, subsection);
+      p.yield_stress_law.yield_stress = prm.get_double("Yield stress");
+      p.yield_stress_law.consistency  = prm.get_double(consistency);
+      if (p.law_name == "herschel_bulkley")
+        p.yield_stress_law.flow_index = prm.get_double("Flow index");
+    }
+
+    /// One row per law, keyword -> reader of its constants (the idiom of
+    /// the DEM contact models' table): adding a law is one row here and one
+    /// case in RheologyParameters::create_law().
+    struct LawRow
+    {
+      const char *keyword;
+      void (*parse)(ParameterHandler &prm, RheologyParameters &p);
+    };
+    const LawRow law_table[] = {
+      {"newtonian",
+       [](ParameterHandler &prm, RheologyParameters &p) {
+         const Subsection sub(prm, "Newtonian");
+         p.viscosity = prm.get_double("Viscosity");
+       }},
+      {"bingham",
+       [](ParameterHandler &prm, RheologyParameters &p) {
+         parse_yield_stress_law(prm, p, "Bingham", "Plastic viscosity");
+       }},
+      {"herschel_bulkley",
+       [](ParameterHandler &prm, RheologyParameters &p) {
+         parse_yield_stress_law(prm, p, "Herschel-Bulkley", "Consistency");
+       }},
+      {"mu(I)",
+       [](ParameterHandler &prm, RheologyParameters &p) {
+         p.mu_of_i        = parse_mu_of_i(prm);
+         p.regularization = parse_regularization(prm);
+       }},
+    };
+
+    /// The keywords joined by '|' (the Selection of Rheology/Law).
+    std::string law_keywords()
+    {
+      std::string names;
+      for (const LawRow &row : law_table)
+        names += (names.empty() ? "" : "|") + std::string(row.keyword);
+      return names;
+    }
   } // namespace
 
   void declare_rheology_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Rheology");
-    prm.declare_entry("Law", "mu(I)", Selection(law_names),
-                      "[-] Constitutive law: " + std::string(law_names) + ".");
+    prm.declare_entry("Law", "mu(I)", Selection(law_keywords()), "[-] Constitutive law: " + law_keywords() + ".");
     prm.declare_entry("Regularization", "viscosity cap", Selection(regularization_names()),
                       "[-] How the yield-stress laws stay finite at rest (ignored by newtonian): "
                       "viscosity cap (Lagree, Staron & Popinet 2011), bercovier-engelman "
@@ -143,18 +210,8 @@ namespace granular::rheology
 
   MuOfIParameters parse_mu_of_i_parameters(ParameterHandler &prm)
   {
-    MuOfIParameters p;
-    {
-      const Subsection rheology(prm, "Rheology"), mu_of_i(prm, "mu(I)");
-      p.mu_s           = prm.get_double("Static friction coefficient");
-      p.mu_2           = prm.get_double("Limiting friction coefficient");
-      p.I_0            = prm.get_double("Reference inertial number");
-      p.grain_diameter = prm.get_double("Grain diameter");
-      p.grain_density  = prm.get_double("Grain density");
-      p.pressure_floor = prm.get_double("Pressure floor");
-    }
-    p.validate();
-    return p;
+    const Subsection rheology(prm, "Rheology");
+    return parse_mu_of_i(prm);
   }
 
   LinearDilatancy create_dilatancy_law(ParameterHandler &prm)
@@ -165,34 +222,43 @@ namespace granular::rheology
                            prm.get_double("Minimum solid fraction"));
   }
 
+  std::unique_ptr<ViscosityLaw> RheologyParameters::create_law() const
+  {
+    if (law_name == "newtonian")
+      return std::make_unique<Newtonian>(viscosity);
+    if (law_name == "bingham")
+      return std::make_unique<Bingham>(yield_stress_law.yield_stress, yield_stress_law.consistency, *regularization);
+    if (law_name == "herschel_bulkley")
+      return std::make_unique<HerschelBulkley>(yield_stress_law, *regularization);
+    if (law_name == "mu(I)")
+      return std::make_unique<MuOfI>(*mu_of_i, *regularization);
+    throw InternalError("RheologyParameters::create_law: no law '" + law_name + "'");
+  }
+
+  RheologyParameters parse_rheology_parameters(ParameterHandler &prm)
+  {
+    const Subsection   rheology(prm, "Rheology");
+    RheologyParameters p;
+    p.law_name = prm.get("Law");
+    for (const LawRow &row : law_table)
+      if (p.law_name == row.keyword)
+        {
+          row.parse(prm, p);
+          return p;
+        }
+    throw InputError("Rheology/Law: unknown value \"" + p.law_name + "\"; allowed: " + law_keywords());
+  }
+
+  Rheology create_rheology(ParameterHandler &prm)
+  {
+    Rheology r;
+    r.parameters = parse_rheology_parameters(prm);
+    r.law        = r.parameters.create_law();
+    return r;
+  }
+
   std::unique_ptr<ViscosityLaw> create_viscosity_law(ParameterHandler &prm)
   {
-    std::string law;
-    {
-      const Subsection rheology(prm, "Rheology");
-      law = prm.get("Law");
-      if (law == "newtonian")
-        {
-          const Subsection sub(prm, "Newtonian");
-          return std::make_unique<Newtonian>(prm.get_double("Viscosity"));
-        }
-      if (law == "bingham" || law == "herschel_bulkley")
-        {
-          const Regularization      reg = parse_regularization(prm);
-          const Subsection          sub(prm, law == "bingham" ? "Bingham" : "Herschel-Bulkley");
-          HerschelBulkleyParameters p;
-          p.yield_stress = prm.get_double("Yield stress");
-          if (law == "bingham")
-            return std::make_unique<Bingham>(p.yield_stress, prm.get_double("Plastic viscosity"), reg);
-          p.consistency = prm.get_double("Consistency");
-          p.flow_index  = prm.get_double("Flow index");
-          return std::make_unique<HerschelBulkley>(p, reg);
-        }
-    }
-    if (law == "mu(I)")
-      {
-        return std::make_unique<MuOfI>(parse_mu_of_i_parameters(prm), parse_regularization_parameters(prm));
-      }
-    throw InputError("Rheology/Law: unknown value \"" + law + "\"; allowed: " + law_names);
+    return parse_rheology_parameters(prm).create_law();
   }
 } // namespace granular::rheology

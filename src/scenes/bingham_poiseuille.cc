@@ -130,23 +130,21 @@ namespace granular
         throw InputError("Bingham Poiseuille/Pressure gradient must be > 0 [Pa/m], got " + std::to_string(gradient));
       settings.parse_parameters(prm);
 
-      prm.enter_subsection("Rheology");
-      const std::string law_name = prm.get("Law"), reg_name = prm.get("Regularization");
-      const double      eps0     = prm.get_double("Regularization shear rate");
-      prm.enter_subsection("Bingham");
-      yield_stress      = prm.get_double("Yield stress");
-      plastic_viscosity = prm.get_double("Plastic viscosity");
-      prm.leave_subsection();
-      prm.leave_subsection();
-      if (law_name != "bingham")
-        throw InputError("bingham_poiseuille: Rheology/Law must be bingham, got " + law_name);
+      const rheology::RheologyParameters rh = rheology::parse_rheology_parameters(prm);
+      if (rh.law_name != "bingham")
+        throw InputError("bingham_poiseuille: Rheology/Law must be bingham, got " + rh.law_name);
+      yield_stress      = rh.yield_stress_law.yield_stress;
+      plastic_viscosity = rh.yield_stress_law.consistency;
+      const rheology::RegularizationType reg = rh.regularization->type;
+      const double                       eps0 = rh.regularization->epsilon;
       if (!(yield_stress < gradient * half_width))
         throw InputError("bingham_poiseuille: the plug fills the channel (Yield stress " +
                          std::to_string(yield_stress) + " Pa >= G H = " + std::to_string(gradient * half_width) +
                          " Pa, Bingham number >= 3): no flow, nothing to compare");
-      if (n_eps > 1 && reg_name != "bercovier-engelman" && reg_name != "papanastasiou")
+      if (n_eps > 1 && reg != rheology::RegularizationType::bercovier_engelman &&
+          reg != rheology::RegularizationType::papanastasiou)
         throw InputError("bingham_poiseuille: an epsilon study needs Rheology/Regularization = "
-                         "bercovier-engelman or papanastasiou, got " + reg_name);
+                         "bercovier-engelman or papanastasiou, got " + rheology::to_string(reg));
 
       epsilons.clear();
       laws.clear();
@@ -156,20 +154,11 @@ namespace granular
           if (!(eps >= 1e-14))
             throw InputError("bingham_poiseuille: eps_0 r^k falls below 1e-14 1/s");
           epsilons.push_back(eps);
-          std::ostringstream v;
-          v.precision(17);
-          v << eps;
-          prm.enter_subsection("Rheology");
-          prm.set("Regularization shear rate", v.str());
-          prm.leave_subsection();
-          laws.push_back(rheology::create_viscosity_law(prm));
+          rheology::RheologyParameters p = rh;
+          p.regularization->epsilon      = eps;
+          p.regularization->validate();
+          laws.push_back(p.create_law());
         }
-      std::ostringstream v;
-      v.precision(17);
-      v << eps0;
-      prm.enter_subsection("Rheology");
-      prm.set("Regularization shear rate", v.str());
-      prm.leave_subsection();
     }
 
     void BinghamPoiseuilleScene::run(RunContext &ctx)

@@ -83,15 +83,11 @@ namespace granular
       write_fields             = prm.get_bool("Write fields");
       prm.leave_subsection();
       settings.parse_parameters(prm);
-      law = rheology::create_viscosity_law(prm);
-      prm.enter_subsection("Rheology");
-      const bool is_mu_of_i = prm.get("Law") == "mu(I)";
-      prm.leave_subsection();
-      if (is_mu_of_i)
-        {
-          mu_of_i = rheology::parse_mu_of_i_parameters(prm);
-          setup.set_grains(mu_of_i->grain_density, mu_of_i->grain_diameter);
-        }
+      const rheology::Rheology rh = rheology::create_rheology(prm);
+      law                         = rh.law;
+      mu_of_i                     = rh.parameters.mu_of_i;
+      if (mu_of_i)
+        setup.set_grains(mu_of_i->grain_density, mu_of_i->grain_diameter);
     }
 
     void ChuteFlowScene::run(RunContext &ctx)

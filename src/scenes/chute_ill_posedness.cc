@@ -155,13 +155,12 @@ namespace granular
       if (stepping.resume || stepping.checkpoint_interval > 0)
         throw InputError("Time stepping/Checkpoint interval and Resume from checkpoint: not available in "
                          "chute_ill_posedness (each run is short); set them to 0 / false");
-      prm.enter_subsection("Rheology");
-      const std::string law = prm.get("Law");
-      prm.leave_subsection();
-      if (law != "mu(I)")
-        throw InputError("Rheology/Law: chute_ill_posedness needs mu(I), got " + law);
-      mu_of_i             = rheology::parse_mu_of_i_parameters(prm);
-      base_regularization = rheology::parse_regularization_parameters(prm);
+      // The constants only: the laws compared are built from them (law_for).
+      const rheology::RheologyParameters rh = rheology::parse_rheology_parameters(prm);
+      if (rh.law_name != "mu(I)")
+        throw InputError("Rheology/Law: chute_ill_posedness needs mu(I), got " + rh.law_name);
+      mu_of_i             = *rh.mu_of_i;
+      base_regularization = *rh.regularization;
       setup.set_grains(mu_of_i.grain_density, mu_of_i.grain_diameter);
       // Every law must have a steady flowing state at this slope.
       for (const auto type : laws)

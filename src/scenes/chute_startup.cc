@@ -172,15 +172,11 @@ namespace granular
       prm.leave_subsection();
       settings.parse_parameters(prm);
       stepping.parse_parameters(prm);
-      law = rheology::create_viscosity_law(prm);
-      prm.enter_subsection("Rheology");
-      const bool is_mu_of_i = prm.get("Law") == "mu(I)";
-      prm.leave_subsection();
-      if (is_mu_of_i)
-        {
-          mu_of_i = rheology::parse_mu_of_i_parameters(prm);
-          setup.set_grains(mu_of_i->grain_density, mu_of_i->grain_diameter);
-        }
+      const rheology::Rheology rh = rheology::create_rheology(prm);
+      law                         = rh.law;
+      mu_of_i                     = rh.parameters.mu_of_i;
+      if (mu_of_i)
+        setup.set_grains(mu_of_i->grain_density, mu_of_i->grain_diameter);
       if (output_interval > stepping.end_time)
         throw InputError("Chute startup/Output interval: must be <= Time stepping/End time (" +
                          std::to_string(stepping.end_time) + " s), got " + std::to_string(output_interval));

@@ -113,14 +113,12 @@ namespace granular
       if (!(normal_stress > 0))
         throw InputError("Plane shear/Normal stress must be > 0 [Pa], got " + std::to_string(normal_stress));
       settings.parse_parameters(prm);
-      prm.enter_subsection("Rheology");
-      const std::string law_name = prm.get("Law");
-      prm.leave_subsection();
-      if (law_name != "mu(I)")
+      const rheology::RheologyParameters rh = rheology::parse_rheology_parameters(prm);
+      if (rh.law_name != "mu(I)")
         throw InputError("plane_shear: Rheology/Law must be mu(I) (the exact state is the mu(I) one), got " +
-                         law_name);
-      law       = rheology::create_viscosity_law(prm);
-      mu_of_i   = rheology::parse_mu_of_i_parameters(prm);
+                         rh.law_name);
+      law       = rh.create_law();
+      mu_of_i   = rh.mu_of_i;
       dilatancy = rheology::create_dilatancy_law(prm);
       if (!(normal_stress > mu_of_i->pressure_floor))
         throw InputError("Plane shear/Normal stress must exceed Rheology/mu(I)/Pressure floor");

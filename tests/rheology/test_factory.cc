@@ -136,3 +136,51 @@ TEST_CASE("rheology parameters survive print and re-parse in PRM and JSON", "[rh
       copy.leave_subsection();
     }
 }
+
+TEST_CASE("create_rheology returns the law with the constants it parsed", "[rheology][factory]")
+{
+  SECTION("bingham: keyword, yield stress, plastic viscosity, regularisation")
+  {
+    dealii::ParameterHandler prm;
+    declare_rheology_parameters(prm);
+    prm.parse_input_from_string("subsection Rheology\n set Law = bingham\n set Regularization = papanastasiou\n"
+                                " set Regularization shear rate = 0.02\n"
+                                " subsection Bingham\n  set Yield stress = 4\n  set Plastic viscosity = 0.5\n end\nend\n");
+    const Rheology r = create_rheology(prm);
+    CHECK(r.parameters.law_name == "bingham");
+    CHECK(r.law->name() == "bingham");
+    CHECK(r.parameters.yield_stress_law.yield_stress == 4.0);
+    CHECK(r.parameters.yield_stress_law.consistency == 0.5);
+    REQUIRE(r.parameters.regularization);
+    CHECK(r.parameters.regularization->type == RegularizationType::papanastasiou);
+    CHECK(r.parameters.regularization->epsilon == 0.02);
+    CHECK_FALSE(r.parameters.mu_of_i);
+    // The same law as the old entry point builds.
+    CHECK(r.law->evaluate({0.3, 0.0}).eta == create_viscosity_law(prm)->evaluate({0.3, 0.0}).eta);
+  }
+  SECTION("mu(I): the constants parse_mu_of_i_parameters reads; newtonian has no regularisation")
+  {
+    dealii::ParameterHandler prm;
+    declare_rheology_parameters(prm);
+    prm.parse_input_from_string("subsection Rheology\n subsection mu(I)\n  set Static friction coefficient = 0.41\n"
+                                " end\nend\n");
+    const RheologyParameters p = parse_rheology_parameters(prm);
+    CHECK(p.law_name == "mu(I)");
+    REQUIRE(p.mu_of_i);
+    CHECK(p.mu_of_i->mu_s == parse_mu_of_i_parameters(prm).mu_s);
+    CHECK(p.mu_of_i->mu_s == 0.41);
+    CHECK(p.create_law()->name() == "mu(I)");
+    prm.parse_input_from_string("subsection Rheology\n set Law = newtonian\nend\n");
+    const RheologyParameters n = parse_rheology_parameters(prm);
+    CHECK(n.viscosity == 1.95);
+    CHECK_FALSE(n.regularization);
+  }
+  SECTION("Rheology/Law offers the keywords of the table")
+  {
+    dealii::ParameterHandler prm;
+    declare_rheology_parameters(prm);
+    CHECK_THROWS(prm.parse_input_from_string("subsection Rheology\n set Law = bingam\nend\n"));
+    for (const char *law : {"newtonian", "bingham", "herschel_bulkley", "mu(I)"})
+      CHECK_NOTHROW(prm.parse_input_from_string("subsection Rheology\n set Law = " + std::string(law) + "\nend\n"));
+  }
+}

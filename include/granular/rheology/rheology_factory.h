@@ -25,10 +25,14 @@
  */
 
 #include <granular/rheology/dilatancy.h>
+#include <granular/rheology/herschel_bulkley.h>
 #include <granular/rheology/mu_of_i.h>
+#include <granular/rheology/regularization.h>
 #include <granular/rheology/viscosity_law.h>
 
 #include <memory>
+#include <optional>
+#include <string>
 
 namespace dealii
 {
@@ -41,10 +45,45 @@ namespace granular::rheology
   void declare_rheology_parameters(dealii::ParameterHandler &prm);
 
   /**
-   * The law selected by "Rheology/Law" with the selected regularisation.
-   * Throws InputError for inconsistent values (e.g. μ_2 ≤ μ_s) or for a
-   * regularisation that does not apply to the law.
+   * What subsection "Rheology" says about the law it selects: the keyword
+   * of "Rheology/Law" and that law's constants (validated), so that a scene
+   * comparing with a closed-form solution takes them from here instead of
+   * reading the entries a second time. Laws are chosen from one keyword
+   * table (rheology_factory.cc).
    */
+  struct RheologyParameters
+  {
+    std::string law_name;        ///< newtonian | bingham | herschel_bulkley | mu(I)
+    double      viscosity = 0.0; ///< newtonian: η [Pa s]
+    /// bingham (consistency = plastic viscosity μ_p, flow index 1) and
+    /// herschel_bulkley.
+    HerschelBulkleyParameters      yield_stress_law;
+    std::optional<Regularization>  regularization; ///< every law but newtonian
+    std::optional<MuOfIParameters> mu_of_i;        ///< mu(I)
+
+    /// The law of these constants; InputError for a regularisation that
+    /// does not apply to it.
+    std::unique_ptr<ViscosityLaw> create_law() const;
+  };
+
+  /// The constants of the selected law, nothing built.
+  RheologyParameters parse_rheology_parameters(dealii::ParameterHandler &prm);
+
+  /// The law the factory built and the constants it was built from.
+  struct Rheology
+  {
+    RheologyParameters            parameters;
+    std::shared_ptr<ViscosityLaw> law;
+  };
+
+  /**
+   * The law selected by "Rheology/Law" with the selected regularisation,
+   * and its constants. Throws InputError for inconsistent values (e.g.
+   * μ_2 ≤ μ_s) or for a regularisation that does not apply to the law.
+   */
+  Rheology create_rheology(dealii::ParameterHandler &prm);
+
+  /// create_rheology(prm).law alone.
   std::unique_ptr<ViscosityLaw> create_viscosity_law(dealii::ParameterHandler &prm);
 
   /// The regularisation entries of subsection "Rheology" (type, ε, η_max,
