@@ -13,6 +13,7 @@
 #include <granular/calibration/bagnold_fit.h>
 #include <granular/calibration/chute_profile.h>
 #include <granular/calibration/dem_snapshot.h>
+#include <granular/calibration/flow_series.h>
 #include <granular/calibration/steady_state.h>
 #include <granular/cg/coarse_grainer.h>
 #include <granular/cg/output.h>
@@ -112,7 +113,7 @@ namespace granular
       std::string phase = "run to steady state"; ///< for the interrupted summary
 
       // run_to_steady()
-      calibration::SteadyState su, sk; ///< of U(t) and KE(t)
+      calibration::FlowSeries  flow; ///< U(t), KE(t) and their steady states
       double                   t_steady = 0, t_detect = 0;
 
       // average(): the CG profiles and, per frame, U and the layering orders
@@ -315,7 +316,6 @@ namespace granular
     {
       dem::DemSystem     &sys       = chute->system;
       const std::size_t   steps_out = std::max<std::size_t>(1, std::size_t(std::round(c.output_interval * tau / dt)));
-      std::vector<double> ts, Us, kes;
       double              next_snapshot = c.snapshot_interval;
       Progress            progress("dem_chute to steady state", c.maximum_time, ctx.is_root());
       const bool          steady = calibration::run_until_steady(
@@ -326,9 +326,7 @@ namespace granular
                                    " left the box (the layer is not confined: inclination too steep?)");
           const dem::FlowState f = record_series_row().flow;
           const double         t = sys.time() / tau;
-          ts.push_back(sys.time());
-          Us.push_back(f.mean_velocity);
-          kes.push_back(f.kinetic_energy);
+          flow.add(sys.time(), f.mean_velocity, f.kinetic_energy);
           progress.update(t, "U = " + fmt(f.mean_velocity) + " m/s, KE/m = " + fmt(f.kinetic_energy) + " m^2/s^2");
           if (c.snapshot_interval > 0 && t >= next_snapshot)
             {
@@ -337,11 +335,7 @@ namespace granular
             }
           return t;
         },
-        [&] {
-          su = calibration::detect_steady_state(ts, Us);
-          sk = calibration::detect_steady_state(ts, kes);
-          return su.steady && sk.steady;
-        },
+        [&] { return flow.is_steady(); },
         {c.minimum_time, c.check_interval, c.maximum_time});
       if (!steady)
         {
@@ -350,14 +344,15 @@ namespace granular
           throw NumericalFailure("dem_chute: no steady state within the time limit (Maximum time = " +
                                  fmt(c.maximum_time) + " sqrt(d/g) = " + fmt(c.maximum_time * tau) +
                                  " s; an accelerating layer has none). Diagnostics:\n  mean velocity: " +
-                                 su.diagnostics + "\n  kinetic energy: " + sk.diagnostics + "\n  " +
+                                 flow.velocity.diagnostics + "\n  kinetic energy: " + flow.energy.diagnostics + "\n  " +
                                  layering_text(layering_now()) +
                                  ": a bulk order that grows over the series (dem-chute-series.csv, "
                                  "layering_bulk) means the flow is ordering into layers that slide on "
                                  "one another, which an ordered base favours (DEM chute/Base = random)");
         }
+      const calibration::SteadyState &su = flow.velocity;
       progress.finish("steady: U = " + fmt(su.mean) + " +- " + fmt(su.standard_error, 2) + " m/s");
-      t_steady = std::max(su.start_time, sk.start_time);
+      t_steady = flow.steady_start();
       t_detect = sys.time();
       ctx.log() << "  steady from t = " << fmt(t_steady / tau) << " sqrt(d/g) (detected at "
                 << fmt(t_detect / tau) << "): U = " << fmt(su.mean) << " +- " << fmt(su.standard_error, 2)
@@ -519,8 +514,8 @@ namespace granular
       s["time_unit_s"]                = tau;
       s["steady_start_tau"]           = t_steady / tau;
       s["steady_detected_tau"]        = t_detect / tau;
-      s["mean_velocity_m_per_s"]      = su.mean;
-      s["mean_velocity_standard_error"] = su.standard_error;
+      s["mean_velocity_m_per_s"]      = flow.velocity.mean;
+      s["mean_velocity_standard_error"] = flow.velocity.standard_error;
       s["averaging_frames"]           = double(avg->n_samples());
       s["averaging_time_tau"]         = (avg->last_time() - avg->first_time()) / tau;
       s["cg_width_d"]                 = c.cg_width;
