@@ -13,6 +13,8 @@
 // against wall time, and summary.json the observed rate in ε on the
 // finest mesh (last pair) and the mesh order at the smallest ε.
 // τ_y ≥ G H (no flow, Bingham number ≥ 3) is bad input: exit 2.
+#include "continuum_solver_parameters.h"
+
 #include <granular/analysis/convergence.h>
 #include <granular/continuum/boundary_conditions.h>
 #include <granular/continuum/box_geometry.h>
@@ -107,8 +109,7 @@ namespace granular
                         "hdf5: bingham_0000.h5 written collectively by all ranks plus "
                         "bingham_0000.xdmf (velocity and pressure only); both: the two.");
       prm.leave_subsection();
-      continuum::StokesSettings::declare_parameters(prm);
-      rheology::declare_rheology_parameters(prm);
+      scenes::declare_continuum_solver_parameters(prm, scenes::Stepping::steady);
     }
 
     void BinghamPoiseuilleScene::parse_parameters(ParameterHandler &prm)

@@ -10,6 +10,8 @@
 // doubles from mesh to mesh and chute-convergence.csv/.png give h, DoFs,
 // errors, observed orders, wall time and iteration counts. tanθ ≥ μ_2 has
 // no steady solution: NumericalFailure before any solve (exit 3).
+#include "continuum_solver_parameters.h"
+
 #include <granular/analysis/convergence.h>
 #include <granular/continuum/chute_problem.h>
 #include <granular/core/errors.h>
@@ -70,8 +72,7 @@ namespace granular
       prm.declare_entry("Write fields", "true", Patterns::Bool(),
                         "[-] Write chute.pvd/.pvtu (finest mesh) for ParaView.");
       prm.leave_subsection();
-      continuum::StokesSettings::declare_parameters(prm);
-      rheology::declare_rheology_parameters(prm);
+      scenes::declare_continuum_solver_parameters(prm, scenes::Stepping::steady);
     }
 
     void ChuteFlowScene::parse_parameters(ParameterHandler &prm)

@@ -17,6 +17,8 @@
 // against the law's own Bagnold profile u_B, its growth rate (least-squares
 // slope of ln A over the second half), and the difference of the final
 // velocity to the next finer mesh on a fixed set of points.
+#include "continuum_solver_parameters.h"
+
 #include <granular/analysis/linear_fit.h>
 #include <granular/continuum/chute_problem.h>
 #include <granular/continuum/time_stepper.h>
@@ -125,9 +127,7 @@ namespace granular
                         "[-] Points along the surface and along the mid-depth line where the final "
                         "velocities of successive meshes are compared.");
       prm.leave_subsection();
-      continuum::StokesSettings::declare_parameters(prm);
-      continuum::TimeSteppingSettings::declare_parameters(prm);
-      rheology::declare_rheology_parameters(prm);
+      scenes::declare_continuum_solver_parameters(prm, scenes::Stepping::transient);
     }
 
     void ChuteIllPosednessScene::parse_parameters(ParameterHandler &prm)

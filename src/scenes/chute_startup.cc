@@ -10,6 +10,7 @@
 // writes the time-accuracy table: error against the reference and the
 // difference between successive step sizes (self-convergence), whose ratio
 // gives the observed order in Δt, against Δt and against wall time.
+#include "continuum_solver_parameters.h"
 #include "scene_checkpoint.h"
 
 #include <granular/analysis/convergence.h>
@@ -151,9 +152,7 @@ namespace granular
                         "(each should divide the Output interval) and the time-accuracy table "
                         "chute-startup-convergence.csv/.png.");
       prm.leave_subsection();
-      continuum::StokesSettings::declare_parameters(prm);
-      continuum::TimeSteppingSettings::declare_parameters(prm);
-      rheology::declare_rheology_parameters(prm);
+      scenes::declare_continuum_solver_parameters(prm, scenes::Stepping::transient);
     }
 
     void ChuteStartupScene::parse_parameters(ParameterHandler &prm)

@@ -10,6 +10,8 @@
 // the law P + p_h, i.e. the reference (mean) pressure is fixed at P and the
 // FE solves only for the deviation (zero in the exact state). A
 // traction-free top would instead give P = 0 at the plate.
+#include "continuum_solver_parameters.h"
+
 #include <granular/continuum/boundary_conditions.h>
 #include <granular/continuum/box_geometry.h>
 #include <granular/continuum/stokes_problem.h>
@@ -91,8 +93,7 @@ namespace granular
       prm.declare_entry("Write fields", "true", Patterns::Bool(),
                         "[-] Write plane-shear.pvd/.pvtu for ParaView.");
       prm.leave_subsection();
-      continuum::StokesSettings::declare_parameters(prm);
-      rheology::declare_rheology_parameters(prm);
+      scenes::declare_continuum_solver_parameters(prm, scenes::Stepping::steady);
     }
 
     void PlaneShearScene::parse_parameters(ParameterHandler &prm)
