@@ -10,6 +10,8 @@
 // doubles from mesh to mesh and chute-convergence.csv/.png give h, DoFs,
 // errors, observed orders, wall time and iteration counts. tanθ ≥ μ_2 has
 // no steady solution: NumericalFailure before any solve (exit 3).
+#include "continuum_solver_parameters.h"
+
 #include <granular/analysis/convergence.h>
 #include <granular/continuum/chute_problem.h>
 #include <granular/core/errors.h>
@@ -70,8 +72,7 @@ namespace granular
       prm.declare_entry("Write fields", "true", Patterns::Bool(),
                         "[-] Write chute.pvd/.pvtu (finest mesh) for ParaView.");
       prm.leave_subsection();
-      continuum::StokesSettings::declare_parameters(prm);
-      rheology::declare_rheology_parameters(prm);
+      scenes::declare_continuum_solver_parameters(prm, scenes::Stepping::steady);
     }
 
     void ChuteFlowScene::parse_parameters(ParameterHandler &prm)
@@ -83,15 +84,11 @@ namespace granular
       write_fields             = prm.get_bool("Write fields");
       prm.leave_subsection();
       settings.parse_parameters(prm);
-      law = rheology::create_viscosity_law(prm);
-      prm.enter_subsection("Rheology");
-      const bool is_mu_of_i = prm.get("Law") == "mu(I)";
-      prm.leave_subsection();
-      if (is_mu_of_i)
-        {
-          mu_of_i = rheology::parse_mu_of_i_parameters(prm);
-          setup.set_grains(mu_of_i->grain_density, mu_of_i->grain_diameter);
-        }
+      const rheology::Rheology rh = rheology::create_rheology(prm);
+      law                         = rh.law;
+      mu_of_i                     = rh.parameters.mu_of_i;
+      if (mu_of_i)
+        setup.set_grains(mu_of_i->grain_density, mu_of_i->grain_diameter);
     }
 
     void ChuteFlowScene::run(RunContext &ctx)

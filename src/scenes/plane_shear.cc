@@ -10,6 +10,8 @@
 // the law P + p_h, i.e. the reference (mean) pressure is fixed at P and the
 // FE solves only for the deviation (zero in the exact state). A
 // traction-free top would instead give P = 0 at the plate.
+#include "continuum_solver_parameters.h"
+
 #include <granular/continuum/boundary_conditions.h>
 #include <granular/continuum/box_geometry.h>
 #include <granular/continuum/stokes_problem.h>
@@ -91,8 +93,7 @@ namespace granular
       prm.declare_entry("Write fields", "true", Patterns::Bool(),
                         "[-] Write plane-shear.pvd/.pvtu for ParaView.");
       prm.leave_subsection();
-      continuum::StokesSettings::declare_parameters(prm);
-      rheology::declare_rheology_parameters(prm);
+      scenes::declare_continuum_solver_parameters(prm, scenes::Stepping::steady);
     }
 
     void PlaneShearScene::parse_parameters(ParameterHandler &prm)
@@ -113,14 +114,12 @@ namespace granular
       if (!(normal_stress > 0))
         throw InputError("Plane shear/Normal stress must be > 0 [Pa], got " + std::to_string(normal_stress));
       settings.parse_parameters(prm);
-      prm.enter_subsection("Rheology");
-      const std::string law_name = prm.get("Law");
-      prm.leave_subsection();
-      if (law_name != "mu(I)")
+      const rheology::RheologyParameters rh = rheology::parse_rheology_parameters(prm);
+      if (rh.law_name != "mu(I)")
         throw InputError("plane_shear: Rheology/Law must be mu(I) (the exact state is the mu(I) one), got " +
-                         law_name);
-      law       = rheology::create_viscosity_law(prm);
-      mu_of_i   = rheology::parse_mu_of_i_parameters(prm);
+                         rh.law_name);
+      law       = rh.create_law();
+      mu_of_i   = rh.mu_of_i;
       dilatancy = rheology::create_dilatancy_law(prm);
       if (!(normal_stress > mu_of_i->pressure_floor))
         throw InputError("Plane shear/Normal stress must exceed Rheology/mu(I)/Pressure floor");
