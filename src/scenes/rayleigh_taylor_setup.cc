@@ -61,9 +61,10 @@ namespace granular
       m.particle_density = prm.get_double("Particle density");
       m.solid_fraction   = prm.get_double("Solid fraction");
       m.grain_diameter   = prm.get_double("Grain diameter");
+      rheology::Rheology r;
       try
         {
-          m.law = rheology::create_viscosity_law(prm);
+          r = rheology::create_rheology(prm);
           // Read but used only by the output's φ(I): checked all the same
           // (φ_min < φ_max), so that an inconsistent pair is not silent.
           (void)rheology::create_dilatancy_law(prm);
@@ -73,19 +74,15 @@ namespace granular
           prm.leave_subsection();
           throw InputError(name + "/Rheology: " + e.what());
         }
-      prm.enter_subsection("Rheology");
-      m.law_name = prm.get("Law");
+      // What the factory parsed, not the entries a second time.
+      m.law      = r.law;
+      m.law_name = r.parameters.law_name;
       if (m.law_name == "newtonian")
+        m.newtonian_viscosity = r.parameters.viscosity;
+      if (r.parameters.mu_of_i)
         {
-          prm.enter_subsection("Newtonian");
-          m.newtonian_viscosity = prm.get_double("Viscosity");
-          prm.leave_subsection();
-        }
-      prm.leave_subsection();
-      if (m.law_name == "mu(I)")
-        {
-          const rheology::MuOfIParameters mu = rheology::parse_mu_of_i_parameters(prm);
-          m.static_friction                  = mu.mu_s;
+          const rheology::MuOfIParameters &mu = *r.parameters.mu_of_i;
+          m.static_friction                   = mu.mu_s;
           const auto differs = [](double a, double b) { return std::abs(a - b) > 1e-9 * std::abs(b); };
           if (differs(mu.grain_diameter, m.grain_diameter) || differs(mu.grain_density, m.particle_density))
             {
