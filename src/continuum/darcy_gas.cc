@@ -97,7 +97,7 @@ namespace granular::continuum
     std::vector<double>            cell_resistance; ///< r per active cell index [kg/(m^3 s)]
     std::vector<double>            cell_a, cell_b;  ///< r = a + b |q| of each cell
     double                         z_bottom = 0, z_top = 0;
-    unsigned int                   iterations = 0, linear_iterations = 0;
+    unsigned int                   iterations = 0;
     double                         floor_pressure = 0; ///< of the last solve [Pa]
     double                         measure_floor_pressure() const;
   };
@@ -275,7 +275,6 @@ namespace granular::continuum
     std::fill(d->cell_flux.begin(), d->cell_flux.end(), d->prm.superficial_velocity);
     d->solution = 0;
     typename Data::Vector previous(d->owned, d->tria.get_communicator());
-    d->linear_iterations = 0;
     // Without the Re term the first solve is exact.
     const bool linear = d->prm.heavy.drag_b == 0 && d->prm.light.drag_b == 0;
     for (d->iterations = 1; d->iterations <= d->prm.max_iterations; ++d->iterations)
@@ -283,7 +282,7 @@ namespace granular::continuum
         previous = d->solution;
         d->assemble(c);
         d->solution = 0;
-        d->linear_iterations += d->solve_linear(d->iterations == 1);
+        d->solve_linear(d->iterations == 1);
         d->update_flux();
         previous -= d->solution;
         const double change = previous.linfty_norm(), size = d->solution.linfty_norm();
@@ -389,18 +388,6 @@ namespace granular::continuum
                 out += -gradient[q][dim - 1] / d->cell_resistance[cell->active_cell_index()] * values.JxW(q);
             }
     return Utilities::MPI::sum(out, d->tria.get_communicator());
-  }
-
-  template <int dim>
-  unsigned int DarcyGas<dim>::last_iterations() const
-  {
-    return d->iterations;
-  }
-
-  template <int dim>
-  unsigned int DarcyGas<dim>::last_linear_iterations() const
-  {
-    return d->linear_iterations;
   }
 
   template class DarcyGas<2>;

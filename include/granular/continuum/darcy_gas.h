@@ -112,8 +112,6 @@ namespace granular::continuum
     double maximum_lateral_flux_ratio() const;
     /// Σ of q·n over the top [m^2/s in 2D, m^3/s in 3D]: U × floor area by conservation.
     double outflow() const;
-    unsigned int last_iterations() const;
-    unsigned int last_linear_iterations() const;
 
   private:
     struct Data;
