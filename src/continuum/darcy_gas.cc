@@ -3,6 +3,7 @@
 #include <granular/continuum/darcy_gas.h>
 #include <granular/core/errors.h>
 
+#include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -26,6 +27,28 @@
 
 namespace granular::continuum
 {
+  void DarcyGasParameters::declare_solver_parameters(dealii::ParameterHandler &prm)
+  {
+    using dealii::Patterns::Double;
+    using dealii::Patterns::Integer;
+    prm.enter_subsection("Gas solver");
+    prm.declare_entry("Tolerance", "1e-9", Double(1e-15, 1e-2),
+                      "[-] Gas flow = darcy: the Picard iteration on the slip (the resistance depends on |q|) "
+                      "stops when p' changes by less than this, relative to its size.");
+    prm.declare_entry("Maximum iterations", "50", Integer(1, 10000),
+                      "[-] Gas flow = darcy: Picard iterations before the solve is declared failed (exit 3, the "
+                      "last good output kept). A noisy bed takes ~12, a layered one 2.");
+    prm.leave_subsection();
+  }
+
+  void DarcyGasParameters::parse_solver_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Gas solver");
+    tolerance      = prm.get_double("Tolerance");
+    max_iterations = prm.get_integer("Maximum iterations");
+    prm.leave_subsection();
+  }
+
   using namespace dealii;
 
   template <int dim>
@@ -277,6 +300,7 @@ namespace granular::continuum
     typename Data::Vector previous(d->owned, d->tria.get_communicator());
     // Without the Re term the first solve is exact.
     const bool linear = d->prm.heavy.drag_b == 0 && d->prm.light.drag_b == 0;
+    double relative_change = 0;
     for (d->iterations = 1; d->iterations <= d->prm.max_iterations; ++d->iterations)
       {
         previous = d->solution;
@@ -288,6 +312,7 @@ namespace granular::continuum
         const double change = previous.linfty_norm(), size = d->solution.linfty_norm();
         if (!std::isfinite(size))
           throw NumericalFailure("Darcy gas: the gas pressure is not finite");
+        relative_change = change / std::max(size, 1e-300);
 
         if (linear || (d->iterations > 1 && change <= d->prm.tolerance * std::max(size, 1e-300)))
           {
@@ -295,8 +320,11 @@ namespace granular::continuum
             return d->iterations;
           }
       }
-    throw NumericalFailure("Darcy gas: the Picard iteration on the slip did not converge in " +
-                           std::to_string(d->prm.max_iterations) + " iterations");
+    std::ostringstream m;
+    m << "Darcy gas: the Picard iteration on the slip did not converge in " << d->prm.max_iterations
+      << " iterations (last relative change of p' " << relative_change << " > Gas solver/Tolerance = "
+      << d->prm.tolerance << ")";
+    throw NumericalFailure(m.str());
   }
 
   template <int dim>

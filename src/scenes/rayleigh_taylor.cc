@@ -247,7 +247,8 @@ namespace granular
                                     st.u_max, st.volume_heavy, st.volume_light, eh, el, st.phase_min, st.phase_max,
                                     r.amplitude.back(), a_c, double(st.n_dofs), double(st.flow.nonlinear_iterations),
                                     double(st.flow.linear_iterations), double(st.phase_iterations),
-                                    double(st.flow.rejected_attempts), st.flow.wall_time});
+                                    double(st.gas_iterations), double(st.flow.rejected_attempts),
+                                    st.flow.wall_time});
               std::ostringstream detail;
               detail << "t = " << st.flow.time << " s, dt = " << st.flow.time_step << " s, " << st.n_dofs
                      << " DoFs, " << st.flow.linear_iterations << " FGMRES, v_rms " << st.v_rms << " m/s";

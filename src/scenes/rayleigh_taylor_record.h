@@ -22,8 +22,8 @@ namespace granular
     io::Table statistics{{"step", "time_s", "time_step_s", "cfl_time_step_s", "v_rms_m_per_s", "u_max_m_per_s",
                           "volume_heavy_m", "volume_light_m", "volume_error_heavy", "volume_error_light",
                           "phase_min", "phase_max", "interface_amplitude_m", "amplitude_k_c_m", "dofs",
-                          "nonlinear_iterations", "linear_iterations", "phase_iterations", "rejected_attempts",
-                          "wall_time_s"}};
+                          "nonlinear_iterations", "linear_iterations", "phase_iterations", "gas_iterations",
+                          "rejected_attempts", "wall_time_s"}};
     io::Table interface{{"time_s", "x_m", "z_m"}};
     io::Table spectrum{{"time_s", "k_per_m", "amplitude_m"}};
     std::vector<double>                     times;

@@ -230,6 +230,7 @@ namespace granular
     prm.leave_subsection();
 
     fluidization::FluidizationModel::declare_parameters(prm);
+    continuum::DarcyGasParameters::declare_solver_parameters(prm);
     continuum::StokesSettings::declare_parameters(prm);
     continuum::TimeSteppingSettings::declare_parameters(prm);
   }
@@ -297,6 +298,7 @@ namespace granular
     yield_mu_s          = yield.static_friction_or(heavy.static_friction.value_or(thesis_static_friction));
 
     fluidization.parse_parameters(prm);
+    gas_solver.parse_solver_parameters(prm);
     fluidization.resolve_superficial_velocity({heavy.grain_diameter, heavy.particle_density, heavy.solid_fraction});
     if (darcy_gas() && fluidization.model != fluidization::Model::drag)
       throw InputError("Fluidization/Gas flow = darcy: the gas' pressure carries the weight through the same "
@@ -509,7 +511,7 @@ namespace granular
 
   continuum::DarcyGasParameters RayleighTaylorSetup::darcy_gas_parameters() const
   {
-    continuum::DarcyGasParameters p;
+    continuum::DarcyGasParameters p = gas_solver;
     const auto medium = [this](const RtMedium &m) {
       const fluidization::DragCoefficients k =
         fluidization::koch_hill_coefficients(m.grain_diameter, m.solid_fraction, fluidization.gas);

@@ -75,6 +75,8 @@ namespace granular
     continuum::MixingRule density_mixing   = continuum::MixingRule::arithmetic;
     fluidization::FluidizationModel fluidization;
     fluidization::SupportFractions  support;
+    /// Subsection "Gas solver" (the Darcy gas' Picard tolerance and limit).
+    continuum::DarcyGasParameters   gas_solver;
 
     continuum::StokesSettings       stokes;
     continuum::TimeSteppingSettings stepping;

@@ -375,3 +375,19 @@ granular_e2e(rayleigh_taylor_darcy_full_contrast
      --set "Time stepping/Initial time step=0.0002" --set "Time stepping/Maximum time step=0.0005"
      --output ${work}/rayleigh_taylor_darcy_full_contrast)
 set_tests_properties(e2e:rayleigh_taylor_darcy_full_contrast PROPERTIES COST 500)
+
+# A Darcy gas solve that fails mid-run is a numerical failure: the single
+# mode's Picard iteration takes 11 iterations at the start and one more
+# every ~10 steps as the mode grows (16 at t = 0.02 s); with at most 13 it
+# fails near step 30: exit 3, the diagnostics (the last relative change
+# against the tolerance) on stderr, status numerical_failure, and the
+# statistics and fields of the steps before kept.
+granular_e2e(rayleigh_taylor_darcy_failure
+  --exit 3 --stderr "Picard iteration on the slip did not converge in 13 iterations (last relative change"
+  --status ${work}/rayleigh_taylor_darcy_failure numerical_failure
+  --file ${work}/rayleigh_taylor_darcy_failure statistics.csv
+  --file ${work}/rayleigh_taylor_darcy_failure rayleigh-taylor.pvd
+  -- ${granular} ${rt}/single-mode.prm --set "Fluidization/Model=drag" --set "Fluidization/Gas flow=darcy"
+     --set "Time stepping/End time=0.02" --set "Rayleigh-Taylor/Output interval=0.001"
+     --set "Time stepping/Initial time step=0.0002" --set "Time stepping/Maximum time step=0.0005"
+     --set "Gas solver/Maximum iterations=13" --output ${work}/rayleigh_taylor_darcy_failure)

@@ -51,6 +51,7 @@
 
 namespace dealii
 {
+  class ParameterHandler;
   template <int dim, int spacedim>
   class Triangulation;
   template <int dim, int spacedim>
@@ -80,6 +81,11 @@ namespace granular::continuum
     double         gravity              = 9.81; ///< g [m/s^2], along −e_{dim−1}
     double         tolerance            = 1e-9; ///< relative change of p' that ends the Picard iteration
     unsigned int   max_iterations       = 50;
+
+    /// Subsection "Gas solver": the Picard iteration's Tolerance and
+    /// Maximum iterations (the media and the gas come from the scene).
+    static void declare_solver_parameters(dealii::ParameterHandler &prm);
+    void        parse_solver_parameters(dealii::ParameterHandler &prm);
   };
 
   template <int dim>
