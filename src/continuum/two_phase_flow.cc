@@ -238,6 +238,7 @@ namespace granular::continuum
     report.phase_min = m.phase_min, report.phase_max = m.phase_max;
     report.v_rms = m.v_rms, report.u_max = m.u_max, report.n_dofs = m.n_dofs;
     report.gas_floor_pressure = m.gas_floor_pressure;
+    report.gas_wall_time      = d->gas_wall_time;
     flow.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return report;
   }

@@ -11,6 +11,7 @@
 #include <granular/continuum/two_phase_flow.h>
 #include <granular/io/pvd.h>
 
+#include <chrono>
 #include <memory>
 #include <string>
 #include <utility>
@@ -51,7 +52,12 @@ namespace granular::continuum
     /// The Darcy gas with the phase the next flow solve sees; 0 without gas.
     unsigned int solve_gas()
     {
-      return gas ? gas->solve(problem.d->composition_at) : 0;
+      if (!gas)
+        return 0;
+      const auto         start = std::chrono::steady_clock::now();
+      const unsigned int n     = gas->solve(problem.d->composition_at);
+      gas_wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return n;
     }
 
     MPI_Comm                           comm;
@@ -62,6 +68,7 @@ namespace granular::continuum
     std::unique_ptr<TimeStepper<dim>>  stepper; ///< with inertia only
     std::unique_ptr<PhaseField<dim>>   phase;
     std::unique_ptr<DarcyGas<dim>>     gas; ///< `Gas flow = darcy` only
+    double                             gas_wall_time = 0; ///< [s] of the last solve_gas()
     std::vector<bool>                  periodic;
 
     double       time          = 0.0;

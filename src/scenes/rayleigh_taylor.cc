@@ -226,6 +226,8 @@ namespace granular
                 {
                   ctx.summary()["gas_floor_pressure_final_Pa"] = st.gas_floor_pressure;
                   ctx.summary()["gas_picard_iterations_last"]  = int(st.gas_iterations);
+                  r.gas_wall_time += st.gas_wall_time;
+                  ctx.summary()["gas_wall_time_s"] = r.gas_wall_time;
                 }
               const double eh = (st.volume_heavy - r.volume0_heavy) / r.volume0_heavy;
               const double el = (st.volume_light - r.volume0_light) / r.volume0_light;

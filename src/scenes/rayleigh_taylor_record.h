@@ -36,6 +36,7 @@ namespace granular
     double        max_overshoot = 0, max_undershoot = 0;
     double        v_rms_max = 0, t_at_v_rms_max = 0;
     unsigned long dofs_max = 0, steps = 0, linear = 0, nonlinear = 0, rejected = 0;
+    double        gas_wall_time = 0; ///< [s] in the Darcy gas' solves (this process)
     std::size_t   tracked_mode = 0; ///< the column amplitude_k_c_m follows
 
     /// One output time: the profile, its spectrum and the interface pressure.

@@ -76,6 +76,7 @@ namespace granular::continuum
     unsigned long n_dofs = 0;                        ///< flow + phase
     unsigned int gas_iterations = 0;                 ///< Picard iterations of the Darcy gas (0: none)
     double       gas_floor_pressure = 0;             ///< [Pa] the Darcy gas' pressure on the floor
+    double       gas_wall_time = 0;                  ///< [s] spent in the Darcy gas' solve (part of flow.wall_time)
   };
 
   template <int dim>
