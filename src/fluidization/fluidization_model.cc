@@ -75,6 +75,15 @@ namespace granular::fluidization
                       "[kg/(m^3 s)] Drag on grain motion = prescribed: beta of the light medium.");
     prm.declare_entry("Vibration steps per period", "20", Patterns::Integer(4, 100000),
                       "[-] The time step is at most 1/(f N) while the container vibrates.");
+    prm.declare_entry("Agitation pressure", "vibration", Patterns::Selection("none|vibration"),
+                      "[-] The floor of the contact pressure in the mu(I) laws while the container vibrates. "
+                      "With the gas carrying most of the weight, the container's acceleration makes the net "
+                      "weight change sign in each period and the contact pressure vanish; the grains are then "
+                      "not at rest but shaken at the floor's velocity amplitude A omega. vibration: the pressure "
+                      "in the laws is at least the kinetic pressure of the heavy grains at that velocity scale, "
+                      "phi rho_p (A omega)^2 / 2 (7.1 Pa for the thesis' bed; Rayleigh-Taylor/Minimum pressure "
+                      "still applies if larger); none: only Minimum pressure (a mu(I) bed at a floor far below "
+                      "this stalls the Stokes solver in the unloaded half-period). No effect without vibration.");
     // The spelling before the entry was shared with dem_fingering.
     prm.declare_alias("Superficial velocity", "Superficial gas velocity", true);
     prm.leave_subsection();
@@ -96,6 +105,7 @@ namespace granular::fluidization
     heavy_drag  = prm.get_double("Heavy drag coefficient");
     light_drag  = prm.get_double("Light drag coefficient");
     vibration_steps_per_period = unsigned(prm.get_integer("Vibration steps per period"));
+    agitation_floor            = prm.get("Agitation pressure") == "vibration";
     prm.leave_subsection();
     if (model == Model::prescribed && effective_gravity > gravity)
       throw InputError("Fluidization/Effective gravity: must be <= Gravity (" + std::to_string(gravity) +
@@ -158,6 +168,14 @@ namespace granular::fluidization
   {
     return vibration_amplitude > 0 ? 1.0 / (vibration_frequency * vibration_steps_per_period) :
                                      std::numeric_limits<double>::infinity();
+  }
+
+  double FluidizationModel::agitation_pressure(const Grains &heavy) const
+  {
+    if (!agitation_floor || !(vibration_amplitude > 0))
+      return 0.0;
+    const double velocity = 2 * M_PI * vibration_frequency * vibration_amplitude;
+    return 0.5 * heavy.solid_fraction * heavy.particle_density * velocity * velocity;
   }
 
   std::string FluidizationModel::describe() const

@@ -339,6 +339,7 @@ namespace granular
       s["fluidization"]         = setup.fluidization.describe();
       s["gas_flow"]             = fluidization::to_string(setup.fluidization.flow);
       s["superficial_velocity_m_per_s"] = setup.fluidization.superficial_velocity;
+      s["law_pressure_floor_Pa"] = setup.law_pressure_floor(); // Minimum pressure or the agitation pressure
       if (setup.darcy_gas())
         s["gas_floor_pressure_columns_Pa"] = setup.column_floor_pressure();
       s["support_fraction_heavy"] = setup.support.heavy;

@@ -503,10 +503,16 @@ namespace granular
     p.gravity[dim - 1]     = -fluidization.gravity;
     p.viscosity_mixing     = viscosity_mixing;
     p.density_mixing       = density_mixing;
-    p.minimum_pressure     = minimum_pressure;
+    p.minimum_pressure     = law_pressure_floor();
     p.vibration_amplitude  = fluidization.vibration_amplitude;
     p.vibration_frequency  = fluidization.vibration_frequency;
     return std::make_shared<continuum::TwoPhaseMaterial<dim>>(p);
+  }
+
+  double RayleighTaylorSetup::law_pressure_floor() const
+  {
+    return std::max(minimum_pressure, fluidization.agitation_pressure(
+                                        {heavy.grain_diameter, heavy.particle_density, heavy.solid_fraction}));
   }
 
   continuum::DarcyGasParameters RayleighTaylorSetup::darcy_gas_parameters() const

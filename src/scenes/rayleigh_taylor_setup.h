@@ -115,6 +115,9 @@ namespace granular
     /// Fluidization/Gas flow = darcy: the gas pressure is solved through the
     /// bed and carries the weight (the material's support fractions are 0).
     bool darcy_gas() const { return fluidization.flow == fluidization::GasFlow::darcy; }
+    /// [Pa] The pressure floor of the media's laws: Minimum pressure, or
+    /// the vibration's agitation pressure if larger (Fluidization/Agitation pressure).
+    double law_pressure_floor() const;
     /// The two media as the Darcy gas sees them (Koch–Hill at their grains).
     continuum::DarcyGasParameters darcy_gas_parameters() const;
     /**

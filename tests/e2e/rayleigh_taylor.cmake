@@ -260,6 +260,25 @@ granular_e2e(rayleigh_taylor_stokes_vibrated_single_mode
      --set "Fluidization/Vibration steps per period=40" --set "Rayleigh-Taylor/Output interval=0.1"
      --output ${work}/rayleigh_taylor_stokes_vibrated_single_mode)
 
+# The vibrated mu(I) bed with the Darcy gas (the main job's bed at 5 mm,
+# 1 mm at 10 Hz, 0.07 s: through the first unloaded half-period). With
+# the gas carrying the weight the contact pressure vanishes near t = 0.05 s;
+# the laws' pressure is floored at the agitation pressure phi rho_p (A
+# omega)^2 / 2 = 0.5 * 0.6 * 6000 * (0.02 pi)^2 = 7.1061 Pa
+# (Fluidization/Agitation pressure = vibration) and the run takes 35.8
+# FGMRES per step (16 steps, none rejected). With the floor at the
+# file's Minimum pressure 0.01 Pa (Agitation pressure = none): 95 per
+# step, up to 575, 3 rejected attempts, 23 steps. Bound: 60.
+granular_e2e(rayleigh_taylor_vibrated_mu_i_bed
+  --exit 0
+  --figure ${work}/rayleigh_taylor_vibrated_mu_i_bed law_pressure_floor_Pa 7.106115168784339 1e-12
+  --below ${work}/rayleigh_taylor_vibrated_mu_i_bed linear_iterations_per_step 60
+  -- ${granular} ${params}/rayleigh-taylor-darcy.prm --set "Fluidization/Vibration amplitude=0.001"
+     --set "Fluidization/Vibration frequency=10" --set "Adaptive refinement/Maximum level=1"
+     --set "Time stepping/End time=0.07" --set "Rayleigh-Taylor/Output interval=0.01"
+     --output ${work}/rayleigh_taylor_vibrated_mu_i_bed)
+set_tests_properties(e2e:rayleigh_taylor_vibrated_mu_i_bed PROPERTIES COST 400)
+
 # Bad gas and vibration input: exit 2, nothing written.
 granular_e2e(rayleigh_taylor_vibration_zero_frequency
   --exit 2 --stderr "Vibration frequency" --absent ${work}/rayleigh_taylor_vibration_zero_frequency

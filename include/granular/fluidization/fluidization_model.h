@@ -121,6 +121,7 @@ namespace granular::fluidization
     MotionDrag    motion_drag = MotionDrag::none;
     double        heavy_drag = 0.0, light_drag = 0.0; ///< [kg/(m^3 s)], prescribed motion drag
     unsigned int  vibration_steps_per_period = 20;
+    bool          agitation_floor = true; ///< Agitation pressure = vibration
     /// [s] the longest time step that resolves the vibration (1/(f N));
     /// infinity without vibration.
     double        vibration_time_step() const;
@@ -140,6 +141,9 @@ namespace granular::fluidization
     /// β of one medium (`heavy` picks the prescribed coefficient).
     DragFriction drag_friction(const Grains &grains, bool heavy) const;
     /// One line for logs and summary.json, e.g. "drag: U = 1.13 m/s".
+    /// [Pa] φ ρ_p (A ω)²/2 of `heavy` with Agitation pressure = vibration
+    /// and a vibrating container, else 0: the floor of the laws' pressure.
+    double agitation_pressure(const Grains &heavy) const;
     std::string describe() const;
   };
 } // namespace granular::fluidization
