@@ -175,6 +175,13 @@ def layer_heights(study):
     return float(dem["DEM fingering/Heavy layer height"]), float(dem["DEM fingering/Light layer height"])
 
 
+def dem_vibration(study):
+    """The DEM bed's container vibration: amplitude [m] (0: none) and frequency [Hz]."""
+    dem = read_prm(study["dem_prm"])
+    dem.update(study["dem_set"])
+    return float(dem.get("Fluidization/Vibration amplitude", 0)), float(dem.get("Fluidization/Vibration frequency", 10))
+
+
 def box_settings(study, c):
     """The continuum box of a configuration: the DEM bed's width and layers."""
     h_heavy, h_light = layer_heights(study)
@@ -193,9 +200,10 @@ def continuum_dem_calibrated(study, c, dem_figures, calibrations):
     superficial velocity: the gas carries the share of each weight it
     carries in the DEM (the same correlation, docs/theory/two_phase.md §2),
     and the gas flows as in the DEM run (columns, or the Darcy gas that
-    channels: docs/theory/two_phase.md §2c). The container's vibration is
-    not passed on: a vibrated mu(I) continuum unloads its contacts every
-    period and its step collapses (docs/theory/two_phase.md §9)."""
+    channels: docs/theory/two_phase.md §2c), in the DEM bed's vibrated
+    container (its amplitude and frequency; the laws' pressure floored at
+    the agitation pressure in the unloaded half-period,
+    docs/theory/two_phase.md §2b)."""
     settings = box_settings(study, c)
     for medium, path in calibrations.items():
         section = "Heavy medium" if medium == "heavy" else "Light medium"
@@ -207,6 +215,9 @@ def continuum_dem_calibrated(study, c, dem_figures, calibrations):
                      "Fluidization/Superficial velocity": dem_figures["superficial_velocity_m_per_s"]})
     if c["gas_flow"] != "columns":  # only then: the column runs already made stay reusable
         settings["Fluidization/Gas flow"] = c["gas_flow"]
+    amplitude, frequency = dem_vibration(study)
+    if amplitude > 0:
+        settings.update({"Fluidization/Vibration amplitude": amplitude, "Fluidization/Vibration frequency": frequency})
     settings.update(study["continuum_set"])
     out = os.path.join(study["out"], "continuum", f"{c['name']}-dem-calibrated")
     return run_scene(out, study["continuum_prm"], settings, REPORT_ONLY, f"continuum {c['name']}, DEM-calibrated"), out
