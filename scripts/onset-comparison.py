@@ -130,6 +130,13 @@ def read_study(path):
             "u_from": u_from,
             "seeds": seed_list(c["Seeds"], f"{n}/Seeds") if "Seeds" in c else None,
             "gas_flow": c.get("Gas flow", "columns"),
+            # Optional: the bed's layers and the simulated time of this
+            # configuration (DEM and continuum alike), e.g. the thesis' size.
+            "heavy_height": number(c, "Heavy layer height", f"{path}, {n}", 1e-3, 10) if "Heavy layer height" in c
+            else None,
+            "light_height": number(c, "Light layer height", f"{path}, {n}", 1e-3, 10) if "Light layer height" in c
+            else None,
+            "end_time": number(c, "End time", f"{path}, {n}", 1e-3, 1e4) if "End time" in c else None,
         })
         if study["configurations"][-1]["gas_flow"] not in ("columns", "darcy"):
             fail(f"{path}, {n}/Gas flow: columns or darcy, got '{c['Gas flow']}'")
@@ -166,13 +173,22 @@ def dem_run(study, c, seed, velocity=None):
                          "Fluidization/Superficial velocity": f"{velocity:.6g}"})
     if c["gas_flow"] != "columns":  # only then: the column runs already made stay reusable
         settings["Fluidization/Gas flow"] = c["gas_flow"]
+    if c["heavy_height"] is not None:
+        settings["DEM fingering/Heavy layer height"] = c["heavy_height"]
+    if c["light_height"] is not None:
+        settings["DEM fingering/Light layer height"] = c["light_height"]
+    if c["end_time"] is not None:
+        settings["DEM fingering/End time"] = c["end_time"]
     return run_scene(out, study["dem_prm"], settings, REPORT_ONLY, f"DEM {c['name']}, seed {seed}"), out
 
 
-def layer_heights(study):
+def layer_heights(study, c):
+    """The heavy and light layers of a configuration's bed [m]."""
     dem = read_prm(study["dem_prm"])
     dem.update(study["dem_set"])
-    return float(dem["DEM fingering/Heavy layer height"]), float(dem["DEM fingering/Light layer height"])
+    heavy, light = float(dem["DEM fingering/Heavy layer height"]), float(dem["DEM fingering/Light layer height"])
+    return (c["heavy_height"] if c["heavy_height"] is not None else heavy,
+            c["light_height"] if c["light_height"] is not None else light)
 
 
 def dem_vibration(study):
@@ -184,7 +200,7 @@ def dem_vibration(study):
 
 def box_settings(study, c):
     """The continuum box of a configuration: the DEM bed's width and layers."""
-    h_heavy, h_light = layer_heights(study)
+    h_heavy, h_light = layer_heights(study, c)
     cells_x = max(1, round(c["width"] / study["cell"]))
     cells_z = max(1, round((h_heavy + h_light) / study["cell"]))
     modes = max(4, round(24 * c["width"] / 0.2))  # the main job's noise band, modes down to ~17 mm
@@ -219,15 +235,21 @@ def continuum_dem_calibrated(study, c, dem_figures, calibrations):
     if amplitude > 0:
         settings.update({"Fluidization/Vibration amplitude": amplitude, "Fluidization/Vibration frequency": frequency})
     settings.update(study["continuum_set"])
+    settings.update(configuration_time(c))
     out = os.path.join(study["out"], "continuum", f"{c['name']}-dem-calibrated")
     return run_scene(out, study["continuum_prm"], settings, REPORT_ONLY, f"continuum {c['name']}, DEM-calibrated"), out
+
+
+def configuration_time(c):
+    """A configuration's own End time for the continuum runs (else the study's)."""
+    return {} if c["end_time"] is None else {"Time stepping/End time": c["end_time"]}
 
 
 def continuum_theory_calibrated(study, c):
     """rayleigh_taylor with the stability module's (eta, g_eff) calibration in
     the same box; its summary also carries the linear theory of that box."""
     out = os.path.join(study["out"], "continuum", f"{c['name']}-theory-calibrated")
-    return run_scene(out, study["theory_prm"], box_settings(study, c), REPORT_ONLY,
+    return run_scene(out, study["theory_prm"], {**box_settings(study, c), **configuration_time(c)}, REPORT_ONLY,
                      f"continuum {c['name']}, theory-calibrated"), out
 
 
@@ -310,6 +332,11 @@ def compare(study):
         label = f"{c['name']}: l_x {1e3 * c['width']:g} mm, mu_p {c['friction']:g}, {gas}"
         if c["gas_flow"] != "columns":
             label += f", {c['gas_flow']} gas"
+        if c["heavy_height"] is not None or c["light_height"] is not None:
+            h_heavy, h_light = layer_heights(study, c)
+            label += f", layers {1e3 * h_heavy:g}/{1e3 * h_light:g} mm"
+        if c["end_time"] is not None:
+            label += f", {c['end_time']:g} s"
         seeds = c["seeds"] or study["seeds"]
         if c["u_from"] is not None and velocity is None:
             dem = [(None, None)] * len(seeds)  # --report before that configuration ran
