@@ -162,8 +162,8 @@ namespace
   StokesSettings one_step_settings(const Defaults &d)
   {
     StokesSettings s                     = d.settings;
-    s.initial_regularisation_shear_rate = 100.0;
-    s.final_regularisation_shear_rate   = 100.0;
+    s.initial_regularization_shear_rate = 100.0;
+    s.final_regularization_shear_rate   = 100.0;
     s.max_nonlinear_iterations          = 1;
     s.nonlinear_tolerance               = 1e-8;
     s.linear_tolerance                  = 1e-8;

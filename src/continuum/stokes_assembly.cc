@@ -49,7 +49,7 @@ namespace granular::continuum
     fe_values[velocities].get_function_values(solution, in.velocity);
     fe_values[velocities].get_function_symmetric_gradients(solution, in.strain_rate);
     fe_values[pressure].get_function_values(solution, in.pressure);
-    in.regularisation_shear_rate = regularisation_shear_rate;
+    in.regularization_shear_rate = regularization_shear_rate;
     in.time                      = operator_time;
     if (composition_at)
       composition_at(fe_values.get_cell(), fe_values, in.composition);

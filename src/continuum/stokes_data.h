@@ -138,7 +138,7 @@ namespace granular::continuum
     /// over this boundary is 0 (the two-phase flow's lid: the contact
     /// pressure vanishes at the top of the bed); −1: zero domain mean.
     int    pressure_reference_boundary = -1;
-    double regularisation_shear_rate  = 0.0;   ///< current continuation δ
+    double regularization_shear_rate  = 0.0;   ///< current continuation δ
     double operator_time              = 0.0;   ///< [s] MaterialInputs::time of the next assembly
     TransientTerms<BlockVector> transient;     ///< off for a steady solve
     /// output_results' .pvd series, by file (stokes_output.cc).

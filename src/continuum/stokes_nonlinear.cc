@@ -27,9 +27,9 @@ namespace granular::continuum
     std::vector<double> continuation_schedule(const StokesSettings &s)
     {
       std::vector<double> deltas;
-      const double        last = s.final_regularisation_shear_rate;
-      for (double delta = s.initial_regularisation_shear_rate; delta > last * (1 + 1e-12);
-           delta *= s.regularisation_reduction_factor)
+      const double        last = s.final_regularization_shear_rate;
+      for (double delta = s.initial_regularization_shear_rate; delta > last * (1 + 1e-12);
+           delta *= s.regularization_reduction_factor)
         deltas.push_back(delta);
       deltas.push_back(last);
       return deltas;
@@ -90,7 +90,7 @@ namespace granular::continuum
     {
       const bool     newton = D.settings.nonlinear_solver == NonlinearSolver::newton;
       NonlinearStage stage;
-      stage.regularisation_shear_rate = D.regularisation_shear_rate = delta;
+      stage.regularization_shear_rate = D.regularization_shear_rate = delta;
       double residual = stage.initial_residual =
         D.assemble(newton ? AssemblyMode::newton : AssemblyMode::picard, true);
       while (residual > tol * r_ref && stage.nonlinear_iterations < D.settings.max_nonlinear_iterations)
@@ -108,7 +108,7 @@ namespace granular::continuum
     NonlinearStage reference_stage(Data &D, Vector &x, const LinearTolerance &linear_tolerance)
     {
       NonlinearStage stage;
-      stage.regularisation_shear_rate = D.regularisation_shear_rate;
+      stage.regularization_shear_rate = D.regularization_shear_rate;
       stage.initial_residual          = D.assemble(AssemblyMode::reference, true);
       stage.linear_iterations         = D.solve_linear(linear_tolerance(stage.initial_residual));
       stage.nonlinear_iterations      = 1;
@@ -135,7 +135,7 @@ namespace granular::continuum
     x = 0;
     D.nonzero_constraints.distribute(x);
     D.solution                  = x;
-    D.regularisation_shear_rate = deltas.front();
+    D.regularization_shear_rate = deltas.front();
     // The scale of "converged": the material residual of the boundary data.
     report.reference_residual = D.assemble(AssemblyMode::picard, false);
     const double r_ref        = report.reference_residual > 0 ? report.reference_residual : 1.0;
@@ -195,13 +195,13 @@ namespace granular::continuum
     // A time step starts close to its solution (the previous step, or its
     // extrapolation), so the continuation in δ is not repeated: only the
     // final value, as in the last stage of solve().
-    regularisation_shear_rate = s.final_regularisation_shear_rate;
+    regularization_shear_rate = s.final_regularization_shear_rate;
     if (reference_first)
       {
         report.stages.push_back(reference_stage(*this, x, linear_tolerance));
         report.linear_iterations += report.stages.back().linear_iterations;
       }
-    const NonlinearStage stage = continuation_stage(*this, x, trial, s.final_regularisation_shear_rate,
+    const NonlinearStage stage = continuation_stage(*this, x, trial, s.final_regularization_shear_rate,
                                                     s.nonlinear_tolerance, r_ref, linear_tolerance);
     report.stages.push_back(stage);
     report.nonlinear_iterations += stage.nonlinear_iterations;

@@ -35,7 +35,7 @@ namespace granular::continuum
         const unsigned int   n = inputs.solution_values.size();
         MaterialInputs<dim>  in(n);
         MaterialOutputs<dim> out(n);
-        in.regularisation_shear_rate = delta;
+        in.regularization_shear_rate = delta;
         for (unsigned int q = 0; q < n; ++q)
           {
             in.position[q] = inputs.evaluation_points[q];
@@ -97,7 +97,7 @@ namespace granular::continuum
     const auto names = Data::solution_names();
     const auto kinds = Data::solution_kinds();
 
-    const MaterialPostprocessor<dim> postprocessor(*d->material, d->regularisation_shear_rate);
+    const MaterialPostprocessor<dim> postprocessor(*d->material, d->regularization_shear_rate);
     DataOut<dim>                     data_out;
     data_out.attach_dof_handler(d->dof_handler);
     data_out.add_data_vector(d->solution, names, DataOut<dim>::type_dof_data, kinds);

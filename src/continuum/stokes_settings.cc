@@ -65,9 +65,9 @@ namespace granular::continuum
     max_linear_iterations             = prm.get_integer("Maximum linear iterations");
     picard_velocity_preconditioner    = prm.get("Velocity preconditioner") == "picard";
     reference_viscosity               = prm.get_double("Reference viscosity");
-    initial_regularisation_shear_rate = prm.get_double("Initial regularization shear rate");
-    final_regularisation_shear_rate   = prm.get_double("Final regularization shear rate");
-    regularisation_reduction_factor   = prm.get_double("Regularization reduction factor");
+    initial_regularization_shear_rate = prm.get_double("Initial regularization shear rate");
+    final_regularization_shear_rate   = prm.get_double("Final regularization shear rate");
+    regularization_reduction_factor   = prm.get_double("Regularization reduction factor");
     prm.leave_subsection();
     validate();
   }
@@ -83,13 +83,13 @@ namespace granular::continuum
     require(max_nonlinear_iterations >= 1, "Maximum nonlinear iterations", ">= 1");
     require(max_linear_iterations >= 1, "Maximum linear iterations", ">= 1");
     require(reference_viscosity > 0, "Reference viscosity", "> 0 [Pa s]");
-    require(initial_regularisation_shear_rate >= 0, "Initial regularization shear rate", ">= 0 [1/s]");
-    require(final_regularisation_shear_rate >= 0, "Final regularization shear rate", ">= 0 [1/s]");
-    require(regularisation_reduction_factor > 0 && regularisation_reduction_factor < 1,
+    require(initial_regularization_shear_rate >= 0, "Initial regularization shear rate", ">= 0 [1/s]");
+    require(final_regularization_shear_rate >= 0, "Final regularization shear rate", ">= 0 [1/s]");
+    require(regularization_reduction_factor > 0 && regularization_reduction_factor < 1,
             "Regularization reduction factor", "in (0, 1)");
     // A reduction to exactly 0 would never end: the continuation needs a floor.
-    require(initial_regularisation_shear_rate <= final_regularisation_shear_rate ||
-              final_regularisation_shear_rate > 0,
+    require(initial_regularization_shear_rate <= final_regularization_shear_rate ||
+              final_regularization_shear_rate > 0,
             "Final regularization shear rate",
             "> 0 when the Initial regularization shear rate is > 0 (the geometric continuation cannot reach 0)");
   }

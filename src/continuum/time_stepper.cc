@@ -162,7 +162,7 @@ namespace granular::continuum
           owned = 0;
           P.nonzero_constraints.distribute(owned);
           P.solution                  = owned;
-          P.regularisation_shear_rate = P.settings.final_regularisation_shear_rate;
+          P.regularization_shear_rate = P.settings.final_regularization_shear_rate;
           const double r_ref          = P.assemble(AssemblyMode::picard, false);
           // Guess: linear extrapolation u^n + ω (u^n − u^{n−1}).
           owned = D.current;

@@ -197,7 +197,7 @@ namespace granular::continuum
             bc = 0;
             P.nonzero_constraints.distribute(bc);
             P.solution                  = bc;
-            P.regularisation_shear_rate = P.settings.final_regularisation_shear_rate;
+            P.regularization_shear_rate = P.settings.final_regularization_shear_rate;
             const double r_ref          = P.assemble(AssemblyMode::picard, false);
             P.solution                  = warm;
             sr = P.solve_from_current(r_ref > 0 ? r_ref : 1.0, false);

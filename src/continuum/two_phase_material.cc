@@ -105,7 +105,7 @@ namespace granular::continuum
     for (unsigned int q = 0; q < in.size(); ++q)
       {
         const double   c = std::clamp(in.composition[q], 0.0, 1.0);
-        const LawPoint point(in.strain_rate[q], in.pressure[q], in.regularisation_shear_rate, prm.minimum_pressure);
+        const LawPoint point(in.strain_rate[q], in.pressure[q], in.regularization_shear_rate, prm.minimum_pressure);
         const rheology::ViscosityOutput vh = H.law->evaluate({point.rate_law, point.pressure_law});
         const rheology::ViscosityOutput vl = L.law->evaluate({point.rate_law, point.pressure_law});
         const Mixed eta = mix(prm.viscosity_mixing, c, vh.eta, vl.eta);

@@ -28,7 +28,7 @@ namespace granular::continuum
     out.resize(in.size());
     for (unsigned int q = 0; q < in.size(); ++q)
       {
-        const LawPoint point(in.strain_rate[q], in.pressure[q], in.regularisation_shear_rate, prm.minimum_pressure);
+        const LawPoint point(in.strain_rate[q], in.pressure[q], in.regularization_shear_rate, prm.minimum_pressure);
         const rheology::ViscosityOutput v = law->evaluate({point.rate_law, point.pressure_law});
         out.density[q]                  = prm.bulk_density;
         out.viscosity[q]                = v.eta;

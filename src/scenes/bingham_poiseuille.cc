@@ -197,9 +197,9 @@ namespace granular
       box.upper       = {2 * H * cells_along / r.cells, 2 * H};
       box.repetitions = {cells_along, r.cells};
       continuum::StokesSettings st   = settings;
-      st.final_regularisation_shear_rate = continuation_ratio * r.eps;
-      if (st.initial_regularisation_shear_rate < st.final_regularisation_shear_rate)
-        st.initial_regularisation_shear_rate = st.final_regularisation_shear_rate;
+      st.final_regularization_shear_rate = continuation_ratio * r.eps;
+      if (st.initial_regularization_shear_rate < st.final_regularization_shear_rate)
+        st.initial_regularization_shear_rate = st.final_regularization_shear_rate;
       problem  = std::make_unique<continuum::StokesProblem<2>>(ctx.comm(), box, bcs, material, st);
       r.report = problem->run();
       r.h      = 2 * H / r.cells;

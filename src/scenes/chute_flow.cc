@@ -140,7 +140,7 @@ namespace granular
                                   "regularisation creep)\n" :
                                   " (no exact solution for this law)\n");
           for (const auto &stage : r.report.stages)
-            ctx.log() << "  stage delta = " << stage.regularisation_shear_rate << " 1/s: "
+            ctx.log() << "  stage delta = " << stage.regularization_shear_rate << " 1/s: "
                       << stage.nonlinear_iterations << " nonlinear / " << stage.linear_iterations
                       << " linear iterations, residual " << stage.initial_residual << " -> "
                       << stage.final_residual << (stage.picard_fallbacks ? " (with Picard fallbacks)" : "")

@@ -34,8 +34,8 @@ namespace
     reg.epsilon = eps;
     StokesSettings s = testing::tight_settings();
     s.nonlinear_tolerance               = tolerance;
-    s.initial_regularisation_shear_rate = initial_delta;
-    s.final_regularisation_shear_rate   = 1e-2 * eps;
+    s.initial_regularization_shear_rate = initial_delta;
+    s.final_regularization_shear_rate   = 1e-2 * eps;
     s.max_nonlinear_iterations          = 300;
     return testing::run_force_driven_channel(
       std::make_shared<rheology::HerschelBulkley>(rheology::HerschelBulkleyParameters{c.tau_y, c.mu_p, 1.0}, reg),

@@ -45,8 +45,8 @@ TEST_CASE("3D mu(I) chute flow matches the Bagnold profile", "[continuum][chute]
     "0: periodic, 1: periodic, 2: periodic, 3: periodic, 4: no slip, 5: traction free", 3);
   StokesSettings s                    = testing::tight_settings();
   s.nonlinear_tolerance               = 1e-10;
-  s.initial_regularisation_shear_rate = 100;
-  s.final_regularisation_shear_rate   = 1e-2;
+  s.initial_regularization_shear_rate = 100;
+  s.final_regularization_shear_rate   = 1e-2;
   s.max_nonlinear_iterations          = 40;
   StokesProblem<3>  problem(MPI_COMM_WORLD, box, bcs, material, s);
   const SolveReport report = problem.run();

@@ -32,7 +32,7 @@ namespace
     MaterialInputs<2> in(1);
     in.strain_rate[0][0][1]      = rate / 2;
     in.pressure[0]               = p;
-    in.regularisation_shear_rate = delta;
+    in.regularization_shear_rate = delta;
     m.evaluate(in, out);
     return out.viscosity[0];
   }

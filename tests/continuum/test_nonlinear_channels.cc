@@ -44,8 +44,8 @@ namespace
   StokesSettings continuation_settings(NonlinearSolver solver)
   {
     StokesSettings s                    = testing::tight_settings(solver);
-    s.initial_regularisation_shear_rate = 1.0;  // the wall shear rate is G²H²/K² = 4 1/s
-    s.final_regularisation_shear_rate   = 1e-5;
+    s.initial_regularization_shear_rate = 1.0;  // the wall shear rate is G²H²/K² = 4 1/s
+    s.final_regularization_shear_rate   = 1e-5;
     s.max_nonlinear_iterations          = 200;
     return s;
   }
@@ -104,8 +104,8 @@ TEST_CASE("Regularised Bingham Poiseuille flow approaches the plug solution as e
       // residual stalls near 1e-11 of its start; 1e-9 is still 1e-7 of
       // the smallest error measured here.
       s.nonlinear_tolerance               = 1e-9;
-      s.initial_regularisation_shear_rate = 1.0;
-      s.final_regularisation_shear_rate   = 1e-2 * eps;
+      s.initial_regularization_shear_rate = 1.0;
+      s.final_regularization_shear_rate   = 1e-2 * eps;
       s.max_nonlinear_iterations          = 200;
       const ChannelRun run = run_channel({tau_y, mu_p, 1.0}, eps, 32, s, exact, u_max);
       INFO("eps = " << eps << ": L2 " << run.error.l2 << ", max " << run.error.max << ", Newton "

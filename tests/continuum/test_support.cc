@@ -136,8 +136,8 @@ namespace granular::continuum::testing
 
     StokesSettings s                    = tight_settings();
     s.nonlinear_tolerance               = 1e-10;
-    s.initial_regularisation_shear_rate = 100; // of the order of the base shear rate, 84 1/s
-    s.final_regularisation_shear_rate   = final_delta;
+    s.initial_regularization_shear_rate = 100; // of the order of the base shear rate, 84 1/s
+    s.final_regularization_shear_rate   = final_delta;
     s.max_nonlinear_iterations          = 40;
     return make_chute_problem(comm, setup, std::make_shared<rheology::MuOfI>(law, reg), s);
   }

@@ -53,7 +53,7 @@ namespace granular::continuum
      * final value). A model evaluates its law at sqrt(|γ̇|² + δ²); δ = 0
      * leaves the law's own regularisation alone.
      */
-    double regularisation_shear_rate = 0.0;
+    double regularization_shear_rate = 0.0;
     /// [s] the time the operator is evaluated at (t^{n+1} in a time step,
     /// 0 for a steady solve): for time-dependent body forces such as the
     /// container-frame force of a vibrated box.

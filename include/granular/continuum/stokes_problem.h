@@ -41,7 +41,7 @@ namespace granular::continuum
   /// One continuation stage (or the initial reference-viscosity solve).
   struct NonlinearStage
   {
-    double       regularisation_shear_rate = 0.0; ///< δ [1/s]
+    double       regularization_shear_rate = 0.0; ///< δ [1/s]
     unsigned int nonlinear_iterations      = 0;
     unsigned int linear_iterations         = 0;   ///< FGMRES, summed
     unsigned int picard_fallbacks          = 0;   ///< failed line searches

@@ -57,11 +57,11 @@ namespace granular::continuum
     /// η_ref [Pa s] of the one linear Stokes solve that gives the initial
     /// guess (step-57's "initial Stokes solution").
     double       reference_viscosity          = 1.0;
-    /// Continuation in δ [1/s] (MaterialInputs::regularisation_shear_rate):
+    /// Continuation in δ [1/s] (MaterialInputs::regularization_shear_rate):
     /// δ_0, δ_0 r, δ_0 r², ... down to δ_final. δ_0 ≤ δ_final: one stage.
-    double       initial_regularisation_shear_rate = 0.0;
-    double       final_regularisation_shear_rate   = 0.0;
-    double       regularisation_reduction_factor   = 0.1;
+    double       initial_regularization_shear_rate = 0.0;
+    double       final_regularization_shear_rate   = 0.0;
+    double       regularization_reduction_factor   = 0.1;
 
     /// Declares subsection "Stokes solver" at the current level of prm.
     static void declare_parameters(dealii::ParameterHandler &prm);
