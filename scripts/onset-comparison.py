@@ -204,8 +204,8 @@ def box_settings(study, c):
     cells_x = max(1, round(c["width"] / study["cell"]))
     cells_z = max(1, round((h_heavy + h_light) / study["cell"]))
     modes = max(4, round(24 * c["width"] / 0.2))  # the main job's noise band, modes down to ~17 mm
-    return {"Rayleigh-Taylor/Width": c["width"], "Rayleigh-Taylor/Heavy layer thickness": h_heavy,
-            "Rayleigh-Taylor/Light layer thickness": h_light, "Rayleigh-Taylor/Coarse cells": f"{cells_x}, {cells_z}",
+    return {"Rayleigh-Taylor/Width": c["width"], "Rayleigh-Taylor/Heavy layer height": h_heavy,
+            "Rayleigh-Taylor/Light layer height": h_light, "Rayleigh-Taylor/Coarse cells": f"{cells_x}, {cells_z}",
             "Rayleigh-Taylor/Theory modes": modes, "Initial interface/Random modes": modes,
             "Yield criterion/Static friction": study["yield_mu_s"]}
 

@@ -368,7 +368,7 @@ namespace granular
         const std::string target = alias_target(prm, a);
         if (!target.empty())
           std::cerr << "granular: warning: " << shown << ": '" << a.entry
-                    << "' is the old spelling of '" << target
+                    << "' is the old name of '" << target
                     << "'; it is still read in this release and will be removed in the next"
                     << std::endl;
         prm.set(a.entry, a.value);

@@ -120,10 +120,13 @@ namespace granular
       prm.enter_subsection("Finite box");
       prm.declare_entry("Enabled", "true", Patterns::Bool(),
                         "[-] Also compute the finite-layer relation (8x8 system) for the box below.");
-      prm.declare_entry("Heavy layer thickness", "0.1", Patterns::Double(1e-9, 1e6),
+      prm.declare_entry("Heavy layer height", "0.1", Patterns::Double(1e-9, 1e6),
                         "[m] Thickness h_H of the heavy layer (thesis simulations: 100 mm).");
-      prm.declare_entry("Light layer thickness", "0.1", Patterns::Double(1e-9, 1e6),
+      prm.declare_entry("Light layer height", "0.1", Patterns::Double(1e-9, 1e6),
                         "[m] Thickness h_L of the light layer (thesis simulations: 100 mm).");
+      // The names before they agreed with dem_fingering's.
+      prm.declare_alias("Heavy layer height", "Heavy layer thickness", true);
+      prm.declare_alias("Light layer height", "Light layer thickness", true);
       prm.declare_entry("Top wall", "free-slip", Patterns::Selection("no-slip|free-slip"),
                         "[-] Condition at the top of the heavy layer (the bed's free surface is "
                         "closest to free-slip).");
@@ -203,8 +206,8 @@ namespace granular
 
       prm.enter_subsection("Finite box");
       finite_box              = prm.get_bool("Enabled");
-      heavy_layer.thickness   = prm.get_double("Heavy layer thickness");
-      light_layer.thickness   = prm.get_double("Light layer thickness");
+      heavy_layer.thickness   = prm.get_double("Heavy layer height");
+      light_layer.thickness   = prm.get_double("Light layer height");
       heavy_layer.wall        = wall_from(prm.get("Top wall"));
       light_layer.wall        = wall_from(prm.get("Bottom wall"));
       heavy_layer.drag        = prm.get_double("Heavy drag coefficient");

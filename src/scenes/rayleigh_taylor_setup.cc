@@ -133,10 +133,13 @@ namespace granular
                       "[-] 2: the vertical x-z plane; 3: a slab of Depth along y between front and back walls.");
     prm.declare_entry("Width", "0.2", Patterns::Double(1e-9, 1e9), "[m] Box width l_x (thesis: 0.2).");
     prm.declare_entry("Depth", "0.01", Patterns::Double(1e-9, 1e9), "[m] 3D only: slab thickness l_y (thesis: 0.01).");
-    prm.declare_entry("Heavy layer thickness", "0.1", Patterns::Double(1e-9, 1e9),
+    prm.declare_entry("Heavy layer height", "0.1", Patterns::Double(1e-9, 1e9),
                       "[m] The heavy medium's layer, on top (thesis: 0.1).");
-    prm.declare_entry("Light layer thickness", "0.1", Patterns::Double(1e-9, 1e9),
+    prm.declare_entry("Light layer height", "0.1", Patterns::Double(1e-9, 1e9),
                       "[m] The light medium's layer, at the bottom (thesis: 0.1); the interface starts at this height.");
+    // The names before they agreed with dem_fingering's.
+    prm.declare_alias("Heavy layer height", "Heavy layer thickness", true);
+    prm.declare_alias("Light layer height", "Light layer thickness", true);
     prm.declare_entry("Coarse cells", "10, 10", Patterns::List(Patterns::Integer(1, 100000), 2, 3),
                       "[-] Coarse mesh cells per axis: 'nx, nz' in 2D, 'nx, ny, nz' in 3D (level 0 of the refinement).");
     prm.declare_entry("Mesh file", "", Patterns::Anything(),
@@ -181,7 +184,7 @@ namespace granular
     prm.enter_subsection("Initial interface");
     prm.declare_entry("Function", "", Patterns::Anything(),
                       "[m] Height z = f(x) of the interface (f(x, y) in 3D), a muparser expression with pi, e.g. "
-                      "'0.1 + 0.002*cos(2*pi*x/0.2)'; empty: flat at Light layer thickness.");
+                      "'0.1 + 0.002*cos(2*pi*x/0.2)'; empty: flat at Light layer height.");
     prm.declare_entry("Width", "0", Patterns::Double(0, 1e9),
                       "[m] Initial interface width w: c = (1 + tanh((z - f)/w))/2; 0: sharp (one cell).");
     prm.declare_entry("Random amplitude", "0", Patterns::Double(0, 1e9),
@@ -241,8 +244,8 @@ namespace granular
     dimension       = prm.get_integer("Dimension");
     width           = prm.get_double("Width");
     depth           = prm.get_double("Depth");
-    heavy_thickness = prm.get_double("Heavy layer thickness");
-    light_thickness = prm.get_double("Light layer thickness");
+    heavy_thickness = prm.get_double("Heavy layer height");
+    light_thickness = prm.get_double("Light layer height");
     coarse_cells.clear();
     for (const int n : dealii::Utilities::string_to_int(dealii::Utilities::split_string_list(prm.get("Coarse cells"))))
       coarse_cells.push_back(n);
@@ -349,8 +352,8 @@ namespace granular
       throw InputError(std::string(section) + "/Output interval: End time / Output interval = " +
                        std::to_string(n_out) + " samples; at most 1e6");
     // The layers and the initial interface against the mesh the run will have.
-    for (const auto &[thickness, entry] : {std::pair{heavy_thickness, "Heavy layer thickness"},
-                                           std::pair{light_thickness, "Light layer thickness"}})
+    for (const auto &[thickness, entry] : {std::pair{heavy_thickness, "Heavy layer height"},
+                                           std::pair{light_thickness, "Light layer height"}})
       if (thickness < 2 * finest_cell_height())
         throw InputError(std::string(section) + "/" + entry + " = " + number(thickness) +
                          " m: thinner than two of the finest cells (" + number(2 * finest_cell_height()) +

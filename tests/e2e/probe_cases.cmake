@@ -125,7 +125,7 @@ granular_e2e(probe_old_spelling_file
   -- ${granular} ${probe}/old_spelling.prm --output ${work}/probe_old_spelling_file)
 granular_e2e(probe_old_spelling_override
   --exit 0
-  --stderr "'Regularisation reduction factor' is the old spelling of 'Regularization reduction factor'"
+  --stderr "'Regularisation reduction factor' is the old name of 'Regularization reduction factor'"
   --parameter ${work}/probe_old_spelling_override "Stokes solver/Regularization reduction factor" 0.2
   -- ${granular} ${params}/plane-shear.prm --set "Stokes solver/Regularisation reduction factor=0.2"
      --output ${work}/probe_old_spelling_override)

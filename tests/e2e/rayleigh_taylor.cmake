@@ -279,6 +279,18 @@ granular_e2e(rayleigh_taylor_vibrated_mu_i_bed
      --output ${work}/rayleigh_taylor_vibrated_mu_i_bed)
 set_tests_properties(e2e:rayleigh_taylor_vibrated_mu_i_bed PROPERTIES COST 400)
 
+# The layers' old names (Heavy/Light layer thickness, before they agreed
+# with dem_fingering's Heavy/Light layer height) are read for one release
+# with a warning; summary.json records the new names.
+granular_e2e(rayleigh_taylor_old_layer_names
+  --exit 0
+  --stderr "'Heavy layer thickness' is the old name of 'Heavy layer height'"
+  --parameter ${work}/rayleigh_taylor_old_layer_names "Rayleigh-Taylor/Heavy layer height" 0.1
+  --parameter ${work}/rayleigh_taylor_old_layer_names "Rayleigh-Taylor/Heavy layer thickness" None
+  -- ${granular} ${rt}/single-mode.prm --set "Rayleigh-Taylor/Heavy layer thickness=0.1"
+     --set "Time stepping/End time=0.02" --set "Rayleigh-Taylor/Output interval=0.02"
+     --output ${work}/rayleigh_taylor_old_layer_names)
+
 # Bad gas and vibration input: exit 2, nothing written.
 granular_e2e(rayleigh_taylor_vibration_zero_frequency
   --exit 2 --stderr "Vibration frequency" --absent ${work}/rayleigh_taylor_vibration_zero_frequency
@@ -332,7 +344,7 @@ set(rt_bad_inputs
   "interface_y_in_2d|Initial interface/Function|Initial interface/Function=0.1+0.001*y"
   "noise_too_large|Random amplitude|Initial interface/Random amplitude=1e9"
   "noise_unresolved|Initial interface/Random modes|Initial interface/Random amplitude=0.0001|Initial interface/Random modes=1000"
-  "layer_thinner_than_cells|Rayleigh-Taylor/Heavy layer thickness|Rayleigh-Taylor/Heavy layer thickness=1e-9"
+  "layer_thinner_than_cells|Rayleigh-Taylor/Heavy layer height|Rayleigh-Taylor/Heavy layer height=1e-9"
   "periodic_bottom_top|Rayleigh-Taylor/Boundary conditions|Rayleigh-Taylor/Boundary conditions=left: free slip, right: free slip, bottom: periodic, top: periodic"
   "dilatancy_min_above_max|Minimum solid fraction|Heavy medium/Rheology/Dilatancy/Minimum solid fraction=0.7"
   "darcy_without_drag_model|Fluidization/Model must be drag|Fluidization/Gas flow=darcy"
