@@ -4,7 +4,7 @@
 // (mean-field gas, dem/gas_mean_field.h, instead of the thesis' CFD). At
 // every output time the species are coarse grained on a grid in the
 // container's frame; the fraction of the upper medium gives the interface
-// z(x), its spectrum and the granular pressure on it (dem_fingering_sample.h),
+// z(x), its spectrum and the granular pressure on it (calibration/fingering_sample.h),
 // and the run ends in the same fingering report as the continuum
 // rayleigh_taylor scene (fingering_report.h): k_c, n(k), onset, Y.
 // Mode `dump` reads a species-tagged LIGGGHTS/LAMMPS dump series instead
@@ -13,12 +13,12 @@
 // at its end, on SIGINT/SIGTERM and every Checkpoint interval; Resume from
 // checkpoint continues it bit for bit (docs/theory/dem_fingering.md).
 #include "dem_fingering_record.h"
-#include "dem_fingering_sample.h"
 #include "fingering_report.h"
 #include "scene_checkpoint.h"
 
 #include <granular/analysis/interface.h>
 #include <granular/calibration/dem_snapshot.h>
+#include <granular/calibration/fingering_sample.h>
 #include <granular/cg/lammps_dump.h>
 #include <granular/core/errors.h>
 #include <granular/core/fnv1a.h>
@@ -60,6 +60,8 @@ namespace granular
     using dealii::ParameterHandler;
     namespace Patterns = dealii::Patterns;
     using dem::Vector3;
+    using calibration::FingeringGrid;
+    using calibration::FingeringSampleResult;
 
     struct FingeringSettings
     {
@@ -371,7 +373,7 @@ namespace granular
                                        double offset, std::uint64_t step, double kinetic, double pressure_drop,
                                        double weight, std::size_t lost, double wall) const
     {
-      const FingeringSampleResult s = sample_fingering(frame, g, offset);
+      const FingeringSampleResult s = calibration::sample_fingering(frame, g, offset);
       if (r.times.empty())
         r.solid_fraction0 = s.solid_fraction;
       const double amplitude = analysis::interface_amplitude(s.profile);

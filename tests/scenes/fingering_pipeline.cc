@@ -5,11 +5,10 @@
 // rayleigh_taylor scene does). Particle route: disks on a jittered lattice
 // tagged heavy above the interface -> species coarse graining on a grid ->
 // upper-medium fraction -> equivalent height -> spectrum (what dem_fingering
-// does, sample_fingering()). Both end in analysis::analyse_fingering.
-#include "../../src/scenes/dem_fingering_sample.h"
-
+// does, calibration::sample_fingering()). Both end in analysis::analyse_fingering.
 #include <granular/analysis/fingering_analysis.h>
 #include <granular/analysis/interface.h>
+#include <granular/calibration/fingering_sample.h>
 #include <granular/cg/snapshot.h>
 
 #include <catch2/catch.hpp>
@@ -20,6 +19,9 @@
 
 using namespace granular;
 using namespace granular::analysis;
+using granular::calibration::FingeringGrid;
+using granular::calibration::FingeringSampleResult;
+using granular::calibration::sample_fingering;
 
 namespace
 {

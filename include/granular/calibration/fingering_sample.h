@@ -1,11 +1,15 @@
-#ifndef granular_scenes_dem_fingering_sample_h
-#define granular_scenes_dem_fingering_sample_h
+#ifndef granular_calibration_fingering_sample_h
+#define granular_calibration_fingering_sample_h
 
-// One sample of a particle fingering run: a species-tagged frame (our DEM
-// or a LIGGGHTS/LAMMPS dump) coarse grained on a grid in the container's
-// frame, the fraction of the upper medium per cell, the interface z(x),
-// its spectrum and the granular pressure on it. Shared by the simulating
-// and the dump-reading modes of the dem_fingering scene.
+/**
+ * @file
+ * One sample of a particle fingering run: a species-tagged frame (our DEM
+ * or a LIGGGHTS/LAMMPS dump) coarse grained on a grid in the container's
+ * frame, the fraction of the upper medium per cell, the interface z(x),
+ * its spectrum and the granular pressure on it. Shared by the simulating
+ * and the dump-reading modes of the dem_fingering scene and by the test of
+ * the two routes into the fingering analysis (tests/scenes/fingering_pipeline.cc).
+ */
 
 #include <granular/analysis/interface.h>
 #include <granular/analysis/spectrum.h>
@@ -13,7 +17,7 @@
 
 #include <vector>
 
-namespace granular
+namespace granular::calibration
 {
   struct FingeringGrid
   {
@@ -43,6 +47,9 @@ namespace granular
 
   /// `offset` [m]: the container's displacement along up at the frame's time.
   FingeringSampleResult sample_fingering(const cg::Snapshot &frame, const FingeringGrid &grid, double offset);
-} // namespace granular
+
+  /// [J] Kinetic energy of translation, sum of m |v|^2 / 2 over the frame's particles.
+  double kinetic_energy(const cg::Snapshot &frame);
+} // namespace granular::calibration
 
 #endif

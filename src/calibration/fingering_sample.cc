@@ -1,4 +1,4 @@
-#include "dem_fingering_sample.h"
+#include <granular/calibration/fingering_sample.h>
 
 #include <granular/analysis/grid_field.h>
 #include <granular/cg/coarse_grainer.h>
@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace granular
+namespace granular::calibration
 {
   FingeringSampleResult sample_fingering(const cg::Snapshot &frame, const FingeringGrid &g, const double offset)
   {
@@ -122,5 +122,13 @@ namespace granular
     r.mean_height_upper = vu > 0 ? zu / vu : 0.0;
     r.mean_height_lower = vl > 0 ? zl / vl : 0.0;
     return r;
+  }
+
+  double kinetic_energy(const cg::Snapshot &frame)
+  {
+    double e = 0;
+    for (const cg::Particle &q : frame.particles)
+      e += 0.5 * q.mass * q.velocity.squaredNorm();
+    return e;
   }
 } // namespace granular
