@@ -17,6 +17,7 @@
 #include "scene_checkpoint.h"
 
 #include <granular/analysis/interface.h>
+#include <granular/analysis/interface_measures.h>
 #include <granular/calibration/dem_snapshot.h>
 #include <granular/calibration/fingering_sample.h>
 #include <granular/cg/lammps_dump.h>
@@ -27,6 +28,7 @@
 #include <granular/core/run_context.h>
 #include <granular/core/scene.h>
 #include <granular/dem/bed.h>
+#include <granular/dem/fingering_container.h>
 #include <granular/analysis/fingering_parameters.h>
 #include <granular/core/moved_entries.h>
 #include <granular/dem/gas_mean_field.h>
@@ -34,6 +36,7 @@
 #include <granular/dem/parameters.h>
 #include <granular/dem/snapshot_writers.h>
 #include <granular/dem/system.h>
+#include <granular/dem/time_step.h>
 #include <granular/io/atomic_file.h>
 #include <granular/io/csv.h>
 #include <granular/io/json.h>
@@ -49,6 +52,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <type_traits>
@@ -114,6 +118,53 @@ namespace granular
       return s.str();
     }
 
+    /// The settled, agitated run's own numbers that a checkpoint carries besides the DEM state.
+    struct RunState
+    {
+      double      t0 = 0;            ///< [s] system time at which the agitation started
+      double      phi_bulk = 0;      ///< settled bulk solid fraction of the gas model
+      double      time_step = 0;     ///< [s] the automatic step, before fitting it to the samples
+      bool        settled = false;
+      double      settling_time = 0; ///< [s]
+      std::size_t per_sample = 1;    ///< steps per output interval
+      std::size_t next_sample = 1;   ///< the sample being computed (1 = the first after t0)
+      std::size_t done = 0;          ///< its steps already done
+      int         n_snap = 0;
+      double      next_snapshot = 0, next_checkpoint = 0; ///< [s] agitated time
+      double      wall_before = 0;   ///< [s] wall time of the runs before a resume
+
+      /// Every field once, with its checkpoint key: save and restore walk the same list.
+      template <class State, class Visit>
+      static void for_each_field(State &s, Visit &&visit)
+      {
+        visit("t0", s.t0), visit("phi_bulk", s.phi_bulk), visit("time_step", s.time_step);
+        visit("settled", s.settled), visit("settling_time", s.settling_time);
+        visit("per_sample", s.per_sample), visit("next_sample", s.next_sample), visit("done", s.done);
+        visit("n_snap", s.n_snap), visit("next_snapshot", s.next_snapshot);
+        visit("next_checkpoint", s.next_checkpoint), visit("wall_before", s.wall_before);
+      }
+      void save(dem::CheckpointExtras &x) const
+      {
+        for_each_field(*this, [&](const char *key, const auto &value) {
+          x[std::string("run/") + key] = {double(value)};
+        });
+      }
+      void restore(const dem::CheckpointExtras &x, const std::filesystem::path &file)
+      {
+        for_each_field(*this, [&](const char *key, auto &value) {
+          const auto it = x.find(std::string("run/") + key);
+          if (it == x.end() || it->second.size() != 1 || !std::isfinite(it->second[0]))
+            throw InputError("Resume from checkpoint: " + file.string() + " lacks 'run/" + key +
+                             "': not a checkpoint of this version of dem_fingering");
+          using T = std::decay_t<decltype(value)>;
+          if constexpr (std::is_same_v<T, bool>)
+            value = it->second[0] != 0;
+          else
+            value = T(it->second[0]);
+        });
+      }
+    };
+
     class DemFingeringScene : public Scene
     {
     public:
@@ -147,12 +198,46 @@ namespace granular
       double floor_extent() const { return dem_prm.settings.dimension == 2 ? c.width : c.width * c.depth; }
       void          check_container_holds_grains() const;
       FingeringGrid grid(double x_lo, double x_hi, double z_lo, double z_hi, int upper_type) const;
-      void          simulate(RunContext &ctx, Record &r);
-      void          analyse_dumps(RunContext &ctx, Record &r);
       void          add_sample(Record &r, const cg::Snapshot &frame, const FingeringGrid &g, double t, double offset,
                                std::uint64_t step, double kinetic, double pressure_drop, double weight, std::size_t lost,
                                double wall) const;
       void          write_all(RunContext &ctx, const Record &r) const;
+
+      // Mode dump.
+      void analyse_dumps(RunContext &ctx, Record &r);
+
+      // Mode simulate, in its phases.
+      void simulate(RunContext &ctx, Record &r);
+      void setup(RunContext &ctx, Record &r);
+      void resume(RunContext &ctx, Record &r);
+      void settle(RunContext &ctx);
+      void start_gas(RunContext &ctx);
+      void start_series(RunContext &ctx, Record &r);
+      void agitate(RunContext &ctx, Record &r);
+      void advance_one_sample(Progress &progress);
+      void finish(RunContext &ctx, const Record &r);
+      // What the phases share.
+      double          wall() const;
+      dem::DemSystem &sys() { return container->system; }
+      void            record(Record &r, const cg::Snapshot &frame);
+      void            snapshot(RunContext &ctx, const cg::Snapshot &frame, double t);
+      void            write_checkpoint(RunContext &ctx, const Record &r, RunState now);
+      void            write_checkpoint_and_series(RunContext &ctx, const Record &r, const RunState &now);
+
+      // The state of a simulated state.
+      std::chrono::steady_clock::time_point  start;
+      RunState                               state;
+      std::optional<dem::FingeringContainer> container;
+      /// The text of the parameters file beside the state: this run's, or
+      /// on a resume the checkpoint's (kept as it is, its checksum in the state).
+      std::string                            parameters_text;
+      bool                                   parameters_written = false;
+      dem::GasMeanFieldSettings              gs;
+      std::optional<dem::GasMeanField>       gas;
+      double                                 U_mf_light = 0, U_mf_heavy = 0;
+      FingeringGrid                          sample_grid;
+      std::optional<io::PvdCollection>       pvd;
+      std::size_t                            per_gas = 1, n_samples = 0;
     };
 
     // The gas' entries were dem_fingering's own until the continuum shared them.
@@ -382,33 +467,14 @@ namespace granular
       // peak-to-peak is grain-scale noise (about a diameter at rest), so
       // the cut sees the interface averaged over half the shortest
       // wavelength the analysis resolves.
-      const double        half = 0.25 * minimum_wavelength();
-      std::vector<double> smooth(s.profile.z.size());
-      for (std::size_t i = 0; i < smooth.size(); ++i)
-        {
-          double sum = 0;
-          int    n   = 0;
-          for (std::size_t j = 0; j < smooth.size(); ++j)
-            if (std::abs(s.profile.x[j] - s.profile.x[i]) <= half)
-              sum += s.profile.z[j], ++n;
-          smooth[i] = sum / n;
-        }
-      const auto [lo, hi] = std::minmax_element(smooth.begin(), smooth.end());
-      const double smoothed = *hi - *lo;
-      double       mean      = 0;
-      for (const double z : s.profile.z)
-        mean += z;
-      mean /= double(s.profile.z.size());
+      const double smoothed = analysis::smoothed_peak_to_peak(s.profile, 0.25 * minimum_wavelength());
+      const double mean     = analysis::mean_height(s.profile);
       // Y now, with the wavelength of the largest mode now.
-      std::size_t dominant = 0;
-      for (std::size_t m = 0; m < s.spectrum.k.size(); ++m)
-        if (s.spectrum.amplitude[m] > s.spectrum.amplitude[dominant])
-          dominant = m;
       stability::YieldInput yi;
       yi.rho_H = dem_prm.species[1].density, yi.rho_L = dem_prm.species[0].density;
       yi.phi = s.solid_fraction, yi.g = dem_prm.settings.gravity.norm(), yi.mu_s = c.yield_mu_s;
       yi.Y_c      = c.yield_critical;
-      yi.lambda_c = s.spectrum.k.empty() ? 0.0 : 1.0 / s.spectrum.k[dominant];
+      yi.lambda_c = analysis::dominant_wavelength(s.spectrum);
       const double Y = stability::yield_parameter(yi, s.pressure);
       r.times.push_back(t);
       r.spectra.push_back(s.spectrum);
@@ -494,360 +560,323 @@ namespace granular
       p.write_png(file);
     }
 
-    /// The settled, agitated run's own numbers that a checkpoint carries besides the DEM state.
-    struct RunState
+    double DemFingeringScene::wall() const
     {
-      double      t0 = 0;            ///< [s] system time at which the agitation started
-      double      phi_bulk = 0;      ///< settled bulk solid fraction of the gas model
-      double      time_step = 0;     ///< [s] the automatic step, before fitting it to the samples
-      bool        settled = false;
-      double      settling_time = 0; ///< [s]
-      std::size_t per_sample = 1;    ///< steps per output interval
-      std::size_t next_sample = 1;   ///< the sample being computed (1 = the first after t0)
-      std::size_t done = 0;          ///< its steps already done
-      int         n_snap = 0;
-      double      next_snapshot = 0, next_checkpoint = 0; ///< [s] agitated time
-      double      wall_before = 0;   ///< [s] wall time of the runs before a resume
-
-      /// Every field once, with its checkpoint key: save and restore walk the same list.
-      template <class State, class Visit>
-      static void for_each_field(State &s, Visit &&visit)
-      {
-        visit("t0", s.t0), visit("phi_bulk", s.phi_bulk), visit("time_step", s.time_step);
-        visit("settled", s.settled), visit("settling_time", s.settling_time);
-        visit("per_sample", s.per_sample), visit("next_sample", s.next_sample), visit("done", s.done);
-        visit("n_snap", s.n_snap), visit("next_snapshot", s.next_snapshot);
-        visit("next_checkpoint", s.next_checkpoint), visit("wall_before", s.wall_before);
-      }
-      void save(dem::CheckpointExtras &x) const
-      {
-        for_each_field(*this, [&](const char *key, const auto &value) {
-          x[std::string("run/") + key] = {double(value)};
-        });
-      }
-      void restore(const dem::CheckpointExtras &x, const std::filesystem::path &file)
-      {
-        for_each_field(*this, [&](const char *key, auto &value) {
-          const auto it = x.find(std::string("run/") + key);
-          if (it == x.end() || it->second.size() != 1 || !std::isfinite(it->second[0]))
-            throw InputError("Resume from checkpoint: " + file.string() + " lacks 'run/" + key +
-                             "': not a checkpoint of this version of dem_fingering");
-          using T = std::decay_t<decltype(value)>;
-          if constexpr (std::is_same_v<T, bool>)
-            value = it->second[0] != 0;
-          else
-            value = T(it->second[0]);
-        });
-      }
-    };
+      return state.wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
 
     void DemFingeringScene::simulate(RunContext &ctx, Record &r)
     {
-      const auto   start = std::chrono::steady_clock::now();
-      RunState     run;
-      const auto   wall  = [&] {
-        return run.wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      };
-      const int    dim = dem_prm.settings.dimension, ua = up();
-      const double d_max = largest_diameter();
-      const double bed   = c.light_height + c.heavy_height;
-      // Domain: the container [0, W] x [0, top] (x [0, depth] in 3D) plus
-      // a margin below for the vibration; open at the top.
-      const double top = 4 * bed + 20 * d_max;
-      dem::Domain  box;
-      box.lo     = Vector3::Zero();
-      box.hi     = Vector3::Zero();
-      box.hi[0]  = c.width;
-      box.lo[ua] = -c.bed.vibration_amplitude - 2 * d_max;
-      box.hi[ua] = top;
-      if (dim == 3)
-        box.hi[1] = c.depth;
-      else
-        box.lo[2] = -0.01, box.hi[2] = 0.01;
-      dem::DemSystem sys(box, dem_prm.species, dem_prm.springs, dem_prm.model, dem_prm.settings);
-      Vector3        lo = Vector3::Zero(), hi = box.hi;
-      lo[ua]            = 0;
-      if (dim == 2)
-        lo[2] = box.lo[2], hi[2] = box.hi[2];
-      dem::add_box_walls(sys, lo, hi, 0);
-      const double phi_fill = fill_fraction(), extent = floor_extent();
-      dem::LayeredBed layered;
-      layered.lo = lo, layered.hi = hi;
-      layered.speed = 0.01;
-      const dem::BedLayer light{0, dem_prm.sizes[0], dem::layer_count(phi_fill, extent, c.light_height, dem_prm.sizes[0], dim)};
-      const dem::BedLayer heavy{1, dem_prm.sizes[1], dem::layer_count(phi_fill, extent, c.heavy_height, dem_prm.sizes[1], dim)};
-      layered.layers = c.heavy_on_top ? std::vector<dem::BedLayer>{light, heavy} : std::vector<dem::BedLayer>{heavy, light};
-      const std::filesystem::path state_path = ctx.path(state_file);
-      // The text of the parameters file beside the state: this run's, or
-      // on a resume the checkpoint's (kept as it is, its checksum in the state).
-      std::string parameters_text = scene_checkpoint::as_lines(parameters);
+      start = std::chrono::steady_clock::now();
+      setup(ctx, r);
       if (c.resume)
-        {
-          // Before anything is written: a checkpoint of this scene, written
-          // with the same result-relevant parameters, and time left to run.
-          if (const std::size_t n = io::remove_stale_temporaries(ctx.output_dir()))
-            ctx.log() << "dem_fingering: removed " << n << " temporary file(s) of the interrupted run\n";
-          const std::filesystem::path prm_path = ctx.path(parameters_file);
-          std::ifstream               in(prm_path);
-          if (!in)
-            throw InputError("DEM fingering/Resume from checkpoint: no " + prm_path.string() +
-                             " (a simulated dem_fingering run writes it with its checkpoint)");
-          const std::string then((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-          scene_checkpoint::require_same_parameters(parameters, then, prm_path, resumable_entries);
-          const dem::CheckpointExtras x = sys.load_checkpoint(state_path);
-          // The state's own checksum covers the parameters file's: an
-          // edited file (a Seed changed there and on the command line)
-          // would resume the old state as if made with the new value.
-          if (const auto it = x.find(parameters_checksum_key); it == x.end() || it->second != checksum_of(then))
-            throw InputError("DEM fingering/Resume from checkpoint: " + prm_path.string() + " is not the parameters "
-                             "file the checkpoint " + state_path.string() + " was written with (its checksum differs: "
-                             "edited or replaced?); a checkpoint resumes only with the parameters that made it");
-          parameters_text = then;
-          run.restore(x, state_path);
-          r.restore(x, state_path);
-          if (!(sys.time() - run.t0 < c.end_time * (1 - 1e-12)))
-            throw InputError("DEM fingering/End time = " + fmt(c.end_time) + " s is not after the time of the "
-                             "checkpoint " + state_path.string() + " (t = " + fmt(sys.time() - run.t0) +
-                             " s): nothing is left to compute; set a later End time");
-        }
+        ctx.log() << "dem_fingering: resumed from " << state_file << " at t = " << fmt(sys().time() - state.t0)
+                  << " s, step " << sys().step_count() << ", " << sys().particles().size() << " particles\n";
+      else
+        settle(ctx);
+      start_gas(ctx);
+      start_series(ctx, r);
+      agitate(ctx, r);
+    }
+
+    /// The container and its bed (inserted, or loaded from the checkpoint
+    /// on a resume), the summary of the setup and the gas grid's settings.
+    void DemFingeringScene::setup(RunContext &ctx, Record &r)
+    {
+      const int                      dim = dem_prm.settings.dimension, ua = up();
+      dem::FingeringContainerGeometry geometry;
+      geometry.width               = c.width;
+      geometry.depth               = c.depth;
+      geometry.light_height        = c.light_height;
+      geometry.heavy_height        = c.heavy_height;
+      geometry.fill_fraction       = fill_fraction();
+      geometry.heavy_on_top        = c.heavy_on_top;
+      geometry.vibration_amplitude = c.bed.vibration_amplitude;
+      container.emplace(dem::build_fingering_container(geometry, dem_prm));
+      parameters_text    = scene_checkpoint::as_lines(parameters);
+      parameters_written = c.resume; // a resumed run keeps the checkpoint's file
+      if (c.resume)
+        resume(ctx, r);
       else
         {
           std::mt19937_64 rng(c.seed);
-          dem::insert_layered_bed(sys, layered, rng);
-          run.time_step = sys.time_step();
+          dem::insert_layered_bed(sys(), container->bed, rng);
+          state.time_step = sys().time_step();
         }
-      const double dt = run.time_step;
-      io::Json    &s  = ctx.summary();
+      io::Json &s            = ctx.summary();
       s["dimension"]         = dim;
-      s["particles_light"]   = light.count;
-      s["particles_heavy"]   = heavy.count;
+      s["particles_light"]   = container->light.count;
+      s["particles_heavy"]   = container->heavy.count;
       s["layering"]          = c.heavy_on_top ? "heavy over light" : "light over heavy";
-      s["time_step_s"]       = dt;
+      s["time_step_s"]       = state.time_step;
       s["friction_light"]    = dem_prm.species[0].friction;
       s["friction_heavy"]    = dem_prm.species[1].friction;
       s["peak_acceleration_Gamma"] = c.bed.vibration_amplitude * std::pow(2 * M_PI * c.bed.vibration_frequency, 2) / dem_prm.settings.gravity.norm();
-      dem::GasMeanFieldSettings gs;
       gs.gas                     = c.bed.gas;
       gs.cell_size               = c.gas_cell;
-      gs.lo                      = lo;
-      gs.hi                      = hi;
-      gs.hi[ua]                  = std::min(top, 2 * bed + 20 * d_max);
+      gs.lo                      = container->lo;
+      gs.hi                      = container->hi;
+      gs.hi[ua]                  = std::min(container->top, 2 * geometry.bed_height() + 20 * largest_diameter());
       gs.pressure_gradient_force = c.pressure_gradient_force;
       gs.flow                    = c.bed.flow;
       if (dim == 2)
         gs.lo[2] = 0, gs.hi[2] = 0;
-      if (c.resume)
-        ctx.log() << "dem_fingering: resumed from " << state_file << " at t = " << fmt(sys.time() - run.t0)
-                  << " s, step " << sys.step_count() << ", " << sys.particles().size() << " particles\n";
-      else
-        {
-          ctx.log() << "dem_fingering: " << dim << "D, " << light.count << " light + " << heavy.count << " heavy "
-                    << (dim == 2 ? "disks" : "spheres") << ", dt = " << fmt(dt) << " s; settling\n";
-          dem::SettleOptions so;
-          so.maximum_time            = c.settling_time;
-          so.minimum_time            = std::min(0.1, 0.5 * c.settling_time);
-          so.kinetic_threshold       = 1e-8;
-          // Settling a 3D slab takes minutes: show it (the longest it may take).
-          Progress settling("dem_fingering settling", c.settling_time, ctx.is_root());
-          so.on_check = [&](double t, double ratio) {
-            settling.update(t, "t = " + fmt(t) + " s, kinetic ratio " + fmt(ratio) + " (at rest below " +
-                                      fmt(so.kinetic_threshold) + ")");
-          };
-          const dem::SettleResult sr = dem::settle(sys, so);
-          settling.finish();
-          run.settled = sr.settled, run.settling_time = sr.time;
-          // Start the vibration at a zero of its offset (WallMotion uses the
-          // system's time): wait for the next period, the bed at rest.
-          const double period = c.bed.vibration_frequency > 0 ? 1 / c.bed.vibration_frequency : 0;
-          if (period > 0)
-            {
-              const double t_start = std::ceil(sys.time() / period) * period;
-              dem::run_interruptibly(sys, std::size_t(std::max(0.0, std::ceil((t_start - sys.time()) / dt))));
-            }
-          run.t0 = sys.time();
-          if (c.bed.vibration_amplitude > 0 && c.bed.vibration_frequency > 0)
-            sys.set_wall_motion(dem::WallMotion::sinusoidal(c.bed.vibration_amplitude, c.bed.vibration_frequency, Vector3::Unit(ua)));
-          // The settled bulk solid fraction of the gas model (3D-equivalent for
-          // disks): the cells whose top lies below 80 % of the bed's height.
-          dem::GasMeanField probe(sys, gs);
-          probe.update(sys);
-          double top_bed = 0;
-          for (std::size_t i = 0; i < sys.particles().size(); ++i)
-            top_bed = std::max(top_bed, sys.particles().x[i][ua]);
-          const double dz = (gs.hi[ua] - gs.lo[ua]) / double(probe.nz());
-          std::size_t  n  = 0;
-          for (std::size_t k = 0; double(k + 1) * dz < 0.8 * top_bed; ++k)
-            for (std::size_t j = 0; j < probe.ny(); ++j)
-              for (std::size_t i = 0; i < probe.nx(); ++i)
-                run.phi_bulk += probe.solid_fraction(i, j, k), ++n;
-          run.phi_bulk = n > 0 ? run.phi_bulk / double(n) : 0.6;
-          // Samples land on multiples of the output interval: dt is shortened to fit.
-          run.per_sample      = std::max<std::size_t>(1, std::size_t(std::ceil(c.output_interval / dt)));
-          run.next_snapshot   = c.snapshot_interval;
-          run.next_checkpoint = c.checkpoint_interval;
-        }
-      s["settled"]         = run.settled;
-      s["settling_time_s"] = run.settling_time;
-      const double t0       = run.t0, phi_bulk = run.phi_bulk;
-      const double gn   = dem_prm.settings.gravity.norm();
-      const double grav = c.pressure_gradient_force ? gn * (1 - phi_bulk) : gn;
-      const double U_mf_light =
-        dem::minimum_fluidization_velocity(light_diameter(), dem_prm.species[0].density, phi_bulk, grav, c.bed.gas);
-      const double U_mf_heavy =
-        dem::minimum_fluidization_velocity(dem_prm.sizes[1].diameter, dem_prm.species[1].density, phi_bulk, grav, c.bed.gas);
-      gs.superficial_velocity = c.bed.velocity_over_umf > 0 ? c.bed.velocity_over_umf * U_mf_heavy : c.bed.superficial_velocity;
+    }
+
+    /// Before anything is written: a checkpoint of this scene, written with
+    /// the same result-relevant parameters, and time left to run; then the
+    /// DEM state, the run's numbers and the record from it.
+    void DemFingeringScene::resume(RunContext &ctx, Record &r)
+    {
+      const std::filesystem::path state_path = ctx.path(state_file);
+      if (const std::size_t n = io::remove_stale_temporaries(ctx.output_dir()))
+        ctx.log() << "dem_fingering: removed " << n << " temporary file(s) of the interrupted run\n";
+      const std::filesystem::path prm_path = ctx.path(parameters_file);
+      std::ifstream               in(prm_path);
+      if (!in)
+        throw InputError("DEM fingering/Resume from checkpoint: no " + prm_path.string() +
+                         " (a simulated dem_fingering run writes it with its checkpoint)");
+      const std::string then((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      scene_checkpoint::require_same_parameters(parameters, then, prm_path, resumable_entries);
+      // The state holds the time step fitted to the output interval.
+      const dem::CheckpointExtras x = sys().load_checkpoint(state_path);
+      // The state's own checksum covers the parameters file's: an
+      // edited file (a Seed changed there and on the command line)
+      // would resume the old state as if made with the new value.
+      if (const auto it = x.find(parameters_checksum_key); it == x.end() || it->second != checksum_of(then))
+        throw InputError("DEM fingering/Resume from checkpoint: " + prm_path.string() + " is not the parameters "
+                         "file the checkpoint " + state_path.string() + " was written with (its checksum differs: "
+                         "edited or replaced?); a checkpoint resumes only with the parameters that made it");
+      parameters_text = then;
+      state.restore(x, state_path);
+      r.restore(x, state_path);
+      if (!(sys().time() - state.t0 < c.end_time * (1 - 1e-12)))
+        throw InputError("DEM fingering/End time = " + fmt(c.end_time) + " s is not after the time of the "
+                         "checkpoint " + state_path.string() + " (t = " + fmt(sys().time() - state.t0) +
+                         " s): nothing is left to compute; set a later End time");
+    }
+
+    /// The inserted layers settle (damped, no gas, no vibration), the
+    /// vibration starts, the gas model's bulk solid fraction of the settled
+    /// bed, and the time step is fitted to the output interval.
+    void DemFingeringScene::settle(RunContext &ctx)
+    {
+      const int dim = dem_prm.settings.dimension;
+      ctx.log() << "dem_fingering: " << dim << "D, " << container->light.count << " light + "
+                << container->heavy.count << " heavy " << (dim == 2 ? "disks" : "spheres")
+                << ", dt = " << fmt(state.time_step) << " s; settling\n";
+      dem::SettleOptions so;
+      so.maximum_time      = c.settling_time;
+      so.minimum_time      = std::min(0.1, 0.5 * c.settling_time);
+      so.kinetic_threshold = 1e-8;
+      // Settling a 3D slab takes minutes: show it (the longest it may take).
+      Progress settling("dem_fingering settling", c.settling_time, ctx.is_root());
+      so.on_check = [&](double t, double ratio) {
+        settling.update(t, "t = " + fmt(t) + " s, kinetic ratio " + fmt(ratio) + " (at rest below " +
+                             fmt(so.kinetic_threshold) + ")");
+      };
+      const dem::SettleResult sr = dem::settle(sys(), so);
+      settling.finish();
+      state.settled = sr.settled, state.settling_time = sr.time;
+      dem::start_vibration(sys(), c.bed.vibration_amplitude, c.bed.vibration_frequency, up());
+      state.t0 = sys().time();
+      dem::GasMeanField probe(sys(), gs);
+      probe.update(sys());
+      state.phi_bulk = dem::bulk_solid_fraction(sys(), probe);
+      // Samples land on multiples of the output interval: the DEM shortens its step to fit.
+      state.per_sample      = dem::fit_time_step(sys(), c.output_interval);
+      state.next_snapshot   = c.snapshot_interval;
+      state.next_checkpoint = c.checkpoint_interval;
+    }
+
+    /// The gas at its superficial velocity (a multiple of the heavy
+    /// medium's U_mf at the settled bulk solid fraction, or as given), its
+    /// force on the particles, and its figures in the summary.
+    void DemFingeringScene::start_gas(RunContext &ctx)
+    {
+      io::Json &s          = ctx.summary();
+      s["settled"]         = state.settled;
+      s["settling_time_s"] = state.settling_time;
+      const double phi_bulk = state.phi_bulk;
+      const double gn       = dem_prm.settings.gravity.norm();
+      const double grav     = c.pressure_gradient_force ? gn * (1 - phi_bulk) : gn;
+      U_mf_light = dem::minimum_fluidization_velocity(light_diameter(), dem_prm.species[0].density, phi_bulk, grav,
+                                                      c.bed.gas);
+      U_mf_heavy = dem::minimum_fluidization_velocity(dem_prm.sizes[1].diameter, dem_prm.species[1].density,
+                                                      phi_bulk, grav, c.bed.gas);
+      gs.superficial_velocity =
+        c.bed.velocity_over_umf > 0 ? c.bed.velocity_over_umf * U_mf_heavy : c.bed.superficial_velocity;
       s["gas_solid_fraction"]           = phi_bulk;
       s["U_mf_light_m_per_s"]           = U_mf_light;
       s["U_mf_heavy_m_per_s"]           = U_mf_heavy;
       s["superficial_velocity_m_per_s"] = gs.superficial_velocity;
       s["U_over_U_mf_light"]            = gs.superficial_velocity / U_mf_light;
       s["U_over_U_mf_heavy"]            = gs.superficial_velocity / U_mf_heavy;
-      dem::GasMeanField gas(sys, gs);
-      gas.update(sys);
+      gas.emplace(sys(), gs);
+      gas->update(sys());
       if (gs.superficial_velocity > 0 && c.resume)
-        sys.restore_external_force(gas.external_force());
+        sys().restore_external_force(gas->external_force());
       else if (gs.superficial_velocity > 0)
-        sys.set_external_force(gas.external_force());
+        sys().set_external_force(gas->external_force());
+    }
 
-      const int          upper_type = c.heavy_on_top ? 2 : 1;
-      const FingeringGrid g = grid(0, c.width, 0, bed * 1.6 + 10 * d_max, upper_type);
-
-      const std::size_t per_sample = run.per_sample;
-      sys.set_time_step(c.output_interval / double(per_sample));
-      const double      h          = sys.time_step();
-      const std::size_t per_gas    = std::max<std::size_t>(1, std::size_t(std::lround(c.gas_update / h)));
-      const auto        n_samples  = std::size_t(std::llround(c.end_time / c.output_interval));
-      const auto        kinetic    = [&] {
-        double e = 0;
-        for (std::size_t i = 0; i < sys.particles().size(); ++i)
-          if (sys.particles().moving(i))
-            e += 0.5 * sys.particles().mass[i] * sys.particles().v[i].squaredNorm();
-        return e;
-      };
+    /// The analysis grid, the snapshot series (continued on a resume) and,
+    /// on a fresh run, the first sample and snapshot of the settled bed.
+    void DemFingeringScene::start_series(RunContext &ctx, Record &r)
+    {
+      const double bed = c.light_height + c.heavy_height;
+      sample_grid      = grid(0, c.width, 0, bed * 1.6 + 10 * largest_diameter(), c.heavy_on_top ? 2 : 1);
+      per_gas   = std::max<std::size_t>(1, std::size_t(std::lround(c.gas_update / sys().time_step())));
+      n_samples = std::size_t(std::llround(c.end_time / c.output_interval));
       std::filesystem::create_directories(ctx.path("snapshots"));
       // A resumed run continues the series up to its checkpoint's snapshots.
-      std::vector<io::PvdFrame> frames = c.resume ? io::read_pvd(ctx.path("dem-fingering.pvd")) : std::vector<io::PvdFrame>{};
-      frames.resize(std::min(frames.size(), std::size_t(run.n_snap)));
-      io::PvdCollection pvd(ctx.path("dem-fingering.pvd"), frames);
-      const auto         snapshot = [&](const cg::Snapshot &frame, double t) {
-        if (!ctx.is_root())
-          return;
-        const std::string name = "snapshots/particles_" + std::to_string(run.n_snap) + ".vtu";
-        dem::write_vtu(ctx.path(name), sys.particles());
-        pvd.add(t, name);
-        particle_png(ctx.path("dem-fingering-particles-" + std::to_string(run.n_snap) + ".png"), frame, 2, ua,
-                     sys.wall_motion().offset(sys.time())[ua], t);
-        ++run.n_snap;
-      };
-      const auto record = [&](const cg::Snapshot &frame) {
-        const double t = sys.time() - t0;
-        add_sample(r, frame, g, t, sys.wall_motion().offset(sys.time())[ua], sys.step_count(), kinetic(),
-                   gas.pressure_drop(), gas.weight_per_area(), sys.lost_particles().size(), wall());
-      };
-      // The parameters beside the state (both written atomically), once per
-      // run before its first state: they are the same all run long. A
-      // resumed run keeps the checkpoint's file.
-      bool       parameters_written = c.resume;
-      const auto write_checkpoint   = [&](RunState now) {
-        if (!ctx.is_root())
-          return;
-        if (!parameters_written)
-          {
-            io::AtomicFile out(ctx.path(parameters_file));
-            out.stream() << parameters_text;
-            out.commit();
-            parameters_written = true;
-          }
-        dem::CheckpointExtras x;
-        x[parameters_checksum_key] = checksum_of(parameters_text);
-        now.wall_before = wall();
-        now.save(x);
-        r.save(x);
-        sys.save_checkpoint(state_path, x);
-      };
-      // A periodic checkpoint writes the series with it: a run killed without
-      // warning keeps them up to there.
-      const auto write_checkpoint_and_series = [&](const RunState &now) {
-        write_checkpoint(now);
-        if (ctx.is_root())
-          r.write_series(ctx.output_dir());
-      };
-      if (!c.resume)
-        {
-          const cg::Snapshot first = calibration::dem_snapshot(sys);
-          record(first);
-          snapshot(first, 0.0);
-          ctx.log() << "  settled in " << fmt(run.settling_time) << " s ("
-                    << (run.settled ? "at rest" : "time limit") << "), bulk solid fraction " << fmt(phi_bulk, 3)
-                    << (dim == 2 ? " (3D-equivalent)" : "") << "; U = " << fmt(gs.superficial_velocity, 3)
-                    << " m/s, U_mf light " << fmt(U_mf_light, 3) << ", heavy " << fmt(U_mf_heavy, 3) << " m/s\n";
-          // The settled bed is the first checkpoint of a run that keeps
-          // them: the thesis' slab takes ~40 min to settle, which a run
-          // stopped before its first periodic checkpoint would repeat.
-          if (c.checkpoint_interval > 0)
-            write_checkpoint_and_series(run);
-        }
+      std::vector<io::PvdFrame> frames =
+        c.resume ? io::read_pvd(ctx.path("dem-fingering.pvd")) : std::vector<io::PvdFrame>{};
+      frames.resize(std::min(frames.size(), std::size_t(state.n_snap)));
+      pvd.emplace(ctx.path("dem-fingering.pvd"), frames);
+      if (c.resume)
+        return;
+      const cg::Snapshot first = calibration::dem_snapshot(sys());
+      record(r, first);
+      snapshot(ctx, first, 0.0);
+      ctx.log() << "  settled in " << fmt(state.settling_time) << " s (" << (state.settled ? "at rest" : "time limit")
+                << "), bulk solid fraction " << fmt(state.phi_bulk, 3)
+                << (dem_prm.settings.dimension == 2 ? " (3D-equivalent)" : "") << "; U = "
+                << fmt(gs.superficial_velocity, 3) << " m/s, U_mf light " << fmt(U_mf_light, 3) << ", heavy "
+                << fmt(U_mf_heavy, 3) << " m/s\n";
+      // The settled bed is the first checkpoint of a run that keeps
+      // them: the thesis' slab takes ~40 min to settle, which a run
+      // stopped before its first periodic checkpoint would repeat.
+      if (c.checkpoint_interval > 0)
+        write_checkpoint_and_series(ctx, r, state);
+    }
+
+    /// The agitated run: a sample every output interval, snapshots and
+    /// checkpoints at their intervals, the end state checkpointed.
+    void DemFingeringScene::agitate(RunContext &ctx, Record &r)
+    {
       Progress progress("dem_fingering", c.end_time, ctx.is_root());
-      const auto finish = [&] {
-        s["steps"]       = sys.step_count();
-        s["wall_time_s"] = wall();
-        s["state_checkpoint"] = state_file;
-        write_checkpoint(run);
-        write_all(ctx, r);
-      };
       try
         {
-          for (; run.next_sample <= n_samples; ++run.next_sample, run.done = 0)
+          for (; state.next_sample <= n_samples; ++state.next_sample, state.done = 0)
             {
-              while (run.done < per_sample)
+              advance_one_sample(progress);
+              const cg::Snapshot frame = calibration::dem_snapshot(sys());
+              record(r, frame);
+              const double t = sys().time() - state.t0;
+              if ((c.snapshot_interval > 0 && t >= state.next_snapshot * (1 - 1e-9)) || state.next_sample == n_samples)
                 {
-                  const std::size_t n = std::min(per_gas, per_sample - run.done);
-                  gas.update(sys);
-                  sys.run(n);
-                  run.done += n;
-                  std::ostringstream detail;
-                  detail << "t = " << fmt(sys.time() - t0) << " s, " << sys.step_count() << " steps, dP/weight "
-                         << fmt(gas.pressure_drop() / gas.weight_per_area(), 3);
-                  progress.update(sys.time() - t0, detail.str());
+                  snapshot(ctx, frame, t);
+                  while (state.next_snapshot <= t * (1 + 1e-9) && c.snapshot_interval > 0)
+                    state.next_snapshot += c.snapshot_interval;
                 }
-              const cg::Snapshot frame = calibration::dem_snapshot(sys);
-              record(frame);
-              const double t = sys.time() - t0;
-              if ((c.snapshot_interval > 0 && t >= run.next_snapshot * (1 - 1e-9)) || run.next_sample == n_samples)
+              if (c.checkpoint_interval > 0 && t >= state.next_checkpoint * (1 - 1e-9) && state.next_sample < n_samples)
                 {
-                  snapshot(frame, t);
-                  while (run.next_snapshot <= t * (1 + 1e-9) && c.snapshot_interval > 0)
-                    run.next_snapshot += c.snapshot_interval;
-                }
-              if (c.checkpoint_interval > 0 && t >= run.next_checkpoint * (1 - 1e-9) && run.next_sample < n_samples)
-                {
-                  while (run.next_checkpoint <= t * (1 + 1e-9))
-                    run.next_checkpoint += c.checkpoint_interval;
+                  while (state.next_checkpoint <= t * (1 + 1e-9))
+                    state.next_checkpoint += c.checkpoint_interval;
                   // The sample is complete: the resumed run starts the next one.
-                  RunState next = run;
+                  RunState next = state;
                   ++next.next_sample, next.done = 0;
-                  write_checkpoint_and_series(next);
+                  write_checkpoint_and_series(ctx, r, next);
                 }
             }
         }
       catch (const NumericalFailure &)
         {
           // The last good checkpoint stays (the state now is not good).
-          s["steps"]       = sys.step_count();
-          s["wall_time_s"] = wall();
+          ctx.summary()["steps"]       = sys().step_count();
+          ctx.summary()["wall_time_s"] = wall();
           write_all(ctx, r);
           throw;
         }
       catch (const Interrupted &)
         {
           // Mid-sample: the checkpoint holds how far the sample got.
-          finish();
+          finish(ctx, r);
           throw;
         }
       progress.finish();
-      s["lost_particles"] = sys.lost_particles().size();
+      ctx.summary()["lost_particles"] = sys().lost_particles().size();
       // The end state too, so that the run can be extended to a later End time.
-      finish();
+      finish(ctx, r);
+    }
+
+    /// The steps of the sample state.next_sample from state.done on, the gas
+    /// updated every Gas update interval.
+    void DemFingeringScene::advance_one_sample(Progress &progress)
+    {
+      while (state.done < state.per_sample)
+        {
+          const std::size_t n = std::min(per_gas, state.per_sample - state.done);
+          gas->update(sys());
+          sys().run(n);
+          state.done += n;
+          std::ostringstream detail;
+          detail << "t = " << fmt(sys().time() - state.t0) << " s, " << sys().step_count() << " steps, dP/weight "
+                 << fmt(gas->pressure_drop() / gas->weight_per_area(), 3);
+          progress.update(sys().time() - state.t0, detail.str());
+        }
+    }
+
+    void DemFingeringScene::finish(RunContext &ctx, const Record &r)
+    {
+      io::Json &s           = ctx.summary();
+      s["steps"]            = sys().step_count();
+      s["wall_time_s"]      = wall();
+      s["state_checkpoint"] = state_file;
+      write_checkpoint(ctx, r, state);
+      write_all(ctx, r);
+    }
+
+    void DemFingeringScene::record(Record &r, const cg::Snapshot &frame)
+    {
+      const double t = sys().time() - state.t0;
+      add_sample(r, frame, sample_grid, t, sys().wall_motion().offset(sys().time())[up()], sys().step_count(),
+                 sys().energy().kinetic, gas->pressure_drop(), gas->weight_per_area(), sys().lost_particles().size(),
+                 wall());
+    }
+
+    void DemFingeringScene::snapshot(RunContext &ctx, const cg::Snapshot &frame, double t)
+    {
+      if (!ctx.is_root())
+        return;
+      const std::string name = "snapshots/particles_" + std::to_string(state.n_snap) + ".vtu";
+      dem::write_vtu(ctx.path(name), sys().particles());
+      pvd->add(t, name);
+      particle_png(ctx.path("dem-fingering-particles-" + std::to_string(state.n_snap) + ".png"), frame, 2, up(),
+                   sys().wall_motion().offset(sys().time())[up()], t);
+      ++state.n_snap;
+    }
+
+    /// The parameters beside the state (both written atomically), once per
+    /// run before its first state: they are the same all run long. A
+    /// resumed run keeps the checkpoint's file.
+    void DemFingeringScene::write_checkpoint(RunContext &ctx, const Record &r, RunState now)
+    {
+      if (!ctx.is_root())
+        return;
+      if (!parameters_written)
+        {
+          io::AtomicFile out(ctx.path(parameters_file));
+          out.stream() << parameters_text;
+          out.commit();
+          parameters_written = true;
+        }
+      dem::CheckpointExtras x;
+      x[parameters_checksum_key] = checksum_of(parameters_text);
+      now.wall_before            = wall();
+      now.save(x);
+      r.save(x);
+      sys().save_checkpoint(ctx.path(state_file), x);
+    }
+
+    /// A periodic checkpoint writes the series with it: a run killed
+    /// without warning keeps them up to there.
+    void DemFingeringScene::write_checkpoint_and_series(RunContext &ctx, const Record &r, const RunState &now)
+    {
+      write_checkpoint(ctx, r, now);
+      if (ctx.is_root())
+        r.write_series(ctx.output_dir());
     }
 
     void DemFingeringScene::analyse_dumps(RunContext &ctx, Record &r)
@@ -896,10 +925,7 @@ namespace granular
                 throw InputError("DEM fingering/Dump files: frame times must increase (step " + std::to_string(f.step) +
                                  " at t = " + fmt(f.time) + " s follows t = " + fmt(frames[k - 1].time) +
                                  " s; set Dump timestep for dumps without ITEM: TIME)");
-              double e = 0;
-              for (const cg::Particle &q : f.particles)
-                e += 0.5 * q.mass * q.velocity.squaredNorm();
-              add_sample(r, f, g, f.time - t0, 0.0, std::uint64_t(f.step), e, 0.0, 0.0, 0,
+              add_sample(r, f, g, f.time - t0, 0.0, std::uint64_t(f.step), calibration::kinetic_energy(f), 0.0, 0.0, 0,
                          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
               if (ctx.is_root() && (k == 0 || k + 1 == frames.size()))
                 particle_png(ctx.path("dem-fingering-particles-" + std::string(k == 0 ? "first" : "last") + ".png"), f,
