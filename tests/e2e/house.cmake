@@ -35,6 +35,10 @@ if(MPIEXEC_PROGRAM)
       -- ${GRANULAR_PYTHON} ${e2e}/probe/interrupt.py --signal ${sig} --to ${to} --after 3 --within 90
          --dir ${work}/${name}
          -- ${house_mpi} --mca odls_base_sigkill_timeout ${grace} -np 2 ${house_rt} --output ${work}/${name})
-    set_tests_properties(e2e:${name} PROPERTIES TIMEOUT 240)
+    # With a 1 s grace the ranks must reach their next progress update
+    # (one step of the single mode: ~0.1 s on a free core) within that
+    # second; other tests on the same cores (seen at load 6) can stretch a
+    # step past it. Alone, the check is of the code, not of the load.
+    set_tests_properties(e2e:${name} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
   endforeach()
 endif()
