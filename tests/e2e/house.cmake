@@ -36,7 +36,7 @@ if(MPIEXEC_PROGRAM)
          --dir ${work}/${name}
          -- ${house_mpi} --mca odls_base_sigkill_timeout ${grace} -np 2 ${house_rt} --output ${work}/${name})
     # With a 1 s grace the ranks must reach their next progress update
-    # (one step of the single mode: ~0.1 s on a free core) within that
+    # (one step of the single mode: a fraction of a second) within that
     # second; other tests on the same cores (seen at load 6) can stretch a
     # step past it. Alone, the check is of the code, not of the load.
     set_tests_properties(e2e:${name} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
