@@ -92,16 +92,21 @@ namespace granular::dem
           {
             if (a == up && side == 1 && !lid)
               continue;
-            PlaneWall w;
-            w.point     = Vector3::Zero();
-            w.point[a]  = side < 0 ? lo[a] : hi[a];
-            w.normal    = Vector3::Zero();
-            w.normal[a] = -side; // inwards
-            w.species   = species;
-            walls.push_back(system.add_wall(w));
+            walls.push_back(system.add_wall(box_face_wall(a, side, lo, hi, species)));
           }
       }
     return walls;
+  }
+
+  PlaneWall box_face_wall(int axis, int side, const Vector3 &lo, const Vector3 &hi, int species)
+  {
+    PlaneWall w;
+    w.point        = Vector3::Zero();
+    w.point[axis]  = side < 0 ? lo[axis] : hi[axis];
+    w.normal       = Vector3::Zero();
+    w.normal[axis] = -side; // inwards
+    w.species      = species;
+    return w;
   }
 
   std::size_t layer_count(double phi, double extent, double thickness, const SpeciesSize &size,

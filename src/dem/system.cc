@@ -478,4 +478,14 @@ namespace granular::dem
         step();
       }
   }
+
+  void DemSystem::set_pair_friction(int a, int b, double mu)
+  {
+    if (a < 0 || a >= n_species || b < 0 || b >= n_species)
+      throw InputError("DEM pair friction: species outside [0, " + std::to_string(n_species - 1) + "]");
+    if (!(mu >= 0.0) || !std::isfinite(mu))
+      throw InputError("DEM pair friction: mu must be finite and >= 0, got " + std::to_string(mu));
+    coefficients[a * n_species + b].friction = mu;
+    coefficients[b * n_species + a].friction = mu;
+  }
 } // namespace granular::dem

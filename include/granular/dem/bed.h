@@ -62,6 +62,10 @@ namespace granular::dem
   std::vector<std::size_t> add_box_walls(DemSystem &system, const Vector3 &lo, const Vector3 &hi,
                                          int species = 0, bool lid = false);
 
+  /// The fixed plane wall on face `side` (−1: lo, +1: hi) of `axis` of the
+  /// box [lo, hi], normal inwards, made of `species` (add_box_walls' walls).
+  PlaneWall box_face_wall(int axis, int side, const Vector3 &lo, const Vector3 &hi, int species);
+
   /// One layer of a bed: `count` particles of `species` with diameters of `size`.
   struct BedLayer
   {

@@ -178,6 +178,10 @@ namespace granular::dem
     const std::vector<PlaneWall> &walls() const { return wall_list; }
     const ContactModel          &contact_model() const { return model; }
     const PairCoefficients      &pair(int a, int b) const { return coefficients[a * n_species + b]; }
+    /// Overrides the Coulomb friction of the species pairs (a, b) and (b, a),
+    /// which is otherwise the mean of the two materials' (material.h): e.g.
+    /// frictionless walls against a frictional bed. μ ≥ 0 and finite.
+    void                         set_pair_friction(int a, int b, double mu);
     const std::vector<Material> &species() const { return materials; }
     const DemSettings           &settings() const { return config; }
     std::size_t                  n_neighbor_builds() const { return neighbors.n_builds; }
