@@ -268,7 +268,7 @@ namespace granular
       intruder.check_fit(box, box.amplitude / d());
     }
 
-    /// The box, its walls and the bed on a loose lattice; species 0 the bed,
+    /// The box, its walls (and a high lid) and the bed on a loose lattice; species 0 the bed,
     /// 1 the intruder's material, 2 the walls'.
     dem::DemSystem DemIntruderVibratedScene::build(std::mt19937_64 &rng, std::size_t &n_bed) const
     {
@@ -280,9 +280,13 @@ namespace granular
       const Vector3 lo(0, 0, 0), hi(box.length * D, box.width * D, box.fill_height * D);
       dem::Domain   domain;
       domain.lo = Vector3(-A - 2 * D, -A - 2 * D, -2 * D);
-      domain.hi = Vector3(hi.x() + A + 2 * D, hi.y() + A + 2 * D, 6 * hi.z() + 20 * D);
+      // A fixed lid at 4 Filling heights: a sphere the walls throw up
+      // (a strong Gamma in a small box) falls back instead of leaving.
+      const double lid = 4 * hi.z() + 10 * D;
+      domain.hi = Vector3(hi.x() + A + 2 * D, hi.y() + A + 2 * D, lid + 2 * D);
       dem::DemSystem sys(domain, species, dem_prm.springs, dem_prm.model, dem_prm.settings);
       dem::add_side_vibrated_box(sys, lo, hi, box.vibration(g()), 2);
+      sys.add_wall(dem::box_face_wall(2, 1, lo, Vector3(hi.x(), hi.y(), lid), 2));
       for (int s = 0; s < 2; ++s)
         sys.set_pair_friction(s, 2, box.wall_friction);
       dem::LayeredBed bed;

@@ -434,4 +434,5 @@ granular_e2e(harness_own_failure_not_retried
   --exit 1 -- ${GRANULAR_PYTHON} ${e2e}/probe/fail_mpi_start.py ${work}/harness_own_failure_not_retried 1 --plain)
 include(reliability.cmake)
 include(intruder.cmake)
+include(intruder_vibrated.cmake)
 include(house.cmake)

@@ -1,0 +1,44 @@
+# End-to-end tests of the dem_intruder_vibrated scene (docs/theory/segregation.md,
+# "The vibrated-box scene"). Included from CMakeLists.txt, which defines
+# granular_e2e() and the paths.
+set(vib ${work}/intruder_vibrated)
+
+# (a) The intruder's own solid fraction from the radical Voronoi
+# tessellation against the thesis' fit phi_I = (phi - 1)(d_I/d_p)^c + 1
+# with c = -1.2 (Eq. 4.4, Fig. 4.8), phi the bulk's from the same
+# tessellations: d_I = 2 d_p in the CI box (params/dem-intruder-vibrated-tiny.prm).
+# Bounds: the ratio measured/fit in [0.95, 1.05]. It fails for phi_I = phi
+# (ratio ~0.75, what a bed-sized cell would give), for the plain
+# tessellation (its faces cut a large intruder: phi_I > 1) and for a
+# packing that the walls have not made (the loose lattice: phi ~0.45).
+# The bulk phi itself in [0.5, 0.66] (thesis 0.62; 0.55 measured in this
+# small box, 0.62 in the default 10 d box). Measured (seed 1): phi_I =
+# 0.793 against the fit's 0.805 (ratio 0.986), phi = 0.552; 21 s.
+granular_e2e(intruder_vibrated_tiny
+  --exit 0 --ratio ${vib}_tiny intruder_solid_fraction_voronoi intruder_solid_fraction_fit 0.95 1.05
+  --above ${vib}_tiny bulk_solid_fraction 0.5 --below ${vib}_tiny bulk_solid_fraction 0.66
+  --file ${vib}_tiny dem-intruder-vibrated-series.csv --file ${vib}_tiny dem-intruder-vibrated-voronoi.csv
+  --file ${vib}_tiny dem-intruder-vibrated.pvd --file ${vib}_tiny dem-intruder-vibrated-spring.png
+  -- ${granular} ${params}/dem-intruder-vibrated-tiny.prm --output ${vib}_tiny)
+
+# (b) The limit d_I = d_p: a bed sphere's own Voronoi solid fraction is the
+# bulk's (phi_I = phi at D = 1, where the fit is exact), within 7 %
+# (measured 0.955-1.01 over five short runs of 330 spheres); d_I = 2 gives
+# 1.44, a cell of the wrong sphere or radius fails.
+granular_e2e(intruder_vibrated_bed_sized
+  --exit 0 --ratio ${vib}_bed_sized intruder_solid_fraction_voronoi bulk_solid_fraction 0.93 1.07
+  -- ${granular} ${params}/dem-intruder-vibrated-tiny.prm --set "DEM intruder vibrated/Intruder diameter ratio=1"
+     --output ${vib}_bed_sized)
+
+# (c) Bad input: exit 2 naming the entry, nothing written.
+foreach(bad "Intruder diameter ratio=6;Intruder diameter ratio" "Spring stiffness=0;Spring stiffness"
+            "Intruder density ratio=-1;Intruder density ratio" "Vibration amplitude=0;Vibration amplitude"
+            "Vibration frequency=-10;Vibration frequency")
+  list(GET bad 0 setting)
+  list(GET bad 1 name)
+  string(REGEX REPLACE "[^A-Za-z]" "_" tag "${name}")
+  granular_e2e(bad_intruder_vibrated_${tag}
+    --exit 2 --stderr "DEM intruder vibrated/${name}" --absent ${work}/bad_intruder_vibrated_${tag}
+    -- ${granular} ${params}/dem-intruder-vibrated-tiny.prm --set "DEM intruder vibrated/${setting}"
+       --output ${work}/bad_intruder_vibrated_${tag})
+endforeach()
