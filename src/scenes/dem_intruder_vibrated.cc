@@ -168,13 +168,13 @@ namespace granular
     /// The phases of the run and the sampling.
     struct ScheduleEntries
     {
-      double   fill_time = 1, growth_time = 0.2, relaxation_time = 1, averaging_time = 5; // [s]
+      double   fill_time = 3, growth_time = 0.2, relaxation_time = 1, averaging_time = 5; // [s]
       double   voronoi_interval = 0.05, local_distance = 1.5;                              // [s], [d]
       unsigned samples_per_period = 8, sub_windows = 10, seed = 1;
 
       static void declare(ParameterHandler &prm)
       {
-        prm.declare_entry("Filling time", "1", Patterns::Double(0, 1e4),
+        prm.declare_entry("Filling time", "3", Patterns::Double(0, 1e4),
                           "[s] Vibration of the poured bed before the intruder is made (the loose lattice falls and "
                           "fluidizes).");
         prm.declare_entry("Growth time", "0.2", Patterns::Double(0, 1e4),
