@@ -58,8 +58,9 @@ TEST_CASE("Side walls: opposite ones in antiphase, adjacent ones out of phase, t
 
 TEST_CASE("Pair friction 0 lets a belt wall slide under a resting sphere", "[dem][walls][vibrated_box]")
 {
-  // The belt of test_walls.cc: with the mixed friction 0.4 it drags the
-  // sphere at mu g; with the pair friction set to 0 it does not drag it at all.
+  // The belt of test_walls.cc, the sphere free to spin: with the pair
+  // friction 0.4 it slides until it rolls, at v = 2u/7 (a solid sphere,
+  // reached at t = 2u/(7 mu g) = 7.3 ms); with 0 the belt does not drag it at all.
   for (const double mu : {0.4, 0.0})
     {
       DemSystem sys = box_system(0.1, 2);
@@ -76,7 +77,7 @@ TEST_CASE("Pair friction 0 lets a belt wall slide under a resting sphere", "[dem
       while (sys.time() < 0.01)
         sys.step();
       if (mu > 0)
-        CHECK(sys.particles().v[0].x() == Approx(mu * 9.81 * sys.time()).epsilon(0.05));
+        CHECK(sys.particles().v[0].x() == Approx(2.0 / 7.0 * 0.1).epsilon(0.02));
       else
         CHECK(sys.particles().v[0].x() == 0.0);
     }
