@@ -28,7 +28,7 @@ THESIS_PHI, THESIS_C = 0.62, -1.2
 COLUMNS = ["lift_normalised", "lift_normalised_standard_error", "lift_normalised_generalised_fit",
            "lift_normalised_generalised_voronoi", "lift_normalised_classic_archimedes",
            "intruder_solid_fraction_voronoi", "intruder_solid_fraction_fit", "bulk_solid_fraction",
-           "local_solid_fraction", "extension_mean_d", "peak_acceleration_Gamma", "wall_time_s"]
+           "local_solid_fraction", "lift_normalised_convective_model", "extension_mean_d", "peak_acceleration_Gamma", "wall_time_s"]
 
 
 def fail(message):
@@ -81,7 +81,7 @@ def generalised(D, phi, c):
 
 
 def plot(study, runs):
-    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 5.2))
     D = np.linspace(1.0, max(max(r[0] for r in runs), 4.0), 200)
     for (gamma, friction) in sorted({(r[1], r[2]) for r in runs}):
         pts = sorted((r[0], r[4]) for r in runs if r[1] == gamma and r[2] == friction)
@@ -91,6 +91,9 @@ def plot(study, runs):
                     fmt="o", capsize=3, label=f"DEM spring, {tag}")
         ax.plot(x, [s["lift_normalised_generalised_voronoi"] for _, s in pts], "s", mfc="none",
                 label=f"Eq. 4.4 with the measured phi, phi_I ({tag})")
+        if friction > 0:  # the walls drive convection: Eq. 4.14's buoyancy plus slow drag (beta = 0.59)
+            ax.plot(x, [s.get("lift_normalised_convective_model", np.nan) for _, s in pts], "^", mfc="none",
+                    label=f"Eq. 4.14, beta = 0.59 ({tag})")
         bx.plot(x, [s["intruder_solid_fraction_voronoi"] for _, s in pts], "o", label=f"DEM Voronoi phi_I, {tag}")
     phi = float(np.mean([s["bulk_solid_fraction"] for *_, s in runs]))
     ax.plot(D, generalised(D, phi, THESIS_C), "-", label=f"Eq. 4.4, c = -1.2, our phi = {phi:.3f}")
@@ -105,7 +108,7 @@ def plot(study, runs):
         a.set_ylabel(yl)
         a.set_title(t)
         a.grid(True, alpha=0.3)
-        a.legend(fontsize=6)
+        a.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)  # below: no point hidden
     save_figure(fig, study["report"], f"{study['name']}.png")
 
 
