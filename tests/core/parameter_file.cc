@@ -45,7 +45,7 @@ TEST_CASE("An old spelling (deprecated alias) sets the new entry, warns, and is 
   apply_override(prm, "Solver/Regularisation rate=2");
   std::cerr.rdbuf(cerr_buffer);
   CHECK_THAT(err.str(), Catch::Contains("--set 'Solver/Regularisation rate=2': 'Regularisation rate' is the old "
-                                        "spelling of 'Regularization rate'"));
+                                        "name of 'Regularization rate'"));
   prm.enter_subsection("Solver");
   CHECK(prm.get_double("Regularization rate") == 2);
   prm.leave_subsection();
