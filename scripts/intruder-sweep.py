@@ -22,7 +22,7 @@ import sys
 
 import numpy as np
 
-from study_runs import ROOT, plt, read_prm, run_scene, save_figure, write_table
+from study_runs import ROOT, fail, number_list, plt, read_prm, run_scene, save_figure, write_table
 
 REPORT_ONLY = "--report" in sys.argv
 
@@ -39,21 +39,6 @@ THESIS_PRESSURE = {1.0: 944.0, 1.5: 987.0, 2.0: 1097.0, 4.0: 1230.0}
 THESIS_P0 = 1153.0
 
 
-def fail(message):
-    print(f"intruder-sweep: {message}", file=sys.stderr)
-    sys.exit(2)
-
-
-def number_list(text, where, positive=True):
-    try:
-        values = [float(s) for s in text.split(",") if s.strip()]
-    except ValueError:
-        fail(f"entry '{where}' = '{text}' must list numbers")
-    if not values or (positive and not all(v > 0 for v in values)):
-        fail(f"entry '{where}' = '{text}' must list numbers > 0")
-    return values
-
-
 def read_study(path):
     if not os.path.isfile(path):
         fail(f"cannot read the study file '{path}'")
@@ -63,7 +48,7 @@ def read_study(path):
     prm = os.path.join(here, e["Study/Parameter file"])
     if not os.path.isfile(prm):
         fail(f"{path}: entry 'Study/Parameter file': no file '{prm}'")
-    seeds = number_list(e.get("Study/Seeds", "1"), "Study/Seeds", positive=False)
+    seeds = number_list(e.get("Study/Seeds", "1"), "Study/Seeds")
     if not all(s >= 0 and s == int(s) for s in seeds):
         fail(f"{path}: entry 'Study/Seeds' must list non-negative integers")
     return {
@@ -72,8 +57,8 @@ def read_study(path):
         "report": os.path.join(ROOT, e.get("Study/Report directory", "docs/validation/figures")),
         "prm": prm,
         "set": {k.split("/", 2)[2]: v for k, v in e.items() if k.startswith("Study/Set/")},
-        "sizes": number_list(e.get("Study/Size ratios", ""), "Study/Size ratios"),
-        "densities": number_list(e.get("Study/Density ratios", ""), "Study/Density ratios"),
+        "sizes": number_list(e.get("Study/Size ratios", ""), "Study/Size ratios", 0),
+        "densities": number_list(e.get("Study/Density ratios", ""), "Study/Density ratios", 0),
         "seeds": [int(s) for s in seeds],
     }
 

@@ -18,7 +18,7 @@ import sys
 
 import numpy as np
 
-from study_runs import ROOT, plt, read_prm, run_scene, save_figure, write_table
+from study_runs import ROOT, fail, number_list, plt, read_prm, run_scene, save_figure, write_table
 
 REPORT_ONLY = "--report" in sys.argv
 SECTION = "DEM intruder vibrated"
@@ -29,21 +29,6 @@ COLUMNS = ["lift_normalised", "lift_normalised_standard_error", "lift_normalised
            "lift_normalised_generalised_voronoi", "lift_normalised_classic_archimedes",
            "intruder_solid_fraction_voronoi", "intruder_solid_fraction_fit", "bulk_solid_fraction",
            "local_solid_fraction", "lift_normalised_convective_model", "extension_mean_d", "peak_acceleration_Gamma", "wall_time_s"]
-
-
-def fail(message):
-    print(f"intruder-vibrated-sweep: {message}", file=sys.stderr)
-    sys.exit(2)
-
-
-def numbers(e, key, default):
-    try:
-        values = [float(s) for s in e.get(key, default).split(",") if s.strip()]
-    except ValueError:
-        fail(f"entry '{key}' must list numbers")
-    if not values or not all(v >= 0 for v in values):
-        fail(f"entry '{key}' must list numbers >= 0")
-    return values
 
 
 def read_study(path):
@@ -59,10 +44,10 @@ def read_study(path):
         "report": os.path.join(ROOT, e.get("Study/Report directory", "docs/validation/figures")),
         "prm": prm,
         "set": {k.split("/", 2)[2]: v for k, v in e.items() if k.startswith("Study/Set/")},
-        "sizes": numbers(e, "Study/Size ratios", ""),
-        "gammas": numbers(e, "Study/Peak accelerations", "8"),
-        "frictions": numbers(e, "Study/Wall frictions", "0"),
-        "seeds": [int(s) for s in numbers(e, "Study/Seeds", "1")],
+        "sizes": number_list(e.get("Study/Size ratios", ""), "Study/Size ratios", 0, strict=False),
+        "gammas": number_list(e.get("Study/Peak accelerations", "8"), "Study/Peak accelerations", 0, strict=False),
+        "frictions": number_list(e.get("Study/Wall frictions", "0"), "Study/Wall frictions", 0, strict=False),
+        "seeds": [int(s) for s in number_list(e.get("Study/Seeds", "1"), "Study/Seeds", 0, strict=False)],
     }
 
 

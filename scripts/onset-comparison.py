@@ -22,7 +22,7 @@ import os
 import statistics
 import sys
 
-from study_runs import ROOT, plt, read_prm, run_scene, save_figure, write_table
+from study_runs import ROOT, fail, plt, read_prm, run_scene, save_figure, write_table
 
 REPORT_ONLY = "--report" in sys.argv
 
@@ -48,11 +48,6 @@ THESIS_ROWS = [
     (lambda c: thesis_gas(c) and c["friction"] == 0,
      "thesis CFD-DEM, mu_p = 0 (400 mm bed)", {"n": (5.3, None)}),
 ]
-
-
-def fail(message):
-    print(f"onset-comparison: {message}", file=sys.stderr)
-    sys.exit(2)
 
 
 def number(entries, key, study, low, high):

@@ -23,6 +23,26 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.environ.get("GRANULAR_BIN", os.path.join(ROOT, "build", "bin", "granular"))
 
 
+def fail(message):
+    """A bad study file: the message, prefixed with the script's name, and exit 2."""
+    print(f"{os.path.splitext(os.path.basename(sys.argv[0]))[0]}: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def number_list(text, where, minimum=None, strict=True):
+    """The comma-separated numbers of entry `where`; with a minimum, each
+    must be above it (strict) or at least it."""
+    try:
+        values = [float(s) for s in text.split(",") if s.strip()]
+    except ValueError:
+        fail(f"entry '{where}' = '{text}' must list numbers")
+    if minimum is not None and not all(v > minimum if strict else v >= minimum for v in values):
+        fail(f"entry '{where}' = '{text}' must list numbers {'>' if strict else '>='} {minimum:g}")
+    if not values:
+        fail(f"entry '{where}' must list numbers")
+    return values
+
+
 def finished_summary(out):
     """The summary.json of a finished run in folder out, or None."""
     path = os.path.join(out, "summary.json")
