@@ -48,28 +48,38 @@ namespace granular::calibration
     FingeringSampleResult r;
     double                phi_sum = 0;
     std::size_t           filled  = 0;
+    double                pk_upper = 0, pk_lower = 0;
+    std::size_t           n_upper = 0, n_lower = 0;
     const double          to_pa   = g.dimension == 2 ? 1.0 / g.disk_thickness : 1.0;
     for (std::size_t k = 0; k < nz; ++k)
       for (std::size_t i = 0; i < nx; ++i)
         {
-          double phi = 0, phi_u = 0, P = 0;
+          double phi = 0, phi_u = 0, P = 0, Pk = 0;
           for (std::size_t j = 0; j < ny; ++j)
             {
               const cg::Fields &c = at(i, j, k);
               phi += c.solid_fraction, phi_u += c.species_solid_fraction.at(0), P += c.pressure(g.dimension);
+              Pk += c.pressure(g.dimension) - c.contact_pressure(g.dimension);
             }
-          phi /= double(ny), phi_u /= double(ny), P /= double(ny);
+          phi /= double(ny), phi_u /= double(ny), P /= double(ny), Pk /= double(ny);
           pressure[k * nx + i] = P * to_pa;
           if (phi > g.empty_solid_fraction)
             {
-              field.values[k * nx + i] = std::clamp(phi_u / phi, 0.0, 1.0);
+              const double fraction = std::clamp(phi_u / phi, 0.0, 1.0);
+              field.values[k * nx + i] = fraction;
               phi_sum += phi, ++filled;
+              if (fraction > 0.9)
+                pk_upper += Pk * to_pa, ++n_upper;
+              else if (fraction < 0.1)
+                pk_lower += Pk * to_pa, ++n_lower;
             }
         }
     if (filled == 0)
       throw NumericalFailure("dem_fingering: no grid cell holds particles at t = " + std::to_string(frame.time) +
                              " s (the bed left the analysis grid)");
     r.solid_fraction = phi_sum / double(filled);
+    r.kinetic_pressure_upper = n_upper ? pk_upper / double(n_upper) : 0.0;
+    r.kinetic_pressure_lower = n_lower ? pk_lower / double(n_lower) : 0.0;
     // Empty cells (voids, above the bed) take the value below them; at the
     // bottom of a column, the first value above.
     for (std::size_t i = 0; i < nx; ++i)

@@ -174,8 +174,13 @@ namespace granular::fluidization
   {
     if (!agitation_floor || !(vibration_amplitude > 0))
       return 0.0;
-    const double velocity = 2 * M_PI * vibration_frequency * vibration_amplitude;
-    return 0.5 * heavy.solid_fraction * heavy.particle_density * velocity * velocity;
+    return vibration_agitation_pressure(heavy, vibration_amplitude, vibration_frequency);
+  }
+
+  double vibration_agitation_pressure(const Grains &g, const double amplitude, const double frequency)
+  {
+    const double velocity = 2 * M_PI * frequency * amplitude;
+    return 0.5 * g.solid_fraction * g.particle_density * velocity * velocity;
   }
 
   std::string FluidizationModel::describe() const

@@ -32,6 +32,7 @@
 #include <granular/analysis/fingering_parameters.h>
 #include <granular/core/moved_entries.h>
 #include <granular/dem/gas_mean_field.h>
+#include <granular/fluidization/fluidization_model.h>
 #include <granular/fluidization/gas_parameters.h>
 #include <granular/dem/parameters.h>
 #include <granular/dem/snapshot_writers.h>
@@ -483,7 +484,8 @@ namespace granular
       r.amplitude.push_back(smoothed);
       r.raw_amplitude.push_back(amplitude);
       r.statistics.add_row({t, double(step), offset, mean, amplitude, smoothed, s.mean_height_upper, s.mean_height_lower,
-                            s.solid_fraction, kinetic, pressure_drop, weight, s.pressure, std::isfinite(Y) ? Y : -1.0,
+                            s.solid_fraction, kinetic, pressure_drop, weight, s.pressure, s.kinetic_pressure_upper,
+                            s.kinetic_pressure_lower, std::isfinite(Y) ? Y : -1.0,
                             double(lost), wall});
       for (std::size_t i = 0; i < s.profile.x.size(); ++i)
         r.interface.add_row({t, s.profile.x[i], s.profile.z[i]});
@@ -508,6 +510,21 @@ namespace granular
                                 hl = r.statistics.column("mean_height_lower_m");
       s["mean_height_difference_initial_m"] = hu.front() - hl.front();
       s["mean_height_difference_final_m"]   = hu.back() - hl.back();
+      // The agitation of the grains against the continuum's closure for it
+      // (the upper medium's kinetic pressure φ ρ_p (A ω)²/2 at this bed's φ).
+      const auto mean_of = [](const std::vector<double> &v) {
+        double sum = 0;
+        for (const double x : v)
+          sum += x;
+        return sum / double(v.size());
+      };
+      s["kinetic_pressure_upper_mean_Pa"] = mean_of(r.statistics.column("kinetic_pressure_upper_Pa"));
+      s["kinetic_pressure_lower_mean_Pa"] = mean_of(r.statistics.column("kinetic_pressure_lower_Pa"));
+      fluidization::Grains upper;
+      upper.particle_density = dem_prm.species[1].density;
+      upper.solid_fraction   = r.solid_fraction0;
+      s["agitation_pressure_closure_Pa"] =
+        fluidization::vibration_agitation_pressure(upper, c.bed.vibration_amplitude, c.bed.vibration_frequency);
       if (r.times.size() < 2)
         {
           s["fit"] = "one sample: nothing to fit";

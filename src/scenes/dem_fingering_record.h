@@ -22,7 +22,8 @@ namespace granular
     io::Table statistics{{"time_s", "step", "container_offset_m", "interface_mean_m", "interface_amplitude_m",
                           "interface_amplitude_smoothed_m", "mean_height_upper_m", "mean_height_lower_m",
                           "solid_fraction", "kinetic_energy_J", "gas_pressure_drop_Pa", "bed_weight_per_area_Pa",
-                          "interface_pressure_Pa", "yield_parameter_dominant", "lost_particles", "wall_time_s"}};
+                          "interface_pressure_Pa", "kinetic_pressure_upper_Pa", "kinetic_pressure_lower_Pa",
+                          "yield_parameter_dominant", "lost_particles", "wall_time_s"}};
     io::Table interface{{"time_s", "x_m", "z_m"}};
     io::Table spectrum{{"time_s", "k_per_m", "amplitude_m"}};
     std::vector<double>                     times, pressure;

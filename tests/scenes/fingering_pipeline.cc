@@ -157,3 +157,45 @@ TEST_CASE("fingering analysis: a particle set and a continuum field give the sam
   CHECK(std::abs(c.onset_time - fastest.t_on) < 0.05);
   CHECK(std::abs(p.onset_time - fastest.t_on) < 0.05);
 }
+
+// The agitation measure of dem_fingering: sample_fingering's kinetic
+// pressure of each medium is the CG kinetic pressure of its bulk. Disks on
+// a square lattice of spacing a, the upper medium (type 2) above z = H/2,
+// each disk moving along x at +-v (alternating from column to column, so
+// the local mean velocity vanishes): sigma_xx = m v^2 / a^2 per length,
+// P = sigma_xx / 2, divided by the disk thickness. The lattice extends 12
+// kernel widths beyond the sampled grid on every side, so no cell sees an
+// edge of the packing.
+TEST_CASE("sample_fingering: the kinetic pressure of each medium's bulk", "[fingering][cg]")
+{
+  constexpr double a = 1e-3, W = 0.06, H = 0.06, m = 1e-6, thickness = 1e-3; // [m], [kg]
+  constexpr double v_upper = 0.1, v_lower = 0.05;                            // [m/s]
+  FingeringGrid    g;
+  g.dimension = 2, g.x_lo = 0, g.x_hi = W, g.z_lo = 0, g.z_hi = H;
+  g.spacing = 2e-3, g.width = 2e-3, g.upper_type = 2, g.disk_thickness = thickness;
+  cg::Snapshot s;
+  const double margin = 12 * g.width;
+  s.box.lo = Eigen::Vector3d(-margin, -margin, -a);
+  s.box.hi = Eigen::Vector3d(W + margin, H + margin, a);
+  long id  = 1;
+  for (int i = 0; (i + 0.5) * a < W + 2 * margin; ++i)
+    for (int j = 0; (j + 0.5) * a < H + 2 * margin; ++j)
+      {
+        cg::Particle p;
+        p.id       = id++;
+        p.position = Eigen::Vector3d((i + 0.5) * a - margin, (j + 0.5) * a - margin, 0);
+        p.radius   = 0.45 * a;
+        p.mass     = m;
+        p.type     = p.position.y() > 0.5 * H ? 2 : 1;
+        const double v = (p.type == 2 ? v_upper : v_lower) * (i % 2 == 0 ? 1 : -1);
+        p.velocity = Eigen::Vector3d(v, 0, 0);
+        s.particles.push_back(p);
+      }
+  const FingeringSampleResult r = sample_fingering(s, g, 0.0);
+  const auto expected = [&](double v) { return m * v * v / (a * a) / 2 / thickness; };
+  // 2 %: the bulk cells next to the interface (upper fraction 0.9-1) mix
+  // in the other medium's agitation.
+  CHECK(r.kinetic_pressure_upper == Approx(expected(v_upper)).epsilon(0.02));
+  CHECK(r.kinetic_pressure_lower == Approx(expected(v_lower)).epsilon(0.02));
+  CHECK(r.mean_height_upper > r.mean_height_lower);
+}

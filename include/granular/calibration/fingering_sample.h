@@ -43,6 +43,10 @@ namespace granular::calibration
     double pressure = 0;       ///< [Pa] mean CG pressure on the interface
     double solid_fraction = 0; ///< mean over the non-empty cells
     double mean_height_upper = 0, mean_height_lower = 0; ///< [m] volume-weighted, container frame
+    /// [Pa] CG kinetic pressure (velocity fluctuations about the local mean)
+    /// averaged over the cells inside each medium's bulk (upper-medium
+    /// fraction above 0.9, below 0.1); 0 where a medium has no such cell.
+    double kinetic_pressure_upper = 0, kinetic_pressure_lower = 0;
   };
 
   /// `offset` [m]: the container's displacement along up at the frame's time.

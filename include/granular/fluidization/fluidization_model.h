@@ -103,6 +103,13 @@ namespace granular::fluidization
     double solid_fraction   = 0.6;    ///< φ [-]
   };
 
+  /// [Pa] φ ρ_p (A ω)²/2: the kinetic pressure of grains `g` agitated at the
+  /// velocity amplitude A ω of a floor vibrated at amplitude A [m] and
+  /// frequency f [Hz] (ω = 2π f), their mean-square velocity (A ω)²/2 in the
+  /// vibrated direction. The continuum's agitation closure; the DEM scenes
+  /// report it beside their measured kinetic pressure.
+  double vibration_agitation_pressure(const Grains &g, double amplitude, double frequency);
+
   struct SupportFractions
   {
     double heavy = 0, light = 0;
