@@ -12,6 +12,7 @@
 #include <optional>
 #include <cctype>
 #include <sstream>
+#include <stdexcept>
 
 namespace granular
 {
@@ -197,62 +198,188 @@ namespace granular
       return text;
     }
 
-    // The logical lines of a parameter file as deal.II sees them: trimmed, a
-    // line ending in '\\' joined with the next, comments and tabs removed;
-    // each with the number of its last physical line.
-    std::vector<std::pair<int, std::string>> logical_lines(const std::string &text)
+    // The physical lines of a text, as std::getline splits them.
+    std::vector<std::string> physical_lines(const std::string &text)
     {
-      std::vector<std::pair<int, std::string>> lines;
-      std::istringstream                       in(text);
-      std::string                              joined;
-      int                                      n = 0;
+      std::vector<std::string> lines;
+      std::istringstream       in(text);
       for (std::string line; std::getline(in, line);)
-        {
-          ++n;
-          line = trim(line);
-          if (!line.empty() && line.back() == '\\')
-            {
-              joined += line.substr(0, line.size() - 1);
-              continue;
-            }
-          line = joined + line;
-          joined.clear();
-          if (const auto hash = line.find('#'); hash != std::string::npos)
-            line.erase(hash);
-          for (auto &c : line)
-            if (c == '\t')
-              c = ' ';
-          lines.emplace_back(n, trim(line));
-        }
+        lines.push_back(std::move(line));
       return lines;
     }
 
-    // Checks every file `file` includes, recursively, before deal.II opens
-    // them (deal.II would recurse without end on a cycle and read a
-    // directory as an empty file): each must be a readable regular file, and
-    // no file may include itself, directly or through others. deal.II
-    // resolves every `include` from the working directory, which
-    // parse_parameter_file sets to `base` (the top-level file's directory).
-    void check_includes(const fs::path &file, const std::string &text, const fs::path &base,
-                        std::vector<fs::path> &chain, int &n_includes)
+    // One logical line of a parameter file as deal.II sees it: trimmed, a
+    // line ending in '\\' joined with the next, comments and tabs removed;
+    // with the numbers of its first and last physical line.
+    struct LogicalLine
     {
-      for (const auto &[line_no, line] : logical_lines(text))
+      int         first, last;
+      std::string text;
+    };
+
+    // The logical lines of a file's physical lines. A continuation still
+    // open at the end of the file is a line of its own, as deal.II scans it.
+    std::vector<LogicalLine> logical_lines(const std::vector<std::string> &physical)
+    {
+      std::vector<LogicalLine> lines;
+      std::string              joined;
+      int                      first = 1;
+      const auto               add   = [&](int last, std::string line) {
+        if (const auto hash = line.find('#'); hash != std::string::npos)
+          line.erase(hash);
+        for (auto &c : line)
+          if (c == '\t')
+            c = ' ';
+        lines.push_back({first, last, trim(line)});
+        first = last + 1;
+      };
+      for (int n = 1; n <= int(physical.size()); ++n)
         {
-          if (line.rfind("include ", 0) != 0 && line.rfind("INCLUDE ", 0) != 0)
+          const std::string line = trim(physical[n - 1]);
+          if (!line.empty() && line.back() == '\\')
+            joined += line.substr(0, line.size() - 1);
+          else
+            {
+              add(n, joined + line);
+              joined.clear();
+            }
+        }
+      if (first <= int(physical.size()))
+        add(int(physical.size()), joined);
+      return lines;
+    }
+
+    std::vector<LogicalLine> logical_lines(const std::string &text) { return logical_lines(physical_lines(text)); }
+
+    bool is_include(const std::string &line) { return line.rfind("include ", 0) == 0 || line.rfind("INCLUDE ", 0) == 0; }
+
+    // A parameter file with every `include` replaced by the text of the
+    // file it names, for deal.II to parse as one; and where each of its
+    // lines came from, so that a message about line n of the text can name
+    // the file and line the user wrote.
+    class ExpandedText
+    {
+    public:
+      std::string text;
+
+      // Appends lines [from, to) of `physical` (1-based), line `from` being
+      // line `from` of `file`. `open_end`: the file's last line ends in a
+      // continuation, which deal.II ends with the file; it must not join
+      // the line that follows the include.
+      void append(const fs::path &file, const std::vector<std::string> &physical, int from, int to, bool open_end)
+      {
+        if (from >= to)
+          return;
+        segments.push_back({n_lines + 1, file, from});
+        for (int n = from; n < to; ++n)
+          {
+            std::string line = physical[n - 1];
+            if (open_end && n == int(physical.size()))
+              {
+                line = trim(line);
+                line.pop_back(); // the '\\'
+              }
+            text += line;
+            text += '\n';
+          }
+        n_lines += to - from;
+        if (text.size() > max_expanded_parameter_bytes)
+          throw InputError(file.string() + " line " + std::to_string(to - 1) + ": the parameter file with its "
+                           "included files is larger than " + std::to_string(max_expanded_parameter_bytes >> 20) +
+                           " MiB; is a large file included many times?");
+      }
+
+      // `message` (deal.II's) with its "Line <n> of file <top" naming, for
+      // line n of the text, the file and line it came from.
+      std::string located(const std::string &message, const std::string &top) const
+      {
+        const std::string line_tag = "Line <", file_tag = "> of file <" + top;
+        const auto        a        = message.find(line_tag);
+        if (a == std::string::npos)
+          return message;
+        const auto b = message.find_first_not_of("0123456789", a + line_tag.size());
+        if (b == a + line_tag.size() || b == std::string::npos || message.compare(b, file_tag.size(), file_tag) != 0)
+          return message;
+        const int n = std::atoi(message.c_str() + a + line_tag.size());
+        auto      s = segments.rbegin();
+        while (s != segments.rend() && s->first > n)
+          ++s;
+        if (s == segments.rend())
+          return message;
+        return message.substr(0, a) + line_tag + std::to_string(s->line + (n - s->first)) + "> of file <" +
+               s->file.string() + message.substr(b + file_tag.size());
+      }
+
+    private:
+      // From line `first` of the text on, the lines of `file` from `line` on.
+      struct Segment
+      {
+        int      first;
+        fs::path file;
+        int      line;
+      };
+      std::vector<Segment> segments;
+      int                  n_lines = 0;
+    };
+
+    // Refuses an included file whose `subsection` and `end` lines do not
+    // pair up within it: deal.II read each included file on its own and
+    // refused those, and in one text such a file would silently move the
+    // lines after its include into another subsection.
+    void check_subsections_closed(const fs::path &file, const std::vector<LogicalLine> &lines)
+    {
+      std::vector<const LogicalLine *> open;
+      for (const auto &l : lines)
+        if (starts_with_word(l.text, "subsection") || starts_with_word(l.text, "SUBSECTION"))
+          open.push_back(&l);
+        else if (l.text.rfind("end", 0) == 0 || l.text.rfind("END", 0) == 0)
+          {
+            if (open.empty())
+              throw InputError(file.string() + " line " + std::to_string(l.last) +
+                               ": 'end' closes a subsection this included file did not open; an included "
+                               "file must close the subsections it opens, and only those");
+            open.pop_back();
+          }
+      if (!open.empty())
+        throw InputError(file.string() + " line " + std::to_string(open.back()->last) + ": '" + open.back()->text +
+                         "' is not closed by an 'end' in this file; an included file must close the "
+                         "subsections it opens, and only those");
+    }
+
+    // Appends `file` (whose text is `text`) to `out`, every file it
+    // includes in place of its include line, recursively. A relative
+    // include is taken from the directory of the file that holds the
+    // include line. Each included file must be a readable regular file (no
+    // directory, device or pipe) whose subsections close within it, and no
+    // file may include itself, directly or through others (`chain`: the
+    // files being expanded, canonical).
+    void expand_includes(const fs::path &file, const std::string &text, bool included, std::vector<fs::path> &chain,
+                         int &n_includes, ExpandedText &out)
+    {
+      const std::vector<std::string> physical = physical_lines(text);
+      const std::vector<LogicalLine> lines    = logical_lines(physical);
+      if (included)
+        check_subsections_closed(file, lines);
+      const bool open_end =
+        !physical.empty() && !trim(physical.back()).empty() && trim(physical.back()).back() == '\\';
+      int next = 1; // the first physical line not appended yet
+      for (const auto &l : lines)
+        {
+          if (!is_include(l.text))
             continue;
-          const std::string target = trim(line.substr(7));
-          const std::string where  = file.string() + " line " + std::to_string(line_no) + ": include '" +
-                                    target + "': ";
+          const std::string target = trim(l.text.substr(7));
+          const std::string where  = file.string() + " line " + std::to_string(l.last) + ": include '" + target +
+                                    "': ";
           if (target.empty())
             throw InputError(where + "no file named");
           if (++n_includes > max_includes)
             throw InputError(where + "more than " + std::to_string(max_includes) +
                              " includes in all; is a file included in a loop?");
-          const fs::path path = fs::path(target).is_absolute() ? fs::path(target) : base / target;
-          std::string    included;
+          const fs::path path = fs::path(target).is_absolute() ? fs::path(target) : file.parent_path() / target;
+          std::string    fragment;
           try
             {
-              included = read_parameter_text(path, "included file");
+              fragment = read_parameter_text(path, "included file");
             }
           catch (const InputError &e)
             {
@@ -265,13 +392,16 @@ namespace granular
                 std::string cycle;
                 for (const auto &f : chain)
                   cycle += f.filename().string() + " -> ";
-                throw InputError(where + "the file includes itself (" + cycle +
-                                 canonical.filename().string() + ")");
+                throw InputError(where + "the file includes itself (" + cycle + canonical.filename().string() +
+                                 ")");
               }
+          out.append(file, physical, next, l.first, false);
+          next = l.last + 1;
           chain.push_back(canonical);
-          check_includes(path, included, base, chain, n_includes);
+          expand_includes(path, fragment, true, chain, n_includes, out);
           chain.pop_back();
         }
+      out.append(file, physical, next, int(physical.size()) + 1, open_end);
     }
   } // namespace
 
@@ -326,7 +456,7 @@ namespace granular
       return *from_overrides;
     int              depth = 0, scene_line = 0;
     std::string      scene;
-    for (const auto &[line_no, line] : logical_lines(text))
+    for (const auto &[first, line_no, line] : logical_lines(text))
       {
         if (starts_with_word(line, "subsection"))
           ++depth;
@@ -412,27 +542,21 @@ namespace granular
                             const std::filesystem::path    &file,
                             const std::vector<std::string> &overrides)
   {
-    const fs::path directory = fs::absolute(file).parent_path();
-    parameter_file_directory() = directory;
+    parameter_file_directory() = fs::absolute(file).parent_path();
     const std::string     text = read_parameter_text(file, "parameter file");
     std::vector<fs::path> chain{fs::weakly_canonical(file)};
     int                   n_includes = 0;
-    check_includes(file, text, directory, chain, n_includes);
-    // deal.II resolves `include` relative to the working directory; parse
-    // from the file's own directory so fragments next to it are found.
-    const auto cwd = fs::current_path();
-    fs::current_path(directory);
+    ExpandedText          expanded;
+    expand_includes(file, text, false, chain, n_includes, expanded);
     try
       {
-        std::istringstream in(text);
+        std::istringstream in(expanded.text);
         prm.parse_input(in, file.string());
       }
     catch (const std::exception &e)
       {
-        fs::current_path(cwd);
-        throw InputError(clean_exception_message(e));
+        throw InputError(clean_exception_message(std::runtime_error(expanded.located(e.what(), file.string()))));
       }
-    fs::current_path(cwd);
     check_parameter_values(prm, file.string());
     for (const auto &o : overrides)
       apply_override(prm, o);

@@ -20,14 +20,7 @@ using granular::testing::declare_test_parameters;
 
 namespace
 {
-  // A fresh directory for one test case's files.
-  fs::path scratch(const std::string &name)
-  {
-    const fs::path dir = fs::temp_directory_path() / ("granular-safety-" + name);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-  }
+  fs::path scratch(const std::string &name) { return granular::testing::scratch_directory("safety-" + name); }
 
   fs::path write(const fs::path &p, const std::string &text)
   {
@@ -39,16 +32,7 @@ namespace
   std::string parse_error(const fs::path &file, const std::vector<std::string> &overrides = {})
   {
     dealii::ParameterHandler prm;
-    declare_test_parameters(prm);
-    try
-      {
-        parse_parameter_file(prm, file, overrides);
-      }
-    catch (const InputError &e)
-      {
-        return e.what();
-      }
-    return "";
+    return granular::testing::parse_message(prm, file, overrides);
   }
 } // namespace
 

@@ -13,6 +13,7 @@
 using namespace granular;
 namespace fs = std::filesystem;
 using granular::testing::declare_test_parameters;
+using granular::testing::parse_message;
 
 namespace
 {
@@ -113,4 +114,158 @@ TEST_CASE("Included fragments are found next to the including file")
   prm.enter_subsection("Media");
   CHECK(prm.get_double("Solid fraction") == 0.58);
   prm.leave_subsection();
+}
+
+namespace
+{
+  fs::path fresh_directory(const std::string &name) { return granular::testing::scratch_directory("nested-" + name); }
+
+  void put(const fs::path &file, const std::string &text)
+  {
+    fs::create_directories(file.parent_path());
+    std::ofstream(file) << text;
+  }
+
+  std::string media_entry(dealii::ParameterHandler &prm, const std::string &entry)
+  {
+    prm.enter_subsection("Media");
+    const std::string value = prm.get(entry);
+    prm.leave_subsection();
+    return value;
+  }
+} // namespace
+
+TEST_CASE("A relative include is taken from the directory of the file that holds it, at every depth")
+{
+  // top/main.prm -> media/solid.prm -> ../labels/label.prm -> gravity.prm
+  // (next to label.prm). Decoys of the same names next to main.prm and in
+  // the working directory must not be read.
+  const fs::path dir = fresh_directory("depth");
+  put(dir / "top" / "main.prm", "set Scene = s\ninclude media/solid.prm\n");
+  put(dir / "top" / "media" / "solid.prm",
+      "subsection Media\n  set Solid fraction = 0.55\nend\ninclude ../labels/label.prm\n");
+  put(dir / "top" / "labels" / "label.prm", "subsection Media\n  set Label = sand\n  include gravity.prm\nend\n");
+  put(dir / "top" / "labels" / "gravity.prm", "set Gravity = 0, 0, -1\n");
+  put(dir / "top" / "gravity.prm", "set Gravity = 0, 0, -2\n");
+  put(dir / "labels" / "label.prm", "subsection Media\n  set Label = decoy\nend\n");
+  const fs::path cwd = fs::current_path();
+  dealii::ParameterHandler prm;
+  CHECK(parse_message(prm, dir / "top" / "main.prm").empty());
+  CHECK(media_entry(prm, "Solid fraction") == "0.55");
+  CHECK(media_entry(prm, "Label") == "sand");
+  CHECK(media_entry(prm, "Gravity") == "0, 0, -1");
+  CHECK(fs::current_path() == cwd);
+}
+
+TEST_CASE("A file included by relative path from a file given by relative path is found")
+{
+  const fs::path dir = fresh_directory("relative");
+  put(dir / "a" / "main.prm", "set Scene = s\ninclude ../b/fragment.prm\n");
+  put(dir / "b" / "fragment.prm", "include next.prm\n");
+  put(dir / "b" / "next.prm", "subsection Media\n  set Label = next to the fragment\nend\n");
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir);
+  dealii::ParameterHandler prm;
+  const std::string        message = parse_message(prm, "a/main.prm");
+  fs::current_path(cwd);
+  CHECK(message.empty());
+  CHECK(media_entry(prm, "Label") == "next to the fragment");
+}
+
+TEST_CASE("An error in an included file names that file and its line")
+{
+  const fs::path dir = fresh_directory("error");
+  put(dir / "main.prm", "set Scene = s\n\ninclude media/solid.prm\n");
+  put(dir / "media" / "solid.prm", "include value.prm\n");
+  put(dir / "media" / "value.prm", "# a fragment\nsubsection Media\n  set Solid fraction = 2\nend\n");
+  dealii::ParameterHandler prm;
+  const std::string        nested = parse_message(prm, dir / "main.prm");
+  CHECK_THAT(nested, Catch::Contains("Line <3> of file <" + (dir / "media" / "value.prm").string() + ">") &&
+                       Catch::Contains("The entry value 2 for the entry named Solid fraction"));
+
+  // A line of the including file after the include keeps its own number.
+  put(dir / "after.prm", "set Scene = s\ninclude media/solid.prm\nsubsection Media\n  set Solid fractoin = 0.5\nend\n");
+  put(dir / "media" / "value.prm", "subsection Media\n  set Solid fraction = 0.5\nend\n");
+  dealii::ParameterHandler prm_after;
+  CHECK_THAT(parse_message(prm_after, dir / "after.prm"),
+             Catch::Contains("Line <4> of file <" + (dir / "after.prm").string() + ">") &&
+               Catch::Contains("Solid fractoin"));
+
+  // An unknown subsection (deal.II's message lacks the '>' after the file).
+  put(dir / "media" / "value.prm", "\nsubsection Medai\nend\n");
+  dealii::ParameterHandler prm_section;
+  CHECK_THAT(parse_message(prm_section, dir / "main.prm"),
+             Catch::Contains("Line <2> of file <" + (dir / "media" / "value.prm").string()) &&
+               Catch::Contains("no such subsection"));
+}
+
+TEST_CASE("An included file must close the subsections it opens, and only those")
+{
+  const fs::path dir = fresh_directory("balance");
+  put(dir / "main.prm", "set Scene = s\nsubsection Media\n  include open.prm\n  set Label = x\nend\n");
+  put(dir / "open.prm", "set Solid fraction = 0.5\nsubsection Nested \\\n  name\n");
+  dealii::ParameterHandler prm_open;
+  CHECK_THAT(parse_message(prm_open, dir / "main.prm"),
+             Catch::Contains((dir / "open.prm").string() + " line 3: 'subsection Nested name' is not closed"));
+
+  put(dir / "main.prm", "set Scene = s\nsubsection Media\n  include close.prm\nset Label = x\n");
+  put(dir / "close.prm", "set Solid fraction = 0.5\nend # leaves Media\n");
+  dealii::ParameterHandler prm_close;
+  CHECK_THAT(parse_message(prm_close, dir / "main.prm"),
+             Catch::Contains((dir / "close.prm").string() + " line 2: 'end' closes a subsection this included "
+                                                             "file did not open"));
+}
+
+TEST_CASE("A continuation open at the end of an included file ends with that file")
+{
+  const fs::path dir = fresh_directory("continuation");
+  put(dir / "main.prm", "set Scene = s\ninclude fragment.prm\nsubsection Media\n  set Solid fraction = 0.5\nend\n");
+  put(dir / "fragment.prm", "set Output directory = out \\");
+  dealii::ParameterHandler prm;
+  CHECK(parse_message(prm, dir / "main.prm").empty());
+  CHECK(prm.get("Output directory") == "out");
+  CHECK(media_entry(prm, "Solid fraction") == "0.5");
+}
+
+TEST_CASE("An include cycle through other directories is refused, naming the include line")
+{
+  const fs::path dir = fresh_directory("cycle");
+  put(dir / "main.prm", "set Scene = s\ninclude sub/a.prm\n");
+  put(dir / "sub" / "a.prm", "# fragment\n\ninclude ../main.prm\n");
+  dealii::ParameterHandler prm;
+  CHECK_THAT(parse_message(prm, dir / "main.prm"),
+             Catch::Contains((dir / "sub" / "a.prm").string() + " line 3: include '../main.prm'") &&
+               Catch::Contains("main.prm -> a.prm -> main.prm"));
+}
+
+TEST_CASE("More includes than max_includes in all are refused")
+{
+  const fs::path dir = fresh_directory("count");
+  put(dir / "fragment.prm", "# empty\n");
+  std::string text = "set Scene = s\n";
+  for (int i = 0; i <= max_includes; ++i)
+    text += "include fragment.prm\n";
+  put(dir / "main.prm", text);
+  dealii::ParameterHandler prm;
+  CHECK_THAT(parse_message(prm, dir / "main.prm"),
+             Catch::Contains("main.prm line " + std::to_string(max_includes + 2)) &&
+               Catch::Contains("more than " + std::to_string(max_includes) + " includes"));
+}
+
+TEST_CASE("A file whose includes put in place exceed max_expanded_parameter_bytes is refused")
+{
+  const fs::path dir = fresh_directory("expanded");
+  {
+    std::ofstream      out(dir / "large.prm");
+    const std::string  comment = "#" + std::string(1022, 'x') + "\n";
+    for (std::uintmax_t n = 0; n + comment.size() <= max_parameter_file_bytes; n += comment.size())
+      out << comment;
+  }
+  std::string text = "set Scene = s\n";
+  for (std::uintmax_t n = 0; n <= max_expanded_parameter_bytes / max_parameter_file_bytes; ++n)
+    text += "include large.prm\n";
+  put(dir / "main.prm", text);
+  dealii::ParameterHandler prm;
+  CHECK_THAT(parse_message(prm, dir / "main.prm"),
+             Catch::Contains("large.prm line ") && Catch::Contains("larger than 64 MiB"));
 }

@@ -5,8 +5,9 @@
  * @file
  * Reading a parameter file the way the `granular` executable does:
  * find the scene (`set Scene = NAME` at top level), declare the global
- * entries plus that scene's, parse the file (deal.II ParameterHandler, with
- * `include` support), apply command-line overrides "Section/Entry=value".
+ * entries plus that scene's, parse the file (deal.II ParameterHandler; its
+ * `include` lines resolved here, each from its own file's directory), apply
+ * command-line overrides "Section/Entry=value".
  * Every failure is an InputError naming the file, line or entry and the
  * allowed values, with deal.II's exception boilerplate stripped.
  */
@@ -24,6 +25,9 @@ namespace granular
   constexpr std::uintmax_t max_parameter_file_bytes = std::uintmax_t(4) << 20;
   /// Most `include` statements followed in one parse (all files together).
   constexpr int max_includes = 1000;
+  /// Largest text of a parameter file with its included files put in place
+  /// of their include lines, in bytes (a file may be included more than once).
+  constexpr std::uintmax_t max_expanded_parameter_bytes = std::uintmax_t(64) << 20;
   /// Longest number accepted in a value, in characters (a double holds 17
   /// significant digits; longer ones are refused as bad input).
   constexpr std::size_t max_number_characters = 100;
@@ -61,20 +65,27 @@ namespace granular
                               const std::vector<std::string> &overrides);
 
   /// Parses `file` into `prm` (declared already), then applies `overrides`.
-  /// Before deal.II reads anything, `file` and every file it includes must
-  /// be readable regular files (no directory, device or pipe) of at most
-  /// max_parameter_file_bytes, and no file may include itself, directly or
-  /// through others. The values read are then checked with
+  /// A relative `include` is taken from the directory of the file that
+  /// holds the include line, at every depth (as the C preprocessor does);
+  /// the working directory plays no part, and is not changed. The includes
+  /// are put in place of their lines before deal.II reads the text, and
+  /// `file` and every file it includes must be readable regular files (no
+  /// directory, device or pipe) of at most max_parameter_file_bytes, no
+  /// file may include itself, directly or through others, an included file
+  /// must close the subsections it opens (and only those), and the whole
+  /// text may hold at most max_includes includes and
+  /// max_expanded_parameter_bytes. The values read are then checked with
   /// check_parameter_values(). Every failure is an InputError naming the
-  /// file (and line) or the override.
+  /// file (and line) or the override; a line of an included file is named
+  /// as that file's line, not as a line of `file`.
   void parse_parameter_file(dealii::ParameterHandler       &prm,
                             const std::filesystem::path    &file,
                             const std::vector<std::string> &overrides);
 
   /// The file an entry names (a mesh, a data table): a relative path is
-  /// taken from the directory of the parameter file parsed last (as
-  /// `include` is), then from the working directory. Throws InputError
-  /// naming `entry` if neither exists.
+  /// taken from the directory of the (top-level) parameter file parsed
+  /// last, also when an included file sets the entry, then from the working
+  /// directory. Throws InputError naming `entry` if neither exists.
   std::filesystem::path input_file_path(const std::string &value, const std::string &entry);
 
   /// Applies one "Section/Sub/Entry=value" override; throws InputError for
