@@ -43,6 +43,11 @@ granular_module(cg          DEPENDS core io LIBS Eigen3::Eigen)
 granular_module(continuum   DEALII DEPENDS core io rheology
                             LIBS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 granular_module(calibration DEALII DEPENDS core io dem cg rheology analysis)
+# The chute intruder scene's measurement (segregation/chute_lift_measurement.h)
+# coarse-grains DEM frames and takes batch means: segregation uses calibration.
+if(TARGET granular_segregation AND TARGET granular_calibration)
+  target_link_libraries(granular_segregation PUBLIC granular_calibration)
+endif()
 granular_module(scenes      DEALII DEPENDS core io)
 # Scenes use whichever modules exist.
 foreach(mod ${GRANULAR_MODULES})
