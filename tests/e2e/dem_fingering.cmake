@@ -12,10 +12,16 @@ set(df ${CMAKE_CURRENT_SOURCE_DIR}/dem_fingering)
 # peak-to-peak 1.4 -> 4.5 mm (the fluidized light layer roughens the
 # interface by a few grains). Bounds: ratio in [0.85, 1.15], final
 # peak-to-peak below 15 mm. Each bound sits between the two cases.
+# The grains' agitation: the heavy bulk's CG kinetic pressure over the
+# samples is 0.33 Pa against the continuum closure's phi rho_p (A w)^2/2 =
+# 9.1 Pa (ratio 0.036; 0.44 Pa at five phases per period): bound below 0.5,
+# i.e. the DEM's grains are not shaken at the floor's velocity, and above
+# 1e-3, i.e. the measure sees the agitation at all.
 granular_e2e(dem_fingering_heavy_over_light
   --exit 0
   --ratio ${work}/dem_fingering_heavy_over_light mean_height_difference_final_m mean_height_difference_initial_m -1 0.5
   --above ${work}/dem_fingering_heavy_over_light interface_amplitude_final_m 0.02
+  --ratio ${work}/dem_fingering_heavy_over_light kinetic_pressure_upper_mean_Pa agitation_pressure_closure_Pa 0.001 0.5
   --above ${work}/dem_fingering_heavy_over_light U_over_U_mf_light 1
   --below ${work}/dem_fingering_heavy_over_light U_over_U_mf_heavy 1
   --file ${work}/dem_fingering_heavy_over_light statistics.csv
