@@ -5,6 +5,7 @@
 #include <granular/analysis/fingering_parameters.h>
 #include <granular/core/errors.h>
 #include <granular/core/parameter_file.h>
+#include <granular/io/csv.h>
 #include <granular/rheology/rheology_factory.h>
 #include <granular/stability/floquet.h>
 #include <granular/stability/layered_system.h>
@@ -193,6 +194,11 @@ namespace granular
                       "[-] The noise uses the box's modes 1..this (cosines between walls, random phases if periodic), "
                       "Gaussian amplitudes (a flat spectrum).");
     prm.declare_entry("Random seed", "1", Patterns::Integer(0, 1 << 30), "[-] Seed of the noise.");
+    prm.declare_entry("Profile file", "", Patterns::Anything(),
+                      "[-] A CSV with columns x_m and z_m (and time_s: the rows of its first time are read), e.g. "
+                      "the interface.csv of a dem_fingering run of the same width: that interface, less its mean "
+                      "height, is added to f, as its cosine modes between the walls down to the wavelength of four "
+                      "finest cells (a particle interface's grain noise is not kept); empty: none.");
     prm.declare_entry("Random spectrum", "gaussian", Patterns::Selection("gaussian|flat"),
                       "[-] gaussian: independent Gaussian amplitudes; flat: every mode the same amplitude with a "
                       "random sign (walls) or phase (periodic), so the mode that dominates later is the fastest "
@@ -286,7 +292,10 @@ namespace granular
     random_modes       = prm.get_integer("Random modes");
     random_seed        = prm.get_integer("Random seed");
     random_flat        = prm.get("Random spectrum") == "flat";
+    profile_file       = prm.get("Profile file");
     prm.leave_subsection();
+    if (!profile_file.empty())
+      read_profile_file();
 
     heavy = parse_medium(prm, "Heavy medium");
     light = parse_medium(prm, "Light medium");
@@ -418,6 +427,9 @@ namespace granular
     double                                lowest = height(), highest = 0;
     try
       {
+        if (!profile_x.empty() && periodic_sides())
+          throw InputError("Initial interface/Profile file: the profile is read as cosine modes between walls; "
+                           "the box's sides are periodic");
         shape = interface_shape();
         for (int i = 0; i <= 200; ++i)
           for (int j = 0; j <= (dimension == 3 ? 20 : 0); ++j)
@@ -553,6 +565,86 @@ namespace granular
     return (periodic_sides() ? 1.0 : 2.0) * width / random_modes;
   }
 
+  void RayleighTaylorSetup::read_profile_file()
+  {
+    const std::string entry = "Initial interface/Profile file";
+    const auto        file  = input_file_path(profile_file, entry);
+    const io::Table t = [&] {
+      try
+        {
+          return io::Table::read_csv(file);
+        }
+      catch (const std::exception &e)
+        {
+          throw InputError(entry + ": " + file.string() + ": " + e.what());
+        }
+    }();
+    const auto &names = t.column_names();
+    const auto  has   = [&](const char *c) { return std::find(names.begin(), names.end(), c) != names.end(); };
+    if (!has("x_m") || !has("z_m"))
+      throw InputError(entry + ": " + file.string() + " has no x_m and z_m columns");
+    const std::vector<double> x = t.column("x_m"), z = t.column("z_m");
+    const std::vector<double> time = has("time_s") ? t.column("time_s") : std::vector<double>(x.size(), 0.0);
+    profile_x.clear(), profile_z.clear();
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (time[i] == time.front())
+        {
+          if (!(x[i] >= 0 && x[i] <= width) || !std::isfinite(z[i]))
+            throw InputError(entry + ": " + file.string() + " row " + std::to_string(i + 2) + ": x = " + number(x[i]) +
+                             " m, z = " + number(z[i]) + " m; x must lie in [0, Width = " + number(width) +
+                             "] m and z be finite");
+          profile_x.push_back(x[i]), profile_z.push_back(z[i]);
+        }
+    if (profile_x.size() < 4)
+      throw InputError(entry + ": " + file.string() + " holds " + std::to_string(profile_x.size()) +
+                       " points at its first time; at least 4 needed");
+  }
+
+  std::vector<double> RayleighTaylorSetup::profile_modes() const
+  {
+    // a_m = (2/L) ∫ (z − z̄) cos(π m x / L) dx over the walls, z(x) piecewise
+    // linear through the points and constant beyond the first and last
+    // (midpoint rule on a fine grid), for the modes the mesh resolves.
+    std::vector<double> a;
+    if (profile_x.empty())
+      return a;
+    std::vector<std::size_t> order(profile_x.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+      order[i] = i;
+    std::sort(order.begin(), order.end(), [&](auto i, auto j) { return profile_x[i] < profile_x[j]; });
+    std::vector<double> xs, zs;
+    for (const auto i : order)
+      xs.push_back(profile_x[i]), zs.push_back(profile_z[i]);
+    const std::size_t   n = 4000;
+    std::vector<double> zg(n);
+    double              mean = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const double xi = (i + 0.5) * width / n;
+        const auto   it = std::upper_bound(xs.begin(), xs.end(), xi);
+        if (it == xs.begin())
+          zg[i] = zs.front();
+        else if (it == xs.end())
+          zg[i] = zs.back();
+        else
+          {
+            const std::size_t k = std::size_t(it - xs.begin());
+            const double      s = (xi - xs[k - 1]) / (xs[k] - xs[k - 1]);
+            zg[i]               = (1 - s) * zs[k - 1] + s * zs[k];
+          }
+        mean += zg[i] / n;
+      }
+    const auto modes = static_cast<unsigned int>(2 * width / (4 * finest_cell_width()));
+    for (unsigned int m = 1; m <= modes; ++m)
+      {
+        double c = 0;
+        for (std::size_t i = 0; i < n; ++i)
+          c += (zg[i] - mean) * std::cos(M_PI * m * (i + 0.5) / n);
+        a.push_back(2.0 * c / n);
+      }
+    return a;
+  }
+
   std::function<double(double, double)> RayleighTaylorSetup::interface_shape() const
   {
     std::shared_ptr<dealii::FunctionParser<2>> parser;
@@ -585,10 +677,13 @@ namespace granular
       }
     const double h0 = interface_height(), L = width;
     const bool   periodic = periodic_sides();
-    return [parser, a, phase, h0, L, periodic](double x, double y) {
+    const std::vector<double> b = profile_modes();
+    return [parser, a, phase, b, h0, L, periodic](double x, double y) {
       double z = parser ? parser->value(dealii::Point<2>(x, y)) : h0;
       for (std::size_t m = 0; m < a.size(); ++m)
         z += a[m] * std::cos((periodic ? 2.0 : 1.0) * M_PI * (m + 1) * x / L + phase[m]);
+      for (std::size_t m = 0; m < b.size(); ++m)
+        z += b[m] * std::cos(M_PI * (m + 1) * x / L);
       return z;
     };
   }

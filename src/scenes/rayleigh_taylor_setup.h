@@ -69,6 +69,10 @@ namespace granular
     double       random_amplitude = 0;
     unsigned int random_modes = 16, random_seed = 1;
     bool         random_flat = false; ///< equal amplitudes (random signs/phases) instead of Gaussian ones
+    /// Initial interface/Profile file: its interface (x, z at its first
+    /// time), the mean height removed; empty: none.
+    std::string         profile_file;
+    std::vector<double> profile_x, profile_z;
 
     RtMedium heavy, light;
     continuum::MixingRule viscosity_mixing = continuum::MixingRule::arithmetic;
@@ -136,6 +140,10 @@ namespace granular
     double column_floor_pressure() const;
     /// z = f(x[, y]) of the initial interface, noise included.
     std::function<double(double x, double y)> interface_shape() const;
+    /// Reads Initial interface/Profile file into profile_x, profile_z (InputError naming the entry).
+    void read_profile_file();
+    /// The profile's cosine coefficients a_1.. for the modes of at least four finest cells.
+    std::vector<double> profile_modes() const;
     RtPrediction predict() const;
     /// [m] The shortest wavelength of the random noise (2 Width / Random
     /// modes between walls, Width / Random modes periodic); 0 without noise.

@@ -69,6 +69,26 @@ granular_e2e(rayleigh_taylor_3d
      --set "Rayleigh-Taylor/Depth=0.025" --set "Adaptive refinement/Maximum level=1" --set "Time stepping/End time=0.1"
      --output ${work}/rayleigh_taylor_3d)
 
+# The same mode seeded from a profile file (time_s, x_m, z_m at 118 points,
+# as a dem_fingering run's interface.csv; a second, larger time's rows must
+# be ignored) instead of the Function: measured n = 3.420796 against the
+# Function run's 3.420748 (relative error -3.6496 % against -3.6510 %, level 2,
+# w 2 mm). The band is the Function run's error +-0.05 points.
+granular_e2e(rayleigh_taylor_profile_file_single_mode
+  --exit 0
+  --above ${work}/rayleigh_taylor_profile_file_single_mode seeded_mode_relative_error -0.0370
+  --below ${work}/rayleigh_taylor_profile_file_single_mode seeded_mode_relative_error -0.0360
+  --parameter ${work}/rayleigh_taylor_profile_file_single_mode "Initial interface/Profile file"
+    ${rt}/single-mode-profile.csv
+  -- ${granular} ${rt}/single-mode.prm --set "Initial interface/Function=0.1"
+     --set "Initial interface/Profile file=${rt}/single-mode-profile.csv"
+     --output ${work}/rayleigh_taylor_profile_file_single_mode)
+granular_e2e(rayleigh_taylor_bad_profile_file
+  --exit 2 --stderr "Initial interface/Profile file" --absent ${work}/rayleigh_taylor_bad_profile_file
+  -- ${granular} ${rt}/single-mode.prm --set "Rayleigh-Taylor/Width=0.1"
+     --set "Initial interface/Profile file=${rt}/single-mode-profile.csv"
+     --output ${work}/rayleigh_taylor_bad_profile_file)
+
 # Bad input: exit 2, the entry named, nothing written.
 granular_e2e(rayleigh_taylor_bad_cells
   --exit 2 --stderr "Coarse cells" --absent ${work}/rayleigh_taylor_bad_cells
