@@ -28,7 +28,9 @@ THESIS_PHI, THESIS_C = 0.62, -1.2
 COLUMNS = ["lift_normalised", "lift_normalised_standard_error", "lift_normalised_generalised_fit",
            "lift_normalised_generalised_voronoi", "lift_normalised_classic_archimedes",
            "intruder_solid_fraction_voronoi", "intruder_solid_fraction_fit", "bulk_solid_fraction",
-           "local_solid_fraction", "lift_normalised_convective_model", "extension_mean_d", "peak_acceleration_Gamma", "wall_time_s"]
+           "local_solid_fraction", "lift_normalised_convective_model", "extension_mean_d", "peak_acceleration_Gamma",
+           "bed_msd_horizontal_centre_dp2", "bed_msd_horizontal_wall_dp2", "bed_diffusion_horizontal_centre_dp2_per_s",
+           "bed_height_drift_dp", "wall_time_s"]
 
 
 def read_study(path):

@@ -57,4 +57,33 @@ namespace granular::dem
           }
     return b;
   }
+
+  BedDisplacement::BedDisplacement(const ParticleSet &p, std::size_t excluded, const Vector3 &lo, const Vector3 &hi,
+                                   double margin)
+  {
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (i != excluded && p.moving(i))
+        {
+          const Vector3 &x = p.x[i];
+          index.push_back(i), reference.push_back(x);
+          in_centre.push_back(x.x() > lo.x() + margin && x.x() < hi.x() - margin && x.y() > lo.y() + margin &&
+                              x.y() < hi.y() - margin);
+        }
+  }
+
+  BedDisplacement::Sample BedDisplacement::measure(const ParticleSet &p) const
+  {
+    Sample s;
+    for (std::size_t k = 0; k < index.size(); ++k)
+      {
+        const Vector3 dx = p.x[index[k]] - reference[k];
+        const double  h = dx.x() * dx.x() + dx.y() * dx.y(), v = dx.z() * dx.z();
+        for (Region *r : {&s.all, in_centre[k] ? &s.centre : &s.wall})
+          r->horizontal += h, r->vertical += v, r->rise += dx.z(), ++r->count;
+      }
+    for (Region *r : {&s.all, &s.centre, &s.wall})
+      if (r->count > 0)
+        r->horizontal /= double(r->count), r->vertical /= double(r->count), r->rise /= double(r->count);
+    return s;
+  }
 } // namespace granular::dem

@@ -14,6 +14,7 @@
 // around it and in the bulk (segregation/intruder_voronoi.h), from which
 // the models of segregation/buoyancy.h and slow_drag.h are evaluated
 // (docs/theory/segregation.md, "The vibrated-box scene").
+#include <granular/analysis/linear_fit.h>
 #include <granular/calibration/steady_state.h>
 #include <granular/core/errors.h>
 #include <granular/core/progress.h>
@@ -39,6 +40,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <numeric>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -53,6 +55,14 @@ namespace granular
 
     const std::string section = "DEM intruder vibrated";
     const std::string entry   = section + "/";
+
+    /// [d] The bed's centre, for its mean-square displacement: farther than
+    /// this from every side wall at rest (the bulk φ's margin).
+    constexpr double wall_margin = 2.0;
+    /// [d²] The centre's horizontal MSD over the window at and above which
+    /// the bed counts as fluidized: an rms displacement of a diameter, past
+    /// the cage of its neighbours (docs/theory/segregation.md).
+    constexpr double fluidized_msd = 1.0;
 
     std::string fmt(double x, int precision = 4)
     {
@@ -234,6 +244,7 @@ namespace granular
       void voronoi_frame(const dem::DemSystem &sys, std::size_t i_I, VoronoiMeans &m, io::Table &t) const;
       void report(RunContext &ctx, dem::DemSystem &sys, const calibration::BatchMeans &ext,
                   const VoronoiMeans &m, const io::Table &series, double t_window0, double anchor_z) const;
+      void report_mobility(RunContext &ctx, const io::Table &series) const;
     };
 
     void DemIntruderVibratedScene::declare_parameters(ParameterHandler &prm) const
@@ -367,19 +378,29 @@ namespace granular
       auto                snapshot = [&] { snapshots.add(sys.time(), p); };
       const double period = 1.0 / vib.frequency, sample = period / schedule.samples_per_period;
       io::Table    series({"time_s", "phase", "height_above_anchor_m", "spring_force_N", "x_m", "y_m", "z_m",
-                           "mean_velocity_m_per_s", "kinetic_energy_J_per_kg", "bed_mean_height_m"});
+                           "mean_velocity_m_per_s", "kinetic_energy_J_per_kg", "bed_mean_height_m",
+                           "bed_msd_horizontal_dp2", "bed_msd_horizontal_centre_dp2", "bed_msd_horizontal_wall_dp2",
+                           "bed_msd_vertical_dp2", "bed_rise_centre_dp", "bed_rise_wall_dp",
+                           "intruder_msd_horizontal_dp2"});
       dem::IntruderSpring spring;
       spring.particle = p.size(); // none yet
+      // The bed's displacements from the window's start (zero before it).
+      std::optional<dem::BedDisplacement> tracker;
+      Vector3                             x_I0 = Vector3::Zero();
       auto record = [&](double phase) {
         const dem::FlowState f = dem::mean_flow_state(p);
         const bool   on = spring.particle < p.size();
         const double e  = on ? spring.extension(p) : 0.0;
         const Vector3 x = on ? Vector3(p.x[spring.particle]) : Vector3::Zero();
+        const dem::BedDisplacement::Sample b = tracker ? tracker->measure(p) : dem::BedDisplacement::Sample{};
         double z_bed = 0;
         for (std::size_t i = 0; i < p.size(); ++i)
-          z_bed += p.x[i].z() / double(p.size());
+          if (i != spring.particle)
+            z_bed += p.x[i].z() / double(p.size() - (on ? 1 : 0));
+        const double D2 = D * D, dI = tracker ? (x - x_I0).head<2>().squaredNorm() / D2 : 0.0;
         series.add_row({sys.time(), phase, e, -intruder.stiffness * e, x.x(), x.y(), x.z(), f.mean_velocity,
-                        f.kinetic_energy, z_bed});
+                        f.kinetic_energy, z_bed, b.all.horizontal / D2, b.centre.horizontal / D2,
+                        b.wall.horizontal / D2, b.all.vertical / D2, b.centre.rise / D, b.wall.rise / D, dI});
         return e;
       };
       // Runs `duration` [s] in samples, recording each (and the extension
@@ -441,6 +462,8 @@ namespace granular
       io::Table           voronoi({"time_s", "voronoi_volume_m3", "intruder_solid_fraction", "shell_solid_fraction",
                                    "local_solid_fraction", "bulk_solid_fraction", "filling_height_m"});
       const double        t_window0 = sys.time();
+      tracker.emplace(p, spring.particle, Vector3::Zero(), Vector3(box.length * D, box.width * D, 0), wall_margin * D);
+      x_I0 = p.x[spring.particle];
       const std::size_t   n_frames  = std::size_t(std::round(schedule.averaging_time / schedule.voronoi_interval));
       {
         Progress progress("dem_intruder_vibrated window", double(n_frames), ctx.is_root());
@@ -463,6 +486,7 @@ namespace granular
       ctx.summary()["spheres"]   = double(n_bed);
       report(ctx, sys, calibration::batch_means(extension, 0, extension.size(), schedule.sub_windows), vm, series,
              t_window0, spring.anchor.z());
+      report_mobility(ctx, series);
       ctx.summary()["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
     }
 
@@ -528,6 +552,52 @@ namespace granular
                 << " +- " << fmt(F_s_se / weight, 2) << "\n  phi bulk " << fmt(bed.solid_fraction) << ", local "
                 << fmt(mean_of(m.local)) << ", phi_I (Voronoi) " << fmt(phi_I) << "; models: classic " << fmt(classic)
                 << ", Eq. 4.4 Voronoi " << fmt(voronoi) << (fit ? ", Eq. 4.4 c = -1.2 " + fmt(*fit) : "") << "\n";
+    }
+
+    /// The bed's fluidization and compaction over the window (phase 3 of
+    /// the series): the MSDs at its end (the mean over its last period, so
+    /// that the walls' periodic push averages out), the centre's horizontal
+    /// diffusion coefficient from the MSD's slope over the window's second
+    /// half (⟨Δx² + Δy²⟩ = 4 D_h t), the mean rise of the centre and of the
+    /// near-wall ring (a convection roll), and the drift of the bed's mean
+    /// height between the first and the last sub-window (compaction).
+    void DemIntruderVibratedScene::report_mobility(RunContext &ctx, const io::Table &series) const
+    {
+      const double D = d();
+      const auto   phase = series.column("phase");
+      std::size_t  first = 0;
+      while (first < phase.size() && phase[first] < 3)
+        ++first;
+      const std::size_t n = phase.size() - first, last_period = std::min<std::size_t>(n, schedule.samples_per_period);
+      auto window = [&](const std::string &name) {
+        const auto c = series.column(name);
+        return std::vector<double>(c.begin() + std::ptrdiff_t(first), c.end());
+      };
+      auto at_end = [&](const std::vector<double> &x) {
+        return std::accumulate(x.end() - std::ptrdiff_t(last_period), x.end(), 0.0) / double(last_period);
+      };
+      io::Json &s = ctx.summary();
+      for (const char *name : {"bed_msd_horizontal_dp2", "bed_msd_horizontal_centre_dp2", "bed_msd_horizontal_wall_dp2",
+                               "bed_msd_vertical_dp2", "bed_rise_centre_dp", "bed_rise_wall_dp",
+                               "intruder_msd_horizontal_dp2"})
+        s[name] = at_end(window(name));
+      const std::vector<double> t = window("time_s"), msd = window("bed_msd_horizontal_centre_dp2");
+      const std::size_t         half = n / 2;
+      const analysis::LineFit   fit  = analysis::fit_line(std::vector<double>(t.begin() + std::ptrdiff_t(half), t.end()),
+                                                          std::vector<double>(msd.begin() + std::ptrdiff_t(half), msd.end()));
+      const double centre = s["bed_msd_horizontal_centre_dp2"].as_number();
+      s["bed_diffusion_horizontal_centre_dp2_per_s"] = fit.slope / 4;
+      s["bed_fluidized"] = centre >= fluidized_msd;
+      s["bed_fluidized_threshold_dp2"] = fluidized_msd;
+      const calibration::BatchMeans z = calibration::batch_means(window("bed_mean_height_m"), 0, n, schedule.sub_windows);
+      s["bed_height_drift_dp"] = (z.batch_values.back() - z.batch_values.front()) / D;
+      ctx.log() << "  bed over the window: horizontal MSD " << fmt(s["bed_msd_horizontal_dp2"].as_number(), 3)
+                << " d^2 (centre " << fmt(centre, 3) << ", near the walls "
+                << fmt(s["bed_msd_horizontal_wall_dp2"].as_number(), 3) << "), D_h centre " << fmt(fit.slope / 4, 3)
+                << " d^2/s: " << (centre >= fluidized_msd ? "fluidized" : "caged") << "; mean height drift "
+                << fmt(s["bed_height_drift_dp"].as_number(), 3) << " d, rise centre "
+                << fmt(s["bed_rise_centre_dp"].as_number(), 3) << " d, near the walls "
+                << fmt(s["bed_rise_wall_dp"].as_number(), 3) << " d\n";
     }
   } // namespace
 

@@ -49,6 +49,44 @@ namespace granular::dem
     Vector3 lo, hi;
   };
   AxisBox wall_bounds(const DemSystem &system, double t, const Vector3 &lo, const Vector3 &hi);
+
+  /**
+   * The fluidization measure of the box: the mean-square displacements of
+   * the bed's moving particles (all but one, the intruder) from where each
+   * was when the tracker was made, horizontal ⟨Δx² + Δy²⟩ and vertical
+   * ⟨Δz²⟩ [m²], over the whole bed and split by where a particle was then:
+   * the centre (farther than `margin` from every side wall at rest, [lo, hi]
+   * along x and y) and the near-wall ring, and their mean rise ⟨Δz⟩ (a
+   * roll down the centre and up the walls, or the reverse). A caged packing keeps its MSD at the cage's size
+   * and the walls' periodic push (≲ A²) however long the window; a
+   * fluidized one grows it linearly in time (docs/theory/segregation.md,
+   * "The vibrated-box scene").
+   */
+  class BedDisplacement
+  {
+  public:
+    struct Region
+    {
+      double      horizontal = 0.0; ///< [m²] ⟨Δx² + Δy²⟩
+      double      vertical   = 0.0; ///< [m²] ⟨Δz²⟩
+      double      rise       = 0.0; ///< [m] ⟨Δz⟩: with the other region's, the bed's convection
+      std::size_t count      = 0;
+    };
+    struct Sample
+    {
+      Region all, centre, wall;
+    };
+
+    /// Tracks every moving particle but `excluded` (p.size(): none).
+    BedDisplacement(const ParticleSet &particles, std::size_t excluded, const Vector3 &lo, const Vector3 &hi,
+                    double margin);
+    Sample measure(const ParticleSet &particles) const;
+
+  private:
+    std::vector<std::size_t> index;
+    std::vector<Vector3>     reference;
+    std::vector<bool>        in_centre;
+  };
 } // namespace granular::dem
 
 #endif
