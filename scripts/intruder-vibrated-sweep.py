@@ -30,7 +30,7 @@ COLUMNS = ["lift_normalised", "lift_normalised_standard_error", "lift_normalised
            "intruder_solid_fraction_voronoi", "intruder_solid_fraction_fit", "bulk_solid_fraction",
            "local_solid_fraction", "lift_normalised_convective_model", "extension_mean_d", "peak_acceleration_Gamma",
            "bed_msd_horizontal_centre_dp2", "bed_msd_horizontal_wall_dp2", "bed_diffusion_horizontal_centre_dp2_per_s",
-           "bed_height_drift_dp", "wall_time_s"]
+           "bed_rise_centre_dp", "bed_rise_wall_dp", "bed_height_drift_dp", "wall_time_s"]
 
 
 def read_study(path):

@@ -133,7 +133,7 @@ namespace granular
     struct IntruderEntries
     {
       double size_ratio = 2, density_ratio = 1, height = 6, stiffness = 80; // [-], [-], [d], [N/m]
-      bool   all_axes = true;
+      bool   all_axes = true, anchor_grown = false;
 
       static void declare(ParameterHandler &prm)
       {
@@ -150,12 +150,17 @@ namespace granular
         prm.declare_entry("Spring axes", "all", Patterns::Selection("all|vertical"),
                           "all: the spring pulls the intruder back to its anchor along x, y and z (thesis: a spring "
                           "to the initial position); vertical: along z only, free across. The lift is the z part.");
+        prm.declare_entry("Anchor", "seed", Patterns::Selection("seed|grown"),
+                          "seed: the spring's anchor is where the bed sphere the intruder is grown from was (the "
+                          "thesis' initial position); grown: it moves to the intruder's centre once grown (the "
+                          "growth pushes the intruder up by 0.05-0.2 d, which the bed at Gamma = 8 takes longer than "
+                          "the window to undo: either anchor then biases the lift, docs/validation/segregation.md).");
       }
       void parse(ParameterHandler &prm)
       {
         size_ratio = prm.get_double("Intruder diameter ratio"), density_ratio = prm.get_double("Intruder density ratio");
         height = prm.get_double("Intruder height"), stiffness = prm.get_double("Spring stiffness");
-        all_axes = prm.get("Spring axes") == "all";
+        all_axes = prm.get("Spring axes") == "all", anchor_grown = prm.get("Anchor") == "grown";
         require_positive(stiffness, "Spring stiffness", "N/m");
         require_positive(density_ratio, "Intruder density ratio");
         require_positive(size_ratio, "Intruder diameter ratio");
@@ -440,7 +445,8 @@ namespace granular
       snapshot();
 
       // The intruder: the bed sphere nearest the box's centre at the Intruder
-      // height, anchored where it is (the thesis' spring to its initial position).
+      // height, anchored where it is (the thesis' spring to its initial
+      // position) while it grows; with Anchor = grown, then where the growth left it.
       double        dist   = 0;
       const Vector3 target = Vector3(0.5 * box.length * D, 0.5 * box.width * D, intruder.height * D);
       spring.particle  = dem::nearest_moving_particle(sys, target, &dist);
@@ -451,8 +457,16 @@ namespace granular
       const unsigned stages = schedule.growth_time > 0 ? 50 : 1;
       dem::grow_particle(sys, spring.particle, 1, 0.5 * d_I, stages,
                          [&] { samples(schedule.growth_time / stages, 1, "growth", nullptr); });
+      const double grown_rise = p.x[spring.particle].z() - spring.anchor.z();
+      if (intruder.anchor_grown)
+        {
+          spring.anchor = p.x[spring.particle];
+          dem::attach_spring(sys, spring);
+        }
+      ctx.summary()["growth_rise_d"] = grown_rise / D;
       ctx.log() << "  intruder made from sphere " << spring.particle << " (" << fmt(dist / D, 3)
-                << " d from the anchor); dt = " << sys.time_step() << " s\n";
+                << " d from the target), grown " << fmt(grown_rise / D, 3) << " d above its seed; dt = "
+                << sys.time_step() << " s\n";
       advance(schedule.relaxation_time, 2, "relaxation");
       snapshot();
 

@@ -11,19 +11,24 @@ set(vib ${work}/intruder_vibrated)
 # (ratio ~0.75, what a bed-sized cell would give), for the plain
 # tessellation (its faces cut a large intruder: phi_I > 1) and for a
 # packing that the walls have not made (the loose lattice: phi ~0.45).
-# The bulk phi itself in [0.5, 0.66] (thesis 0.62; 0.55 measured in this
-# small box, 0.62 in the default 10 d box). Measured (seed 1): phi_I =
-# 0.793 against the fit's 0.805 (ratio 0.986), phi = 0.552; 21 s.
+# The bulk phi itself in [0.5, 0.66] (thesis 0.62; 0.617 measured in this
+# small box, 0.636 in the default 10 d box). Measured (seed 1, A = 0.2 mm):
+# phi_I = 0.839 against the fit's 0.833 (ratio 1.006), phi = 0.617; 12 s.
+# The bed's centre moves over the 2 s window (horizontal MSD 0.52 d^2,
+# the cage alone ~0.01): in [0.05, 3] d^2; a tracker never started, reset
+# at every sample or in metres fails.
 granular_e2e(intruder_vibrated_tiny
   --exit 0 --ratio ${vib}_tiny intruder_solid_fraction_voronoi intruder_solid_fraction_fit 0.95 1.05
   --above ${vib}_tiny bulk_solid_fraction 0.5 --below ${vib}_tiny bulk_solid_fraction 0.66
+  --above ${vib}_tiny bed_msd_horizontal_centre_dp2 0.05 --below ${vib}_tiny bed_msd_horizontal_centre_dp2 3
   --file ${vib}_tiny dem-intruder-vibrated-series.csv --file ${vib}_tiny dem-intruder-vibrated-voronoi.csv
   --file ${vib}_tiny dem-intruder-vibrated.pvd --file ${vib}_tiny dem-intruder-vibrated-spring.png
   -- ${granular} ${params}/dem-intruder-vibrated-tiny.prm --output ${vib}_tiny)
 
 # (b) The limit d_I = d_p: a bed sphere's own Voronoi solid fraction is the
 # bulk's (phi_I = phi at D = 1, where the fit is exact), within 7 %
-# (measured 0.955-1.01 over five short runs of 330 spheres); d_I = 2 gives
+# (measured 0.955-1.01 over five short runs of 330 spheres with A = 1 mm,
+# 1.026 with A = 0.2 mm); d_I = 2 gives
 # 1.44, a cell of the wrong sphere or radius fails.
 granular_e2e(intruder_vibrated_bed_sized
   --exit 0 --ratio ${vib}_bed_sized intruder_solid_fraction_voronoi bulk_solid_fraction 0.93 1.07
