@@ -153,8 +153,9 @@ namespace granular
         prm.declare_entry("Anchor", "seed", Patterns::Selection("seed|grown"),
                           "seed: the spring's anchor is where the bed sphere the intruder is grown from was (the "
                           "thesis' initial position); grown: it moves to the intruder's centre once grown (the "
-                          "growth pushes the intruder up by 0.05-0.2 d, which the bed at Gamma = 8 takes longer than "
-                          "the window to undo: either anchor then biases the lift, docs/validation/segregation.md).");
+                          "growth pushes the intruder up by 0.06-0.5 d for d_I = 1.5-4 d, which the bed at "
+                          "Gamma = 8 takes longer than the window to undo: either anchor then biases the lift, "
+                          "docs/validation/segregation.md).");
       }
       void parse(ParameterHandler &prm)
       {
