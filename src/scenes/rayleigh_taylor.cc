@@ -78,8 +78,27 @@ namespace granular
       /// result-relevant parameters, or at or after End time.
       void check_checkpoint(const RunContext &ctx) const;
 
+      /// Where a run stands between steps: what is written next, and the
+      /// wall time of the runs before a resume. Travels in the checkpoint.
+      struct Progression
+      {
+        unsigned int  field_cycle = 0;
+        double        next_field  = 0;
+        unsigned long next_output = 1;
+        double        wall_before = 0; ///< [s]
+      };
+
+      // run_in's phases, in the deal.II tutorials' manner.
       template <int dim>
       void run_in(RunContext &ctx);
+      template <int dim>
+      void start_or_resume(RunContext &ctx, continuum::TwoPhaseFlow<dim> &flow, Record &r, Progression &p) const;
+      template <int dim>
+      void record_step(RunContext &ctx, const continuum::TwoPhaseFlow<dim> &flow,
+                       const continuum::TwoPhaseStepReport &st, double t_stop, Record &r, Progression &p,
+                       Progress &progress) const;
+      template <int dim>
+      void write_fields(RunContext &ctx, const continuum::TwoPhaseFlow<dim> &flow, Progression &p) const;
       template <int dim>
       void sample(const continuum::TwoPhaseFlow<dim> &flow, double t, Record &r) const;
       void analyse(RunContext &ctx, Record &r, double wall_time, double min_cell) const;
@@ -124,6 +143,107 @@ namespace granular
     }
 
     template <int dim>
+    void RayleighTaylorScene::write_fields(RunContext &ctx, const continuum::TwoPhaseFlow<dim> &flow,
+                                           Progression &p) const
+    {
+      flow.output_results(ctx.output_dir(), "rayleigh-taylor", p.field_cycle++);
+    }
+
+    template <int dim>
+    void RayleighTaylorScene::start_or_resume(RunContext &ctx, continuum::TwoPhaseFlow<dim> &flow, Record &r,
+                                              Progression &p) const
+    {
+      p.next_field = setup.field_interval;
+      if (setup.stepping.resume)
+        {
+          // Everything up to the checkpoint comes from it: the state, the
+          // series and the running figures (check_checkpoint() has vetted it).
+          std::map<std::string, std::string> files;
+          const auto numbers = flow.load_checkpoint(ctx.output_dir(), &files);
+          r.restore(numbers, files, continuum::checkpoint::complete(ctx.output_dir()));
+          p.field_cycle = static_cast<unsigned int>(numbers.at("run_field_cycle"));
+          p.next_field  = numbers.at("run_next_field");
+          p.next_output = static_cast<unsigned long>(numbers.at("run_next_output"));
+          p.wall_before = numbers.at("run_wall_time_s");
+          ctx.log() << "rayleigh_taylor: resumed from the checkpoint at t = " << flow.time() << " s, step "
+                    << flow.step_number() << ", " << flow.n_dofs() << " DoFs\n";
+          return;
+        }
+      const auto   shape = setup.interface_shape();
+      const double w     = setup.interface_width;
+      flow.start([&](const dealii::Point<dim> &q) {
+        const double f = shape(q[0], dim == 3 ? q[1] : 0.0), s = q[dim - 1] - f;
+        if (w > 0)
+          return 0.5 * (1 + std::tanh(s / w));
+        return s > 0 ? 1.0 : s < 0 ? 0.0 : 0.5;
+      });
+      const continuum::TwoPhaseStepReport m = flow.measure();
+      r.volume0_heavy = m.volume_heavy, r.volume0_light = m.volume_light, r.dofs_max = m.n_dofs;
+      ctx.log() << "rayleigh_taylor: " << dim << "D, " << flow.n_dofs() << " DoFs, finest cell "
+                << flow.min_cell_size() * 1e3 << " mm, heavy volume " << r.volume0_heavy << ", light "
+                << r.volume0_light << "\n";
+      write_fields(ctx, flow, p);
+      sample(flow, 0.0, r);
+      if (prediction.available)
+        {
+          // Follow the box mode the theory calls fastest in the per-step series.
+          const auto &k = r.spectra.front().k;
+          for (std::size_t mode = 0; mode < k.size(); ++mode)
+            if (std::abs(k[mode] - prediction.k_c_per_m) < std::abs(k[r.tracked_mode] - prediction.k_c_per_m))
+              r.tracked_mode = mode;
+        }
+    }
+
+    template <int dim>
+    void RayleighTaylorScene::record_step(RunContext &ctx, const continuum::TwoPhaseFlow<dim> &flow,
+                                          const continuum::TwoPhaseStepReport &st, const double t_stop, Record &r,
+                                          Progression &p, Progress &progress) const
+    {
+      ++r.steps;
+      r.linear += st.flow.linear_iterations;
+      r.nonlinear += st.flow.nonlinear_iterations;
+      r.rejected += st.flow.rejected_attempts;
+      r.dofs_max = std::max(r.dofs_max, st.n_dofs);
+      if (setup.darcy_gas())
+        {
+          ctx.summary()["gas_floor_pressure_final_Pa"] = st.gas_floor_pressure;
+          ctx.summary()["gas_picard_iterations_last"]  = int(st.gas_iterations);
+          r.gas_wall_time += st.gas_wall_time;
+          ctx.summary()["gas_wall_time_s"] = r.gas_wall_time;
+        }
+      const double eh = (st.volume_heavy - r.volume0_heavy) / r.volume0_heavy;
+      const double el = (st.volume_light - r.volume0_light) / r.volume0_light;
+      r.max_volume_error_heavy = std::max(r.max_volume_error_heavy, std::abs(eh));
+      r.max_volume_error_light = std::max(r.max_volume_error_light, std::abs(el));
+      r.max_overshoot          = std::max(r.max_overshoot, st.phase_max - 1);
+      r.max_undershoot         = std::max(r.max_undershoot, -st.phase_min);
+      if (st.v_rms > r.v_rms_max)
+        r.v_rms_max = st.v_rms, r.t_at_v_rms_max = st.flow.time;
+      if (st.flow.time == t_stop)
+        {
+          sample(flow, st.flow.time, r);
+          ++p.next_output;
+        }
+      const double a_c = r.spectra.back().amplitude.at(r.tracked_mode);
+      r.statistics.add_row({double(st.flow.step), st.flow.time, st.flow.time_step,
+                            std::isfinite(st.flow.cfl_time_step) ? st.flow.cfl_time_step : 0.0, st.v_rms, st.u_max,
+                            st.volume_heavy, st.volume_light, eh, el, st.phase_min, st.phase_max, r.amplitude.back(),
+                            a_c, double(st.n_dofs), double(st.flow.nonlinear_iterations),
+                            double(st.flow.linear_iterations), double(st.phase_iterations), double(st.gas_iterations),
+                            double(st.flow.rejected_attempts), st.flow.wall_time});
+      std::ostringstream detail;
+      detail << "t = " << st.flow.time << " s, dt = " << st.flow.time_step << " s, " << st.n_dofs << " DoFs, "
+             << st.flow.linear_iterations << " FGMRES, v_rms " << st.v_rms << " m/s";
+      progress.update(st.flow.time, detail.str());
+      if (setup.field_interval > 0 && st.flow.time >= p.next_field * (1 - 1e-12))
+        {
+          write_fields(ctx, flow, p);
+          while (p.next_field <= st.flow.time * (1 + 1e-12))
+            p.next_field += setup.field_interval;
+        }
+    }
+
+    template <int dim>
     void RayleighTaylorScene::run_in(RunContext &ctx)
     {
       const auto start    = std::chrono::steady_clock::now();
@@ -132,63 +252,20 @@ namespace granular
                                         setup.stokes, setup.stepping, setup.two_phase);
       if (setup.darcy_gas())
         flow.enable_darcy_gas(setup.darcy_gas_parameters());
-      Record        r;
-      unsigned int  field_cycle = 0;
-      double        next_field  = setup.field_interval;
-      unsigned long next_output = 1;
-      double        wall_before = 0; ///< wall time of the runs before a resume [s]
-      const auto    write_fields = [&] { flow.output_results(ctx.output_dir(), "rayleigh-taylor", field_cycle++); };
-      if (setup.stepping.resume)
-        {
-          // Everything up to the checkpoint comes from it: the state, the
-          // series and the running figures (check_checkpoint() has vetted it).
-          std::map<std::string, std::string> files;
-          const auto numbers = flow.load_checkpoint(ctx.output_dir(), &files);
-          r.restore(numbers, files, continuum::checkpoint::complete(ctx.output_dir()));
-          field_cycle = static_cast<unsigned int>(numbers.at("run_field_cycle"));
-          next_field  = numbers.at("run_next_field");
-          next_output = static_cast<unsigned long>(numbers.at("run_next_output"));
-          wall_before = numbers.at("run_wall_time_s");
-          ctx.log() << "rayleigh_taylor: resumed from the checkpoint at t = " << flow.time() << " s, step "
-                    << flow.step_number() << ", " << flow.n_dofs() << " DoFs\n";
-        }
-      else
-        {
-          const auto   shape = setup.interface_shape();
-          const double w     = setup.interface_width;
-          flow.start([&](const dealii::Point<dim> &p) {
-            const double f = shape(p[0], dim == 3 ? p[1] : 0.0), s = p[dim - 1] - f;
-            if (w > 0)
-              return 0.5 * (1 + std::tanh(s / w));
-            return s > 0 ? 1.0 : s < 0 ? 0.0 : 0.5;
-          });
-          const continuum::TwoPhaseStepReport m = flow.measure();
-          r.volume0_heavy = m.volume_heavy, r.volume0_light = m.volume_light, r.dofs_max = m.n_dofs;
-          ctx.log() << "rayleigh_taylor: " << dim << "D, " << flow.n_dofs() << " DoFs, finest cell "
-                    << flow.min_cell_size() * 1e3 << " mm, heavy volume " << r.volume0_heavy << ", light "
-                    << r.volume0_light << "\n";
-          write_fields();
-          sample(flow, 0.0, r);
-          if (prediction.available)
-            {
-              // Follow the box mode the theory calls fastest in the per-step series.
-              const auto &k = r.spectra.front().k;
-              for (std::size_t m = 0; m < k.size(); ++m)
-                if (std::abs(k[m] - prediction.k_c_per_m) < std::abs(k[r.tracked_mode] - prediction.k_c_per_m))
-                  r.tracked_mode = m;
-            }
-        }
+      Record      r;
+      Progression p;
+      start_or_resume(ctx, flow, r, p);
       const auto wall = [&] {
-        return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return p.wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       };
       // The series travel in the checkpoint: a kill between the writes of
       // the CSV files loses nothing, and a resumed run reports what the
       // uninterrupted run would have.
       const auto write_checkpoint = [&] {
         std::map<std::string, double> numbers = r.checkpoint_numbers();
-        numbers.insert({{"run_field_cycle", double(field_cycle)},
-                        {"run_next_field", next_field},
-                        {"run_next_output", double(next_output)},
+        numbers.insert({{"run_field_cycle", double(p.field_cycle)},
+                        {"run_next_field", p.next_field},
+                        {"run_next_output", double(p.next_output)},
                         {"run_wall_time_s", wall()}});
         std::map<std::string, std::string> files = r.checkpoint_files();
         files["parameters.txt"] = scene_checkpoint::as_lines(parameters);
@@ -199,7 +276,7 @@ namespace granular
       const double end   = setup.stepping.end_time;
       const auto   n_out = static_cast<unsigned long>(std::llround(end / setup.output_interval));
       Progress     progress("rayleigh_taylor", end, ctx.is_root());
-      const auto    write_series = [&] {
+      const auto   write_series = [&] {
         if (ctx.is_root())
           {
             r.statistics.write_csv(ctx.path("statistics.csv"));
@@ -215,52 +292,8 @@ namespace granular
         {
           while (!flow.finished())
             {
-              const double t_stop = next_output >= n_out ? end : next_output * setup.output_interval;
-              const continuum::TwoPhaseStepReport st = flow.step(t_stop);
-              ++r.steps;
-              r.linear += st.flow.linear_iterations;
-              r.nonlinear += st.flow.nonlinear_iterations;
-              r.rejected += st.flow.rejected_attempts;
-              r.dofs_max = std::max(r.dofs_max, st.n_dofs);
-              if (setup.darcy_gas())
-                {
-                  ctx.summary()["gas_floor_pressure_final_Pa"] = st.gas_floor_pressure;
-                  ctx.summary()["gas_picard_iterations_last"]  = int(st.gas_iterations);
-                  r.gas_wall_time += st.gas_wall_time;
-                  ctx.summary()["gas_wall_time_s"] = r.gas_wall_time;
-                }
-              const double eh = (st.volume_heavy - r.volume0_heavy) / r.volume0_heavy;
-              const double el = (st.volume_light - r.volume0_light) / r.volume0_light;
-              r.max_volume_error_heavy = std::max(r.max_volume_error_heavy, std::abs(eh));
-              r.max_volume_error_light = std::max(r.max_volume_error_light, std::abs(el));
-              r.max_overshoot          = std::max(r.max_overshoot, st.phase_max - 1);
-              r.max_undershoot         = std::max(r.max_undershoot, -st.phase_min);
-              if (st.v_rms > r.v_rms_max)
-                r.v_rms_max = st.v_rms, r.t_at_v_rms_max = st.flow.time;
-              const bool at_output = st.flow.time == t_stop;
-              if (at_output)
-                {
-                  sample(flow, st.flow.time, r);
-                  ++next_output;
-                }
-              const double a_c = r.spectra.back().amplitude.at(r.tracked_mode);
-              r.statistics.add_row({double(st.flow.step), st.flow.time, st.flow.time_step,
-                                    std::isfinite(st.flow.cfl_time_step) ? st.flow.cfl_time_step : 0.0, st.v_rms,
-                                    st.u_max, st.volume_heavy, st.volume_light, eh, el, st.phase_min, st.phase_max,
-                                    r.amplitude.back(), a_c, double(st.n_dofs), double(st.flow.nonlinear_iterations),
-                                    double(st.flow.linear_iterations), double(st.phase_iterations),
-                                    double(st.gas_iterations), double(st.flow.rejected_attempts),
-                                    st.flow.wall_time});
-              std::ostringstream detail;
-              detail << "t = " << st.flow.time << " s, dt = " << st.flow.time_step << " s, " << st.n_dofs
-                     << " DoFs, " << st.flow.linear_iterations << " FGMRES, v_rms " << st.v_rms << " m/s";
-              progress.update(st.flow.time, detail.str());
-              if (setup.field_interval > 0 && st.flow.time >= next_field * (1 - 1e-12))
-                {
-                  write_fields();
-                  while (next_field <= st.flow.time * (1 + 1e-12))
-                    next_field += setup.field_interval;
-                }
+              const double t_stop = p.next_output >= n_out ? end : p.next_output * setup.output_interval;
+              record_step(ctx, flow, flow.step(t_stop), t_stop, r, p, progress);
               if (checkpoints && flow.step_number() % setup.stepping.checkpoint_interval == 0)
                 {
                   // The CSV series with it: a run killed without warning
@@ -284,7 +317,7 @@ namespace granular
           // "interrupted".
           if (checkpoints)
             write_checkpoint();
-          write_fields();
+          write_fields(ctx, flow, p);
           write_all(wall());
           throw;
         }
@@ -292,7 +325,7 @@ namespace granular
       // The end state too, so that a run can be extended to a later End time.
       if (checkpoints)
         write_checkpoint();
-      write_fields();
+      write_fields(ctx, flow, p);
       write_all(wall());
     }
 
