@@ -71,18 +71,20 @@ granular_e2e(rayleigh_taylor_3d
 
 # The same mode seeded from a profile file (time_s, x_m, z_m at 118 points,
 # as a dem_fingering run's interface.csv; a second, larger time's rows must
-# be ignored) instead of the Function: measured n = 3.420796 against the
-# Function run's 3.420748 (relative error -3.6496 % against -3.6510 %, level 2,
-# w 2 mm). The band is the Function run's error +-0.05 points.
+# be ignored) instead of the Function, both run here: measured n = 3.420796
+# against the Function run's 3.420748 (1.4e-5 apart; relative error against
+# the theory -3.6496 % and -3.6510 %, level 2, w 2 mm). Bounds: the two rates
+# within 1e-4, the interpolation error of the 118 points; and the error
+# against the theory within the Function run's -3.651 % +-0.05 points.
 granular_e2e(rayleigh_taylor_profile_file_single_mode
   --exit 0
+  --same ${work}/rayleigh_taylor_profile_function_single_mode ${work}/rayleigh_taylor_profile_file_single_mode
+    seeded_mode_n_per_s 1e-4
   --above ${work}/rayleigh_taylor_profile_file_single_mode seeded_mode_relative_error -0.0370
   --below ${work}/rayleigh_taylor_profile_file_single_mode seeded_mode_relative_error -0.0360
   --parameter ${work}/rayleigh_taylor_profile_file_single_mode "Initial interface/Profile file"
     ${rt}/single-mode-profile.csv
-  -- ${granular} ${rt}/single-mode.prm --set "Initial interface/Function=0.1"
-     --set "Initial interface/Profile file=${rt}/single-mode-profile.csv"
-     --output ${work}/rayleigh_taylor_profile_file_single_mode)
+  -- sh -c "'${granular}' '${rt}/single-mode.prm' --output '${work}/rayleigh_taylor_profile_function_single_mode' > /dev/null && '${granular}' '${rt}/single-mode.prm' --set 'Initial interface/Function=0.1' --set 'Initial interface/Profile file=${rt}/single-mode-profile.csv' --output '${work}/rayleigh_taylor_profile_file_single_mode'")
 granular_e2e(rayleigh_taylor_bad_profile_file
   --exit 2 --stderr "Initial interface/Profile file" --absent ${work}/rayleigh_taylor_bad_profile_file
   -- ${granular} ${rt}/single-mode.prm --set "Rayleigh-Taylor/Width=0.1"
