@@ -34,7 +34,7 @@
 #include <granular/continuum/box_geometry.h>
 #include <granular/continuum/chute_problem.h>
 #include <granular/continuum/stokes_problem.h>
-#include <granular/continuum/stokes_settings.h>
+#include <granular/continuum/stokes_parameters.h>
 #include <granular/continuum/viscosity_law_material.h>
 #include <granular/core/errors.h>
 #include <granular/continuum/exact_solutions.h>
@@ -112,7 +112,7 @@ namespace
   {
     std::shared_ptr<const rheology::ViscosityLaw> law;
     rheology::MuOfIParameters                     mu;
-    StokesSettings                                settings;
+    StokesParameters                                settings;
     double                                        solid_fraction = 0.6;
     double                                        angle          = 25.8 * M_PI / 180;
     double                                        depth          = 0.01;
@@ -121,7 +121,7 @@ namespace
   Defaults chute_defaults()
   {
     dealii::ParameterHandler prm;
-    StokesSettings::declare_parameters(prm);
+    StokesParameters::declare_parameters(prm);
     rheology::declare_rheology_parameters(prm);
     prm.parse_input_from_string("subsection Stokes solver\n"
                                 "  set Nonlinear solver                  = newton\n"
@@ -159,9 +159,9 @@ namespace
 
   /// One Newton step: one stage at δ = 100 1/s (the first stage of the
   /// default continuation), stopped after one iteration.
-  StokesSettings one_step_settings(const Defaults &d)
+  StokesParameters one_step_settings(const Defaults &d)
   {
-    StokesSettings s                     = d.settings;
+    StokesParameters s                     = d.settings;
     s.initial_regularization_shear_rate = 100.0;
     s.final_regularization_shear_rate   = 100.0;
     s.max_nonlinear_iterations          = 1;

@@ -22,7 +22,7 @@
 // the number of particles: the bed of DATA_FILE tiled 1, 2 x 4, 4 x 4, 6 x 6
 // and 8 x 8 times in x and y (8e3, 6.4e4, 1.28e5, 2.88e5, 5.12e5 spheres
 // for the reference bed: the two between show where the prefetch of the
-// pairs' particles starts to pay, DemSettings::prefetch), and
+// pairs' particles starts to pay, DemSystemOptions::prefetch), and
 // a static hexagonal bed of 2D disks (same material, d = 5 mm, periodic in x
 // and y, overlap 1e-5 m, no gravity) of about the same sizes. Each point runs
 // about PARTICLE_STEPS particle-steps after its neighbour list is built.
@@ -32,7 +32,7 @@
 // (1 rank, the deck's lig_bench.in) on each tiled sphere bed, written to a
 // temporary data file, for as many steps as our one-thread point, and
 // prints its cost beside ours: the peer's curve from the same run.
-// --prefetch sets DemSettings::prefetch for our points (default auto).
+// --prefetch sets DemSystemOptions::prefetch for our points (default auto).
 //
 // --make-bed writes the settled bed of the reference case (the data file the
 // other two forms read; bench/liggghts/deck/lig_settle.in is the same settling in
@@ -83,11 +83,11 @@ namespace
   };
 
   /// --prefetch of the scaling run (the other forms keep the default).
-  DemSettings::Prefetch prefetch_mode = DemSettings::Prefetch::automatic;
+  DemSystemOptions::Prefetch prefetch_mode = DemSystemOptions::Prefetch::automatic;
 
-  DemSettings reference_settings(unsigned threads)
+  DemSystemOptions reference_settings(unsigned threads)
   {
-    DemSettings set;
+    DemSystemOptions set;
     set.prefetch  = prefetch_mode;
     set.time_step = 1e-5;
     set.skin      = 1e-3;
@@ -95,7 +95,7 @@ namespace
     return set;
   }
 
-  DemSystem reference_system(const Domain &box, const DemSettings &set)
+  DemSystem reference_system(const Domain &box, const DemSystemOptions &set)
   {
     Material glass; // E = 5e7, nu = 0.3, e = 0.88, mu = 0.5, rho = 2500 (Material defaults)
     return DemSystem(box, {glass}, SpringCoefficients{},
@@ -287,7 +287,7 @@ namespace
     box.lo       = Vector3(0.0, 0.0, -d);
     box.hi       = Vector3(n_x * a, n_y * row, d);
     box.periodic = {{true, true, false}};
-    DemSettings set = reference_settings(threads);
+    DemSystemOptions set = reference_settings(threads);
     set.dimension   = 2;
     set.disks       = true;
     set.gravity     = Vector3::Zero();

@@ -22,7 +22,7 @@ namespace granular::analysis
 
   namespace
   {
-    void check_options(const FingeringOptions &o)
+    void check_options(const FingeringFitParameters &o)
     {
       constexpr const char *where = "analyse_fingering";
       if (!std::isfinite(o.fit_start_time))
@@ -61,7 +61,7 @@ namespace granular::analysis
   } // namespace
 
   FingeringAnalysis analyse_fingering(const InterfaceHistory &history, const std::vector<double> &peak_to_peak,
-                                      const FingeringOptions &options)
+                                      const FingeringFitParameters &options)
   {
     check_options(options);
     if (peak_to_peak.size() != history.size())

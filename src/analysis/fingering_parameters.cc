@@ -34,9 +34,9 @@ namespace granular
                       "than the shortest seeded noise mode (unseeded modes grow by nonlinear coupling).");
   }
 
-  analysis::FingeringOptions parse_fingering_fit_parameters(dealii::ParameterHandler &prm)
+  analysis::FingeringFitParameters parse_fingering_fit_parameters(dealii::ParameterHandler &prm)
   {
-    analysis::FingeringOptions o;
+    analysis::FingeringFitParameters o;
     o.fit_start_time         = prm.get_double("Fit start time");
     o.amplitude_limit_factor = prm.get_double("Fit amplitude limit");
     o.linear_regime_limit    = prm.get_double("Linear regime limit");
@@ -58,9 +58,9 @@ namespace granular
     prm.leave_subsection();
   }
 
-  YieldCriterionSettings parse_yield_criterion_parameters(dealii::ParameterHandler &prm)
+  YieldCriterionParameters parse_yield_criterion_parameters(dealii::ParameterHandler &prm)
   {
-    YieldCriterionSettings y;
+    YieldCriterionParameters y;
     prm.enter_subsection("Yield criterion");
     const std::string mu = prm.get("Static friction");
     y.critical_value     = prm.get_double("Critical value");

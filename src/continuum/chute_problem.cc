@@ -83,7 +83,7 @@ namespace granular::continuum
   std::unique_ptr<StokesProblem<2>> make_chute_problem(MPI_Comm                                      comm,
                                                        const ChuteSetup                             &setup,
                                                        std::shared_ptr<const rheology::ViscosityLaw> law,
-                                                       const StokesSettings                         &settings)
+                                                       const StokesParameters                         &settings)
   {
     if (!(setup.depth > 0) || !(setup.angle >= 0 && setup.angle < M_PI / 2) || !(setup.gravity >= 0) ||
         setup.cells_across_depth < 1 || setup.cells_along_slope < 1)

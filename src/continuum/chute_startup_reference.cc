@@ -135,12 +135,12 @@ namespace granular::continuum
     }
   };
 
-  ChuteStartup1D::ChuteStartup1D(const ViscosityLaw &law_, const ChuteStartupSettings &settings_)
+  ChuteStartup1D::ChuteStartup1D(const ViscosityLaw &law_, const ChuteStartupOptions &settings_)
     : ChuteStartup1D(law_, settings_, std::vector<double>(settings_.n_cells + 1, 0.0))
   {}
 
   ChuteStartup1D::ChuteStartup1D(const ViscosityLaw         &law_,
-                                 const ChuteStartupSettings &settings_,
+                                 const ChuteStartupOptions &settings_,
                                  const std::vector<double>  &initial_velocity)
     : law(law_)
     , settings(settings_)

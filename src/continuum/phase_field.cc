@@ -67,7 +67,7 @@ namespace granular::continuum
   template <int dim>
   PhaseField<dim>::PhaseField(const parallel::distributed::Triangulation<dim> &triangulation,
                               const std::vector<bool>                          &periodic_axes,
-                              const PhaseFieldSettings                         &settings)
+                              const PhaseFieldOptions                         &settings)
     : triangulation(triangulation)
     , periodic_axes(periodic_axes)
     , settings(settings)

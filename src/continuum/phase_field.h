@@ -35,7 +35,7 @@
 
 namespace granular::continuum
 {
-  struct PhaseFieldSettings
+  struct PhaseFieldOptions
   {
     double entropy_beta     = 0.052; ///< β of the first-order viscosity ν_max = β h |u| [-]
     double entropy_c_R      = 0.11;  ///< c_R of the entropy viscosity [-]
@@ -60,7 +60,7 @@ namespace granular::continuum
 
     PhaseField(const dealii::parallel::distributed::Triangulation<dim> &triangulation,
                const std::vector<bool>                                  &periodic_axes,
-               const PhaseFieldSettings                                 &settings);
+               const PhaseFieldOptions                                 &settings);
 
     /// Distributes the DoFs on the current mesh, constraints (hanging
     /// nodes, periodicity), matrix; resizes the vectors (contents lost).
@@ -112,7 +112,7 @@ namespace granular::continuum
 
     const dealii::parallel::distributed::Triangulation<dim> &triangulation;
     std::vector<bool>                                        periodic_axes;
-    PhaseFieldSettings                                       settings;
+    PhaseFieldOptions                                       settings;
     MPI_Comm                                                 comm;
     dealii::FE_Q<dim>                                        fe;
     dealii::DoFHandler<dim>                                  dof_handler;

@@ -67,7 +67,7 @@ namespace granular::continuum
          const BoxGeometry                        &geometry,
          const BoundaryConditions                 &bcs,
          std::shared_ptr<const MaterialModel<dim>> material,
-         const StokesSettings                     &settings);
+         const StokesParameters                     &settings);
 
     // setup (stokes_setup.cc)
     /// Coarse mesh and periodicity; then the global refinement unless
@@ -108,7 +108,7 @@ namespace granular::continuum
     BoxGeometry                               geometry;
     BoundaryConditions                        bcs;
     std::shared_ptr<const MaterialModel<dim>> material;
-    StokesSettings                            settings;
+    StokesParameters                            settings;
     dealii::ConditionalOStream                pcout;
 
     dealii::parallel::distributed::Triangulation<dim> triangulation;

@@ -24,7 +24,7 @@ namespace granular::continuum
 
   namespace
   {
-    std::vector<double> continuation_schedule(const StokesSettings &s)
+    std::vector<double> continuation_schedule(const StokesParameters &s)
     {
       std::vector<double> deltas;
       const double        last = s.final_regularization_shear_rate;

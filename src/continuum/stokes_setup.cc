@@ -31,7 +31,7 @@ namespace granular::continuum
                                  const BoxGeometry                        &geometry,
                                  const BoundaryConditions                 &bcs,
                                  std::shared_ptr<const MaterialModel<dim>> material,
-                                 const StokesSettings                     &settings)
+                                 const StokesParameters                     &settings)
     : comm(comm)
     , geometry(geometry)
     , bcs(bcs)
@@ -266,7 +266,7 @@ namespace granular::continuum
                                     const BoxGeometry                        &geometry,
                                     const BoundaryConditions                 &boundary_conditions,
                                     std::shared_ptr<const MaterialModel<dim>> material,
-                                    const StokesSettings                     &settings)
+                                    const StokesParameters                     &settings)
     : d(std::make_unique<Data>(comm, geometry, boundary_conditions, std::move(material), settings))
   {}
 

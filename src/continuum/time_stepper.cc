@@ -55,7 +55,7 @@ namespace granular::continuum
   } // namespace
 
   template <int dim>
-  TimeStepper<dim>::TimeStepper(StokesProblem<dim> &problem, const TimeSteppingSettings &settings)
+  TimeStepper<dim>::TimeStepper(StokesProblem<dim> &problem, const TimeSteppingParameters &settings)
     : d(std::make_unique<Data>(problem, settings))
   {
     settings.validate();
@@ -122,7 +122,7 @@ namespace granular::continuum
     if (!D.started)
       throw InternalError("TimeStepper::step: call start_from_rest() or load_checkpoint() first");
     auto                      &P        = D.operator_data();
-    const TimeSteppingSettings &s       = D.settings;
+    const TimeSteppingParameters &s       = D.settings;
     const double               remaining = t_stop - D.time;
     if (!(remaining > 0))
       throw InternalError("TimeStepper::step: stop time " + std::to_string(t_stop) + " s is not after t = " +

@@ -46,7 +46,7 @@ namespace granular::continuum
     using ProblemData = typename StokesProblem<dim>::Data;
     using BlockVector = typename ProblemData::BlockVector;
 
-    Data(StokesProblem<dim> &problem, const TimeSteppingSettings &settings)
+    Data(StokesProblem<dim> &problem, const TimeSteppingParameters &settings)
       : problem(problem), settings(settings)
     {}
 
@@ -56,7 +56,7 @@ namespace granular::continuum
     void reinit_vectors();
 
     StokesProblem<dim>  &problem;
-    TimeSteppingSettings settings;
+    TimeSteppingParameters settings;
 
     double       time           = 0.0;
     double       time_step      = 0.0; ///< the next step to try [s]

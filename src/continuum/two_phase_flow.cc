@@ -29,7 +29,7 @@ namespace granular::continuum
     }
   } // namespace
 
-  void TwoPhaseSettings::validate(const TimeSteppingSettings &stepping) const
+  void TwoPhaseOptions::validate(const TimeSteppingParameters &stepping) const
   {
     require(maximum_level >= minimum_level, "Adaptive refinement/Maximum level",
             ">= Minimum level (" + std::to_string(minimum_level) + ")", maximum_level);
@@ -44,8 +44,8 @@ namespace granular::continuum
   template <int dim>
   TwoPhaseFlow<dim>::TwoPhaseFlow(MPI_Comm comm, BoxGeometry geometry, const BoundaryConditions &bcs,
                                   std::shared_ptr<const MaterialModel<dim>> material,
-                                  const StokesSettings &stokes, const TimeSteppingSettings &stepping,
-                                  const TwoPhaseSettings &settings)
+                                  const StokesParameters &stokes, const TimeSteppingParameters &stepping,
+                                  const TwoPhaseOptions &settings)
   {
     settings.validate(stepping);
     geometry.global_refinements = settings.minimum_level;
@@ -56,7 +56,7 @@ namespace granular::continuum
     for (unsigned int k = 0; k < dim; ++k)
       periodic[k] = bcs.at(2 * k).kind == BoundaryKind::periodic;
     d->periodic = periodic;
-    PhaseFieldSettings ps;
+    PhaseFieldOptions ps;
     ps.entropy_beta     = settings.entropy_beta;
     ps.entropy_c_R      = settings.entropy_c_R;
     ps.solver_tolerance = settings.phase_solver_tolerance;
@@ -82,7 +82,7 @@ namespace granular::continuum
     /// Returns the number of flagged cells on this rank.
     template <int dim>
     unsigned int flag_interface_band(Triangulation<dim> &tria, const PhaseField<dim> &phase,
-                                     const TwoPhaseSettings &s, bool coarsen)
+                                     const TwoPhaseOptions &s, bool coarsen)
     {
       std::vector<bool> marked(tria.n_vertices(), false);
       for (const auto &cell : tria.active_cell_iterators())

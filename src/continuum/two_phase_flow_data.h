@@ -23,8 +23,8 @@ namespace granular::continuum
   struct TwoPhaseFlow<dim>::Data
   {
     Data(MPI_Comm comm, const BoxGeometry &geometry, const BoundaryConditions &bcs,
-         std::shared_ptr<const MaterialModel<dim>> material, const StokesSettings &stokes,
-         const TimeSteppingSettings &stepping, const TwoPhaseSettings &settings)
+         std::shared_ptr<const MaterialModel<dim>> material, const StokesParameters &stokes,
+         const TimeSteppingParameters &stepping, const TwoPhaseOptions &settings)
       : comm(comm)
       , geometry(geometry)
       , stepping(stepping)
@@ -62,8 +62,8 @@ namespace granular::continuum
 
     MPI_Comm                           comm;
     BoxGeometry                        geometry;
-    TimeSteppingSettings               stepping;
-    TwoPhaseSettings                   settings;
+    TimeSteppingParameters               stepping;
+    TwoPhaseOptions                   settings;
     StokesProblem<dim>                 problem;
     std::unique_ptr<TimeStepper<dim>>  stepper; ///< with inertia only
     std::unique_ptr<PhaseField<dim>>   phase;

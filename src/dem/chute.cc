@@ -8,7 +8,7 @@ namespace granular::dem
 {
   Chute build_chute(const ChuteGeometry &c, const std::vector<Material> &species, const SpeciesSize &bed_size,
                     const SpringCoefficients &springs, const ContactModelKeywords &model,
-                    const DemSettings &settings_in, std::mt19937_64 &rng, double extra_height)
+                    const DemSystemOptions &settings_in, std::mt19937_64 &rng, double extra_height)
   {
     const double d = bed_size.diameter, d_max = d * (1.0 + bed_size.polydispersity);
     const double g = settings_in.gravity.norm(), theta = c.inclination * M_PI / 180.0;
@@ -30,7 +30,7 @@ namespace granular::dem
     box.hi       = Vector3(Lx, Ly, z_floor0 + (nmz + 2) * sz + 2.0 * c.depth * d + 10.0 * d + extra_height);
     box.periodic = {{true, true, false}};
 
-    DemSettings settings = settings_in;
+    DemSystemOptions settings = settings_in;
     settings.gravity     = g * Vector3(std::sin(theta), 0.0, -std::cos(theta));
     Chute chute{DemSystem(box, species, springs, model, settings), {}, n_mobile, d, Lx, Ly};
     DemSystem &sys = chute.system;

@@ -12,7 +12,7 @@ namespace granular::dem
   FingeringContainer build_fingering_container(const FingeringContainerGeometry &geometry,
                                                const DemParameters            &parameters)
   {
-    const DemSettings &settings = parameters.settings;
+    const DemSystemOptions &settings = parameters.settings;
     const int          dim = settings.dimension, ua = dim == 2 ? 1 : 2;
     const double       d_max = std::max(parameters.sizes[0].largest(), parameters.sizes[1].largest());
     const double       bed   = geometry.bed_height();
@@ -64,7 +64,7 @@ namespace granular::dem
   double bulk_solid_fraction(const DemSystem &system, const GasMeanField &gas, const double fraction)
   {
     const int                   ua = up_axis(system);
-    const GasMeanFieldSettings &gs = gas.settings();
+    const GasMeanFieldOptions &gs = gas.settings();
     const ParticleSet          &p  = system.particles();
     double                      top = gs.lo[ua];
     for (std::size_t i = 0; i < p.size(); ++i)

@@ -18,7 +18,7 @@ namespace granular::dem
     return 2.0 / std::sqrt(M_PI * std::sqrt(3.0)) * a * std::sqrt(a);
   }
 
-  GasMeanField::GasMeanField(const DemSystem &system, const GasMeanFieldSettings &settings) : s(settings)
+  GasMeanField::GasMeanField(const DemSystem &system, const GasMeanFieldOptions &settings) : s(settings)
   {
     if (!(std::isfinite(s.superficial_velocity) && s.superficial_velocity >= 0))
       throw InputError("gas mean field: superficial velocity must be finite and >= 0, got " +

@@ -13,7 +13,7 @@ namespace granular::dem
     return 2.0 * damping_ratio * std::sqrt(stiffness * mass);
   }
 
-  LoadServo::LoadServo(const ServoSettings &settings)
+  LoadServo::LoadServo(const ServoOptions &settings)
     : s(settings)
   {
     if (!(s.mass > 0.0) || !(s.damping >= 0.0) || !std::isfinite(s.damping) ||

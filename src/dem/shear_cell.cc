@@ -24,7 +24,7 @@ namespace granular::dem
 
   ShearCell build_shear_cell(const ShearCellGeometry &c, const std::vector<Material> &species,
                              const SpeciesSize &size, const SpringCoefficients &springs,
-                             const ContactModelKeywords &model, const DemSettings &settings, double speed,
+                             const ContactModelKeywords &model, const DemSystemOptions &settings, double speed,
                              std::mt19937_64 &rng)
   {
     const double d = size.diameter, polydispersity = size.polydispersity;

@@ -15,7 +15,7 @@ namespace granular::dem
     Material mat;
     mat.restitution = 0.88;
     mat.friction    = 0.5;
-    DemSettings set;
+    DemSystemOptions set;
     set.gravity            = Vector3::Zero();
     set.lees_edwards       = true;
     set.shear_rate         = rate;

@@ -14,7 +14,7 @@ namespace granular::dem
 {
   DemSystem::DemSystem(const Domain &domain, std::vector<Material> species,
                        const SpringCoefficients &springs, const ContactModelKeywords &keywords,
-                       const DemSettings &settings)
+                       const DemSystemOptions &settings)
     : box(domain)
     , materials(std::move(species))
     , n_species(int(materials.size()))
@@ -450,14 +450,14 @@ namespace granular::dem
     compute_forces(dt, 0.5 * dt); // with the closing half kick
   }
 
-  DemSettings::Prefetch prefetch_from_name(const std::string &name)
+  DemSystemOptions::Prefetch prefetch_from_name(const std::string &name)
   {
     if (name == "auto")
-      return DemSettings::Prefetch::automatic;
+      return DemSystemOptions::Prefetch::automatic;
     if (name == "on")
-      return DemSettings::Prefetch::on;
+      return DemSystemOptions::Prefetch::on;
     if (name == "off")
-      return DemSettings::Prefetch::off;
+      return DemSystemOptions::Prefetch::off;
     throw InputError("DEM prefetch \"" + name + "\": must be auto, on or off");
   }
 

@@ -557,8 +557,8 @@ namespace granular::dem
     // and each listed pair with its flag.
     const std::size_t streamed = n * (5 * sizeof(Vector3) + 4 * sizeof(double) + sizeof(int) + 2) +
                                  neighbors.pairs.size() * (sizeof(NeighborPair) + 1);
-    prefetch_j = config.prefetch == DemSettings::Prefetch::on ||
-                 (config.prefetch == DemSettings::Prefetch::automatic && streamed > prefetch_threshold_bytes);
+    prefetch_j = config.prefetch == DemSystemOptions::Prefetch::on ||
+                 (config.prefetch == DemSystemOptions::Prefetch::automatic && streamed > prefetch_threshold_bytes);
     if (!forces_valid || inverse_radius.size() != n) // the particles may have changed
       {
         inverse_radius.resize(n);

@@ -65,7 +65,7 @@ namespace granular
       void   write_study(RunContext &ctx, const std::vector<Result> &results) const;
       void   write_profile(RunContext &ctx, const continuum::BinghamPoiseuille &exact) const;
 
-      continuum::StokesSettings settings;
+      continuum::StokesParameters settings;
       std::vector<double>                     epsilons;
       std::vector<std::shared_ptr<rheology::ViscosityLaw>> laws; ///< one per ε
       double       half_width = 0.5, gradient = 4.0, yield_stress = 0.5, plastic_viscosity = 1.0;
@@ -196,7 +196,7 @@ namespace granular
       box.lower       = {0.0, 0.0};
       box.upper       = {2 * H * cells_along / r.cells, 2 * H};
       box.repetitions = {cells_along, r.cells};
-      continuum::StokesSettings st   = settings;
+      continuum::StokesParameters st   = settings;
       st.final_regularization_shear_rate = continuation_ratio * r.eps;
       if (st.initial_regularization_shear_rate < st.final_regularization_shear_rate)
         st.initial_regularization_shear_rate = st.final_regularization_shear_rate;

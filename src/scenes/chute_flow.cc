@@ -43,7 +43,7 @@ namespace granular
 
     private:
       continuum::ChuteSetup                   setup;
-      continuum::StokesSettings               settings;
+      continuum::StokesParameters               settings;
       std::shared_ptr<rheology::ViscosityLaw> law;
       std::optional<rheology::MuOfIParameters> mu_of_i; ///< set when Law = mu(I)
       unsigned int n_meshes = 1, profile_points = 41;

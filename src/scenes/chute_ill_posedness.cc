@@ -73,8 +73,8 @@ namespace granular
 
     private:
       continuum::ChuteSetup                        setup;
-      continuum::StokesSettings                    settings;
-      continuum::TimeSteppingSettings              stepping;
+      continuum::StokesParameters                    settings;
+      continuum::TimeSteppingParameters              stepping;
       rheology::MuOfIParameters                    mu_of_i;
       rheology::Regularization                     base_regularization;
       std::vector<rheology::RegularizationType>    laws;
@@ -193,7 +193,7 @@ namespace granular
       const double h = s.depth, L = s.length(), k = 2 * M_PI / L;
       auto problem = continuum::make_chute_problem(ctx.comm(), s, law, settings);
 
-      continuum::TimeSteppingSettings ts = stepping;
+      continuum::TimeSteppingParameters ts = stepping;
       ts.initial_time_step = stepping.initial_time_step * cells.front() / n;
       ts.minimum_time_step = std::min(ts.minimum_time_step, ts.initial_time_step);
       ts.maximum_time_step = std::max(ts.maximum_time_step, ts.initial_time_step);

@@ -104,8 +104,8 @@ namespace granular
 
     private:
       continuum::ChuteSetup                    setup;
-      continuum::StokesSettings                settings;
-      continuum::TimeSteppingSettings          stepping;
+      continuum::StokesParameters                settings;
+      continuum::TimeSteppingParameters          stepping;
       std::shared_ptr<rheology::ViscosityLaw>  law;
       std::optional<rheology::MuOfIParameters> mu_of_i;
       double                                   output_interval = 0.05;
@@ -120,7 +120,7 @@ namespace granular
       /// parameters, or at or after End time. Before anything is computed.
       void      check_checkpoint(const RunContext &ctx) const;
       Reference compute_reference(RunContext &ctx) const;
-      RunResult run_transient(RunContext &ctx, const continuum::TimeSteppingSettings &s,
+      RunResult run_transient(RunContext &ctx, const continuum::TimeSteppingParameters &s,
                               const Reference &ref, double scale, bool main_run) const;
       // The parts of run_transient().
       struct Transient;
@@ -223,7 +223,7 @@ namespace granular
     Reference ChuteStartupScene::compute_reference(RunContext &ctx) const
     {
       const auto                     start = std::chrono::steady_clock::now();
-      continuum::ChuteStartupSettings rs;
+      continuum::ChuteStartupOptions rs;
       rs.geometry           = setup.geometry();
       rs.grain_density      = setup.particle_density;
       rs.n_cells            = reference_cells;
@@ -347,7 +347,7 @@ namespace granular
       ++run.next_output;
     }
 
-    RunResult ChuteStartupScene::run_transient(RunContext &ctx, const continuum::TimeSteppingSettings &s,
+    RunResult ChuteStartupScene::run_transient(RunContext &ctx, const continuum::TimeSteppingParameters &s,
                                                const Reference &ref, double scale, bool main_run) const
     {
       auto problem = continuum::make_chute_problem(ctx.comm(), setup, law, settings);
@@ -459,7 +459,7 @@ namespace granular
       std::vector<RunResult> runs;
       for (const double dt : study_steps)
         {
-          continuum::TimeSteppingSettings s = stepping;
+          continuum::TimeSteppingParameters s = stepping;
           s.adaptive            = false;
           s.initial_time_step   = dt;
           s.minimum_time_step   = std::min(s.minimum_time_step, dt);

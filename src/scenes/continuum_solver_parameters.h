@@ -4,12 +4,12 @@
 // The subsections every continuum scene reads besides its own, declared in
 // one place and in one order (so that their parameter references list them
 // alike): "Stokes solver", for a transient scene "Time stepping", and
-// "Rheology". Each component parses its own (StokesSettings,
-// TimeSteppingSettings, rheology::create_rheology or
+// "Rheology". Each component parses its own (StokesParameters,
+// TimeSteppingParameters, rheology::create_rheology or
 // parse_rheology_parameters, as the scene needs the law or its constants).
 
-#include <granular/continuum/stokes_settings.h>
-#include <granular/continuum/time_stepping_settings.h>
+#include <granular/continuum/stokes_parameters.h>
+#include <granular/continuum/time_stepping_parameters.h>
 #include <granular/rheology/rheology_factory.h>
 
 namespace granular::scenes
@@ -22,9 +22,9 @@ namespace granular::scenes
 
   inline void declare_continuum_solver_parameters(dealii::ParameterHandler &prm, Stepping stepping)
   {
-    continuum::StokesSettings::declare_parameters(prm);
+    continuum::StokesParameters::declare_parameters(prm);
     if (stepping == Stepping::transient)
-      continuum::TimeSteppingSettings::declare_parameters(prm);
+      continuum::TimeSteppingParameters::declare_parameters(prm);
     rheology::declare_rheology_parameters(prm);
   }
 } // namespace granular::scenes

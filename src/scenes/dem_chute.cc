@@ -58,7 +58,7 @@ namespace granular
     /// dem_chute's defaults of the shared geometry entries (dem/chute.h).
     const dem::ChuteGeometry chute_defaults{10, 10, 16, 24};
 
-    struct ChuteSettings
+    struct DemChuteParameters
     {
       dem::ChuteGeometry geometry = chute_defaults;
       double output_interval = 1, minimum_time = 60, maximum_time = 1500, check_interval = 10; // in sqrt(d/g)
@@ -97,7 +97,7 @@ namespace granular
       std::array<dem::Layering, 2> layering_now() const;
       std::string                  layering_text(const std::array<dem::Layering, 2> &l) const;
 
-      ChuteSettings                c;
+      DemChuteParameters                c;
       dem::DemParameters           dem_prm;
       rheology::MuOfIParameters    law;
       std::optional<rheology::LinearDilatancy> dilatancy;

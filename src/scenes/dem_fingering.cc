@@ -68,7 +68,7 @@ namespace granular
     using calibration::FingeringGrid;
     using calibration::FingeringSampleResult;
 
-    struct FingeringSettings
+    struct DemFingeringParameters
     {
       bool   dump_mode = false;
       double width = 0.2, depth = 0.01, light_height = 0.1, heavy_height = 0.1, fill_fraction = 0;
@@ -82,7 +82,7 @@ namespace granular
       double cg_width = 0, grid_spacing = 0, wall_margin = 0;
       bool   spectrum_from_contour = false;
       unsigned snapshots = 6, seed = 1;
-      analysis::FingeringOptions fit;
+      analysis::FingeringFitParameters fit;
       double yield_mu_s = 0.38, yield_critical = 15.7;
       std::vector<std::string> dump_files, contact_files;
       double dump_timestep = 0;
@@ -174,7 +174,7 @@ namespace granular
       void run(RunContext &ctx) override;
 
     private:
-      FingeringSettings  c;
+      DemFingeringParameters  c;
       dem::DemParameters dem_prm;
       std::map<std::string, std::string> parameters; ///< result_parameters() of this run
 
@@ -233,7 +233,7 @@ namespace granular
       /// on a resume the checkpoint's (kept as it is, its checksum in the state).
       std::string                            parameters_text;
       bool                                   parameters_written = false;
-      dem::GasMeanFieldSettings              gs;
+      dem::GasMeanFieldOptions              gs;
       std::optional<dem::GasMeanField>       gas;
       double                                 U_mf_light = 0, U_mf_heavy = 0;
       FingeringGrid                          sample_grid;
@@ -376,7 +376,7 @@ namespace granular
       prm.leave_subsection();
       apply_moved_entries(prm, moved_gas_entries());
       c.bed.parse_parameters(prm);
-      const YieldCriterionSettings yield = parse_yield_criterion_parameters(prm);
+      const YieldCriterionParameters yield = parse_yield_criterion_parameters(prm);
       c.yield_mu_s     = yield.static_friction_or(thesis_static_friction); // no mu(I) law in the DEM
       c.yield_critical = yield.critical_value;
       dem_prm.parse_parameters(prm);

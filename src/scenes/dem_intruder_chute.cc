@@ -50,7 +50,7 @@ namespace granular
     /// Reduced from the thesis' 20 d x 20 d x 40 d (Fig. 5.1) for 2 cores.
     const dem::ChuteGeometry chute_defaults{10, 10, 20, 25};
 
-    struct IntruderSettings
+    struct IntruderChuteParameters
     {
       dem::ChuteGeometry geometry = chute_defaults;
       double size_ratio = 2, density_ratio = 1;     // d_I/d_p, ρ_I/ρ_p
@@ -71,7 +71,7 @@ namespace granular
       void run(RunContext &ctx) override;
 
     private:
-      IntruderSettings   c;
+      IntruderChuteParameters   c;
       dem::DemParameters dem_prm;
     };
 
@@ -202,7 +202,7 @@ namespace granular
 
     /// The chute with the intruder's species: 0 the bed's, 1 the intruder's
     /// (the bed's material, density ρ_I); random numbers from `seed`.
-    dem::Chute build_intruder_chute(const IntruderSettings &c, const dem::DemParameters &dem_prm)
+    dem::Chute build_intruder_chute(const IntruderChuteParameters &c, const dem::DemParameters &dem_prm)
     {
       std::mt19937_64            rng(c.seed);
       std::vector<dem::Material> species = dem_prm.species;
@@ -218,7 +218,7 @@ namespace granular
     {
     public:
       /// Builds the chute and writes the first snapshot.
-      ChuteIntruderRun(const IntruderSettings &c, const dem::DemParameters &dem_prm, RunContext &ctx);
+      ChuteIntruderRun(const IntruderChuteParameters &c, const dem::DemParameters &dem_prm, RunContext &ctx);
       /// The reference run (no intruder) to steady U(t) and KE(t); exit 3 if none.
       void run_to_steady_state();
       /// P_0, T_0 and the depth profile at the anchor height, no intruder.
@@ -253,7 +253,7 @@ namespace granular
       void           write_summary(const segregation::ChuteLift &lift);
       void           write_files(const segregation::ChuteLift &lift);
 
-      const IntruderSettings   &c;
+      const IntruderChuteParameters   &c;
       const dem::DemParameters &dem_prm;
       RunContext               &ctx;
       const double              d, rho_p, g_y, tau, d_I;
@@ -270,7 +270,7 @@ namespace granular
       segregation::ChuteLiftSamples samples;
     };
 
-    ChuteIntruderRun::ChuteIntruderRun(const IntruderSettings &c, const dem::DemParameters &dem_prm, RunContext &ctx)
+    ChuteIntruderRun::ChuteIntruderRun(const IntruderChuteParameters &c, const dem::DemParameters &dem_prm, RunContext &ctx)
       : c(c)
       , dem_prm(dem_prm)
       , ctx(ctx)

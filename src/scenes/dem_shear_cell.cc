@@ -42,7 +42,7 @@ namespace granular
     using dem::Vector3;
 
 
-    struct CellSettings
+    struct ShearCellParameters
     {
       double              pressure = 5000;     // Pa
       double              length_x = 6, length_y = 6, height = 18; // in d
@@ -97,7 +97,7 @@ namespace granular
       /// The grains and contact law, for calibration.prm.
       std::string describe_grains() const;
 
-      CellSettings       c;
+      ShearCellParameters       c;
       dem::DemParameters dem_prm; // the grains, contact law and integration (subsection DEM)
 
       // setup()
@@ -249,7 +249,7 @@ namespace granular
                          "(dem::DemParameters, as dem_chute does); move these entries (defaults differ, "
                          "docs/parameters/dem_shear_cell.md):" + moved);
       dem_prm.parse_parameters(prm);
-      const dem::DemSettings &set = dem_prm.settings;
+      const dem::DemSystemOptions &set = dem_prm.settings;
       if (dem_prm.species.size() != 1)
         throw InputError("DEM/Number of species: dem_shear_cell takes one species (the walls are made of it)");
       if (set.dimension != 3)
@@ -332,7 +332,7 @@ namespace granular
                                          std::sqrt(c.pressure / rho_p), rng));
       const double M = c.wall_mass_factor * cell->top_mass;
       const double K = k_contact * A / (d * c.height * d);
-      servo.emplace(dem::ServoSettings{c.pressure * A, M, dem::servo_damping(K, M, c.damping_ratio)});
+      servo.emplace(dem::ServoOptions{c.pressure * A, M, dem::servo_damping(K, M, c.damping_ratio)});
       dt = cell->system.time_step();
       ctx.log() << "dem_shear_cell: " << cell->n_mobile << " mobile spheres, 2 x " << cell->n_wall
                 << " glued wall spheres, " << (dem_prm.model.normal == "hooke" ? "lsd" : "hertz")

@@ -43,7 +43,7 @@ namespace granular
   {
     /// Passed to analyse_fingering; minimum_wavelength already the scene's
     /// resolution limit (reported as minimum_wavelength_mm).
-    analysis::FingeringOptions fit;
+    analysis::FingeringFitParameters fit;
     /// [m] the wavelength a run was seeded with (0: none): its mode's fit is reported.
     double seeded_wavelength = 0;
     /// Y at onset (stability::yield_parameter): everything but λ_c, which

@@ -66,7 +66,7 @@ namespace granular
       void run(RunContext &ctx) override;
 
     private:
-      continuum::StokesSettings               settings;
+      continuum::StokesParameters               settings;
       std::shared_ptr<rheology::ViscosityLaw> law;
       std::optional<rheology::MuOfIParameters> mu_of_i;
       std::optional<rheology::LinearDilatancy> dilatancy;

@@ -240,8 +240,8 @@ namespace granular
 
     fluidization::FluidizationModel::declare_parameters(prm);
     continuum::DarcyGasParameters::declare_solver_parameters(prm);
-    continuum::StokesSettings::declare_parameters(prm);
-    continuum::TimeSteppingSettings::declare_parameters(prm);
+    continuum::StokesParameters::declare_parameters(prm);
+    continuum::TimeSteppingParameters::declare_parameters(prm);
   }
 
   void RayleighTaylorSetup::parse_parameters(ParameterHandler &prm)
@@ -304,7 +304,7 @@ namespace granular
     density_mixing   = continuum::mixing_rule_from_string(prm.get("Density"), "Mixing/Density");
     prm.leave_subsection();
 
-    const YieldCriterionSettings yield = parse_yield_criterion_parameters(prm);
+    const YieldCriterionParameters yield = parse_yield_criterion_parameters(prm);
     yield_critical      = yield.critical_value;
     yield_mu_s_from_law = !yield.static_friction;
     yield_mu_s          = yield.static_friction_or(heavy.static_friction.value_or(thesis_static_friction));

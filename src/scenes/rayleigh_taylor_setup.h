@@ -10,8 +10,8 @@
 #include <granular/analysis/fingering_analysis.h>
 #include <granular/continuum/boundary_conditions.h>
 #include <granular/continuum/box_geometry.h>
-#include <granular/continuum/stokes_settings.h>
-#include <granular/continuum/time_stepping_settings.h>
+#include <granular/continuum/stokes_parameters.h>
+#include <granular/continuum/time_stepping_parameters.h>
 #include <granular/continuum/two_phase_flow.h>
 #include <granular/continuum/two_phase_material.h>
 #include <granular/fluidization/fluidization_model.h>
@@ -82,16 +82,16 @@ namespace granular
     /// Subsection "Gas solver" (the Darcy gas' Picard tolerance and limit).
     continuum::DarcyGasParameters   gas_solver;
 
-    continuum::StokesSettings       stokes;
-    continuum::TimeSteppingSettings stepping;
-    continuum::TwoPhaseSettings     two_phase;
+    continuum::StokesParameters       stokes;
+    continuum::TimeSteppingParameters stepping;
+    continuum::TwoPhaseOptions     two_phase;
 
     double       output_interval = 0.1;       ///< [s] statistics, interface, spectrum
     double       field_interval  = 1.0;       ///< [s] ParaView fields; 0: first and last only
     unsigned int interface_samples = 0;       ///< grid points across the width; 0: two per finest cell
     bool         spectrum_from_contour = true; ///< else the equivalent height (column integral)
     /// The growth-rate analysis (Minimum wavelength 0: 8 finest cells).
-    analysis::FingeringOptions fit;
+    analysis::FingeringFitParameters fit;
     double       seeded_wavelength = 0;       ///< [m] > 0: report this mode's growth against the theory
     double       wall_margin = 0;             ///< [m]
     std::string  spectrum_basis = "auto";

@@ -78,7 +78,7 @@ TEST_CASE("analyse_fingering stops at the end of the linear regime and finds k_c
 {
   const Record r = manufactured(81); // 4 s
   REQUIRE(r.t_slow > 1.0);
-  FingeringOptions o;
+  FingeringFitParameters o;
   o.fit_start_time = 0.2;
   const FingeringAnalysis a = analyse_fingering(r.history, r.peak_to_peak, o);
   CHECK(a.fit_begin == Approx(0.2).epsilon(1e-12));
@@ -109,7 +109,7 @@ TEST_CASE("analyse_fingering stops at the end of the linear regime and finds k_c
 TEST_CASE("analyse_fingering refuses mismatched input ; an empty window is a result", "[analysis]")
 {
   const Record     r = manufactured(81);
-  FingeringOptions o;
+  FingeringFitParameters o;
   std::vector<double> short_p2p(r.peak_to_peak.begin(), r.peak_to_peak.end() - 1);
   CHECK_THROWS_AS(analyse_fingering(r.history, short_p2p, o), granular::InputError);
   o.fit_start_time          = 3.9; // past the end of the linear regime

@@ -42,7 +42,7 @@ namespace
     dem::Domain box;
     box.lo = Vector3(0, 0, -0.01);
     box.hi = Vector3(width, 6 * h_set, 0.01);
-    dem::DemSettings set;
+    dem::DemSystemOptions set;
     set.dimension          = 2;
     set.disks              = true;
     set.disk_thickness     = d_light;

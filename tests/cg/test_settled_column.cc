@@ -54,7 +54,7 @@ namespace
     dem::SpringCoefficients springs;
     springs.k_n = 2e3;
     springs.k_t = 2.0 / 7.0 * springs.k_n;
-    dem::DemSettings settings;
+    dem::DemSystemOptions settings;
     settings.gravity            = Vector3(0, 0, -g);
     settings.time_step_fraction = 0.1;
     settings.skin               = 0.2 * d;

@@ -32,7 +32,7 @@ namespace
     rheology::Regularization          reg;
     reg.type    = type;
     reg.epsilon = eps;
-    StokesSettings s = testing::tight_settings();
+    StokesParameters s = testing::tight_settings();
     s.nonlinear_tolerance               = tolerance;
     s.initial_regularization_shear_rate = initial_delta;
     s.final_regularization_shear_rate   = 1e-2 * eps;

@@ -43,7 +43,7 @@ TEST_CASE("3D mu(I) chute flow matches the Bagnold profile", "[continuum][chute]
   box.repetitions = {2, 2, n};
   const auto bcs  = parse_boundary_conditions(
     "0: periodic, 1: periodic, 2: periodic, 3: periodic, 4: no slip, 5: traction free", 3);
-  StokesSettings s                    = testing::tight_settings();
+  StokesParameters s                    = testing::tight_settings();
   s.nonlinear_tolerance               = 1e-10;
   s.initial_regularization_shear_rate = 100;
   s.final_regularization_shear_rate   = 1e-2;

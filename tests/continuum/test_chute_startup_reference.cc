@@ -41,9 +41,9 @@ namespace
     return MuOfI(MuOfIParameters{}, reg);
   }
 
-  ChuteStartupSettings chute_24_degrees(unsigned int n_cells)
+  ChuteStartupOptions chute_24_degrees(unsigned int n_cells)
   {
-    ChuteStartupSettings set;
+    ChuteStartupOptions set;
     set.geometry.angle     = 24.0 * M_PI / 180; // I(θ) = 0.093, u(h) = 0.289 m/s for h = 1 cm
     set.n_cells            = n_cells;
     set.relative_tolerance = 1e-9;
@@ -54,7 +54,7 @@ namespace
 
 TEST_CASE("Newtonian start-up converges to the exact series at second order", "[continuum][startup]")
 {
-  ChuteStartupSettings set;
+  ChuteStartupOptions set;
   set.relative_tolerance = 1e-10; // time error ≪ the 1e-6 spatial error of the finest grid
   set.absolute_tolerance = 1e-13;
   const double    eta = 1.95, rho = set.grain_density;
@@ -92,7 +92,7 @@ TEST_CASE("mu(I) layer started from a uniformly sheared state accelerates at g (
   // u0 = u_Bagnold/2 has uniform I = I(θ)/2, hence τ = μ(I/2) P and the exact
   // initial acceleration g(sinθ − μ(I(θ)/2) cosθ) at every z > 0.
   const MuOfI                law = glass_beads();
-  ChuteStartupSettings set = chute_24_degrees(80);
+  ChuteStartupOptions set = chute_24_degrees(80);
   set.relative_tolerance   = 1e-12; // δu over the step is only ~2e-6 u
   const BagnoldProfile       bagnold(law.parameters(), set.geometry);
   std::vector<double>        u0;
@@ -128,7 +128,7 @@ TEST_CASE("mu(I) start-up from rest reaches the Bagnold profile at order 3/2", "
   double              u_h = 0.0;
   for (unsigned int N : {10, 20, 40, 80})
     {
-      const ChuteStartupSettings set = chute_24_degrees(N);
+      const ChuteStartupOptions set = chute_24_degrees(N);
       const BagnoldProfile       bagnold(law.parameters(), set.geometry);
       u_h = bagnold.surface_velocity();
       ChuteStartup1D model(law, set);
@@ -164,7 +164,7 @@ TEST_CASE("below arctan mu_s the regularised layer only creeps at the smoothing 
   // Stiffest case of the suite: η ≈ μ_s P/ε ~ 1e4–1e5 Pa s, hλ up to ~1e6.
   for (unsigned int N : {20, 80, 320})
     {
-      ChuteStartupSettings set = chute_24_degrees(N);
+      ChuteStartupOptions set = chute_24_degrees(N);
       set.geometry.angle       = std::atan(r * law.parameters().mu_s);
       ChuteStartup1D model(law, set);
       model.advance_to(5.0);
@@ -180,7 +180,7 @@ TEST_CASE("just above arctan mu_s the slow near-plug flow still reaches the Bagn
 {
   // tan θ = 1.05 μ_s: I(θ) = 0.022 and η at the base ≈ 30 Pa s, versus ≈ 2 Pa s at 24°.
   const MuOfI          law = glass_beads();
-  ChuteStartupSettings set = chute_24_degrees(80);
+  ChuteStartupOptions set = chute_24_degrees(80);
   set.geometry.angle       = std::atan(1.05 * law.parameters().mu_s);
   const BagnoldProfile bagnold(law.parameters(), set.geometry);
   ChuteStartup1D       model(law, set);
@@ -201,7 +201,7 @@ TEST_CASE("Barker-Gray law: start-up reaches its own Bagnold profile in the regu
   const MuOfI law(MuOfIParameters{}, reg);
   for (double theta_deg : {21.0, 24.0})
     {
-      ChuteStartupSettings set = chute_24_degrees(40);
+      ChuteStartupOptions set = chute_24_degrees(40);
       set.geometry.angle       = theta_deg * M_PI / 180;
       const BagnoldProfile regularised(law, set.geometry), plain(law.parameters(), set.geometry);
       ChuteStartup1D       model(law, set);
@@ -218,7 +218,7 @@ TEST_CASE("Barker-Gray law: start-up reaches its own Bagnold profile in the regu
 TEST_CASE("chute start-up rejects bad settings", "[continuum][startup]")
 {
   const Newtonian      law(1.0);
-  ChuteStartupSettings set;
+  ChuteStartupOptions set;
   set.n_cells = 1;
   CHECK_THROWS_AS(ChuteStartup1D(law, set), InputError);
   set.n_cells = 10;

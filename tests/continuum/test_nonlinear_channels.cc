@@ -23,7 +23,7 @@ namespace
   using ChannelRun = testing::ScaledRun;
 
   ChannelRun run_channel(const rheology::HerschelBulkleyParameters &law, double epsilon,
-                         unsigned int n_cells, const StokesSettings &settings,
+                         unsigned int n_cells, const StokesParameters &settings,
                          const std::function<double(double)> &exact, double u_max)
   {
     rheology::Regularization reg;
@@ -41,9 +41,9 @@ namespace
     return n / (n + 1) * std::pow(G / K, 1 / n) * (std::pow(H, e) - std::pow(std::abs(y), e));
   }
 
-  StokesSettings continuation_settings(NonlinearSolver solver)
+  StokesParameters continuation_settings(NonlinearSolver solver)
   {
-    StokesSettings s                    = testing::tight_settings(solver);
+    StokesParameters s                    = testing::tight_settings(solver);
     s.initial_regularization_shear_rate = 1.0;  // the wall shear rate is G²H²/K² = 4 1/s
     s.final_regularization_shear_rate   = 1e-5;
     s.max_nonlinear_iterations          = 200;
@@ -99,7 +99,7 @@ TEST_CASE("Regularised Bingham Poiseuille flow approaches the plug solution as e
   std::vector<double> errors;
   for (double eps : {1e-1, 1e-2, 1e-3})
     {
-      StokesSettings s = testing::tight_settings();
+      StokesParameters s = testing::tight_settings();
       // As ε → 0 the Jacobian's condition number grows like 1/ε and the
       // residual stalls near 1e-11 of its start; 1e-9 is still 1e-7 of
       // the smallest error measured here.

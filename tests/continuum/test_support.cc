@@ -46,9 +46,9 @@ namespace granular::continuum::testing
     return g;
   }
 
-  StokesSettings tight_settings(NonlinearSolver solver)
+  StokesParameters tight_settings(NonlinearSolver solver)
   {
-    StokesSettings s;
+    StokesParameters s;
     s.nonlinear_solver         = solver;
     s.nonlinear_tolerance      = 1e-11;
     s.linear_tolerance         = 1e-10;
@@ -87,7 +87,7 @@ namespace granular::continuum::testing
 
   ScaledRun run_force_driven_channel(std::shared_ptr<const rheology::ViscosityLaw> law,
                                      double half_width, double force, unsigned int n_cells,
-                                     const StokesSettings &settings, const std::function<double(double)> &exact,
+                                     const StokesParameters &settings, const std::function<double(double)> &exact,
                                      double u_max)
   {
     const double H = half_width;
@@ -134,7 +134,7 @@ namespace granular::continuum::testing
     setup.grain_diameter     = law.grain_diameter;
     setup.particle_density   = law.grain_density;
 
-    StokesSettings s                    = tight_settings();
+    StokesParameters s                    = tight_settings();
     s.nonlinear_tolerance               = 1e-10;
     s.initial_regularization_shear_rate = 100; // of the order of the base shear rate, 84 1/s
     s.final_regularization_shear_rate   = final_delta;

@@ -6,7 +6,7 @@
 
 #include <granular/continuum/box_geometry.h>
 #include <granular/continuum/stokes_problem.h>
-#include <granular/continuum/stokes_settings.h>
+#include <granular/continuum/stokes_parameters.h>
 #include <granular/io/csv.h>
 #include <granular/continuum/exact_solutions.h>
 #include <granular/rheology/mu_of_i.h>
@@ -26,7 +26,7 @@ namespace granular::continuum::testing
   BoxGeometry box_2d(double width, double height, unsigned int nx, unsigned int ny);
 
   /// Tight tolerances for the checks against exact solutions.
-  StokesSettings tight_settings(NonlinearSolver solver = NonlinearSolver::newton);
+  StokesParameters tight_settings(NonlinearSolver solver = NonlinearSolver::newton);
 
   /// Errors of a sequence of meshes, each twice as fine as the last.
   struct RefinementStudy
@@ -61,7 +61,7 @@ namespace granular::continuum::testing
    */
   ScaledRun run_force_driven_channel(std::shared_ptr<const rheology::ViscosityLaw> law,
                                      double half_width, double force, unsigned int n_cells,
-                                     const StokesSettings                  &settings,
+                                     const StokesParameters                  &settings,
                                      const std::function<double(double)>   &exact, double u_max);
 
   /// The glass-bead μ(I) chute of the chute tests (default MuOfIParameters):

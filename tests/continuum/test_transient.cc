@@ -49,9 +49,9 @@ namespace
   double newtonian_error(TimeScheme scheme, double dt, double t_end, unsigned int cells)
   {
     testing::ensure_mpi();
-    StokesSettings s = testing::tight_settings();
+    StokesParameters s = testing::tight_settings();
     auto problem = make_chute_problem(MPI_COMM_WORLD, chute_setup(cells), std::make_shared<rheology::Newtonian>(eta), s);
-    TimeSteppingSettings ts;
+    TimeSteppingParameters ts;
     ts.scheme            = scheme;
     ts.adaptive          = false;
     ts.initial_time_step = dt;
@@ -86,7 +86,7 @@ namespace
     setup.cells_along_slope               = 2;
     setup.bulk_density                    = geometry.solid_fraction * law.grain_density;
     setup.grain_diameter                  = law.grain_diameter;
-    StokesSettings s                      = testing::tight_settings();
+    StokesParameters s                      = testing::tight_settings();
     s.nonlinear_tolerance                 = 1e-10;
     s.max_nonlinear_iterations            = max_nonlinear_iterations;
     return make_chute_problem(MPI_COMM_WORLD, setup, std::make_shared<rheology::MuOfI>(law, reg), s);
@@ -166,12 +166,12 @@ TEST_CASE("a step whose solve fails is retried with dt/2 and then accepted", "[c
   p.gravity[1]   = -geometry.gravity * std::cos(angle);
   const double cap = 16.0;
   BoxGeometry  box = testing::box_2d(depth / 8, depth, 1, 8);
-  StokesSettings s = testing::tight_settings();
+  StokesParameters s = testing::tight_settings();
   s.reference_viscosity = eta; // the initial linear solve is then already the step's solution
   StokesProblem<2> problem(MPI_COMM_WORLD, box,
                            parse_boundary_conditions("0: periodic, 1: periodic, 2: no slip, 3: traction free", 2),
                            std::make_shared<RateCappedNewtonian>(cap, p), s);
-  TimeSteppingSettings ts;
+  TimeSteppingParameters ts;
   ts.scheme            = TimeScheme::bdf1;
   ts.initial_time_step = 0.05;
   ts.maximum_time_step = 0.05;
@@ -202,7 +202,7 @@ TEST_CASE("a collapsing time step ends with NumericalFailure naming t, dt and th
   testing::ensure_mpi();
   // One Newton iteration never reaches 1e-10 from rest: every attempt fails.
   auto                 problem = mu_of_i_chute(1);
-  TimeSteppingSettings ts;
+  TimeSteppingParameters ts;
   ts.initial_time_step = 1e-3;
   ts.minimum_time_step = 2e-4;
   TimeStepper<2> stepper(*problem, ts);
@@ -231,7 +231,7 @@ TEST_CASE("2M steps equal M steps, checkpoint, restart and M steps", "[continuum
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     std::filesystem::remove_all(dir);
   MPI_Barrier(MPI_COMM_WORLD);
-  TimeSteppingSettings ts;
+  TimeSteppingParameters ts;
   ts.initial_time_step = 2e-3; // adaptive: the state includes a growing dt
   ts.end_time          = 1.0;
   constexpr unsigned int M = 4;
@@ -344,7 +344,7 @@ TEST_CASE("a damaged checkpoint is refused naming the file and the fault", "[con
   MPI_Barrier(MPI_COMM_WORLD);
   {
     auto                 problem = mu_of_i_chute();
-    TimeSteppingSettings ts;
+    TimeSteppingParameters ts;
     ts.initial_time_step = 2e-3;
     TimeStepper<2> stepper(*problem, ts);
     stepper.start_from_rest();
@@ -409,7 +409,7 @@ TEST_CASE("Taylor-Green vortex: the convective term carries the exact pressure",
   const double k = 2 * M_PI, rho = 1.0, nu = 0.01, U = 1.0, t_end = 0.5;
   ViscosityLawMaterial<2>::Parameters p;
   p.bulk_density = rho; // gravity zero
-  StokesSettings s = testing::tight_settings();
+  StokesParameters s = testing::tight_settings();
   auto           u0 = [&](const dealii::Point<2> &x) {
     return dealii::Tensor<1, 2>({U * std::sin(k * x[0]) * std::cos(k * x[1]), -U * std::cos(k * x[0]) * std::sin(k * x[1])});
   };
@@ -419,7 +419,7 @@ TEST_CASE("Taylor-Green vortex: the convective term carries the exact pressure",
                                parse_boundary_conditions("0: periodic, 1: periodic, 2: periodic, 3: periodic", 2),
                                std::make_shared<ViscosityLawMaterial<2>>(std::make_shared<rheology::Newtonian>(nu * rho), p),
                                s);
-      TimeSteppingSettings ts;
+      TimeSteppingParameters ts;
       ts.inertia           = inertia;
       ts.adaptive          = false;
       ts.initial_time_step = 0.025;

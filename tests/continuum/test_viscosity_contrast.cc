@@ -74,7 +74,7 @@ namespace
   void check_both_orders(double force, double wall_velocity, const std::string &top)
   {
     const auto bcs = parse_boundary_conditions("0: periodic, 1: periodic, 2: no slip, 3: " + top, 2);
-    StokesSettings settings        = testing::tight_settings();
+    StokesParameters settings        = testing::tight_settings();
     settings.max_linear_iterations = 2000;
     for (const std::array<double, 2> eta : {std::array<double, 2>{{1e6, 1.0}}, std::array<double, 2>{{1.0, 1e6}}})
       {

@@ -34,14 +34,14 @@ namespace granular::dem::testing
       Domain box;
       box.lo = Vector3::Zero();
       box.hi = Vector3(Lx, Ly, 0.05);
-      DemSettings set;
+      DemSystemOptions set;
       set.gravity = Vector3(0, 0, -g);
       return DemSystem(box, {Material{rho, 5e7, 0.3, 0.5, 0.3}}, SpringCoefficients{},
                        {"hertz/material", "hertz/liggghts", "none", "coulomb"}, set);
     }
-    GasMeanFieldSettings gas(double U) const
+    GasMeanFieldOptions gas(double U) const
     {
-      GasMeanFieldSettings s;
+      GasMeanFieldOptions s;
       s.superficial_velocity = U;
       s.lo                   = Vector3::Zero();
       s.hi                   = Vector3(Lx, Ly, H_grid);

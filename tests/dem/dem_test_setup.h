@@ -16,9 +16,9 @@ namespace granular::dem::testing
     return d;
   }
 
-  inline DemSettings quiet_settings(double fraction)
+  inline DemSystemOptions quiet_settings(double fraction)
   {
-    DemSettings s;
+    DemSystemOptions s;
     s.gravity            = Vector3::Zero();
     s.time_step_fraction = fraction;
     return s;

@@ -62,7 +62,7 @@ TEST_CASE("layer_count, box walls and a layered insertion without overlaps", "[d
       box.lo       = Vector3(0, 0, dim == 2 ? -0.01 : 0);
       box.hi       = Vector3(0.02, dim == 2 ? 0.05 : 0.012, dim == 2 ? 0.01 : 0.05);
       box.periodic = {{false, dim == 3, false}};
-      DemSettings set;
+      DemSystemOptions set;
       set.dimension = dim;
       set.disks     = dim == 2;
       set.gravity   = dim == 2 ? Vector3(0, -9.81, 0) : Vector3(0, 0, -9.81);

@@ -34,7 +34,7 @@ namespace
     Domain d;
     d.hi       = Vector3(0.04, 0.04, 0.08);
     d.periodic = {{true, true, false}};
-    DemSettings set;
+    DemSystemOptions set;
     set.threads = 2;
     DemSystem sys(d, {Material{}}, SpringCoefficients{}, {}, set);
     if (!with_particles)
@@ -131,7 +131,7 @@ TEST_CASE("A restarted run continues bit for bit", "[dem][checkpoint]")
 TEST_CASE("A restarted Lees-Edwards run continues bit for bit", "[dem][checkpoint][lees-edwards]")
 {
   auto make = [] {
-    DemSettings set;
+    DemSystemOptions set;
     set.gravity      = Vector3::Zero();
     set.lees_edwards = true;
     set.shear_rate   = 100.0;
@@ -195,8 +195,8 @@ TEST_CASE("Truncated, corrupt or incompatible checkpoints are InputErrors naming
       CHECK(target.time() == 0.0);
     }
   // A system with another contact law or body shape cannot take it.
-  DemSystem other(sys.domain(), {Material{}}, SpringCoefficients{}, lsd(), DemSettings{});
+  DemSystem other(sys.domain(), {Material{}}, SpringCoefficients{}, lsd(), DemSystemOptions{});
   CHECK_THROWS_AS(other.load_checkpoint(good), granular::InputError);
-  DemSystem two_species(sys.domain(), {Material{}, Material{}}, SpringCoefficients{}, {}, DemSettings{});
+  DemSystem two_species(sys.domain(), {Material{}, Material{}}, SpringCoefficients{}, {}, DemSystemOptions{});
   CHECK_THROWS_AS(two_species.load_checkpoint(good), granular::InputError);
 }

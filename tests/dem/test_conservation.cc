@@ -21,7 +21,7 @@ namespace
     // dt = t_c/200 (t_c at 1 m/s for Hertz, of the spring for Hooke): velocity
     // Verlet's energy error is O(dt^2) per contact, and 1e-6 over the ~1e4
     // contacts of the run needs about that (measured: t_c/50 gives 6e-6 for Hertz).
-    DemSettings set = quiet_settings(0.005);
+    DemSystemOptions set = quiet_settings(0.005);
     set.threads     = 2;
     DemSystem sys(periodic_box(0.045, true), {mat, mat}, SpringCoefficients{},
                   {normal, "none", "none", "coulomb"}, set);
@@ -66,7 +66,7 @@ TEST_CASE("Trajectories are identical on 1 and 2 threads", "[dem][threads]")
     Material a, b;
     b.density     = 6000; // second species: heavy (thesis fingering bed)
     b.restitution = 0.3;
-    DemSettings set;
+    DemSystemOptions set;
     set.threads            = threads;
     set.time_step_fraction = 0.08; // coarse (t_c/12) so that the bed settles within 4000 steps
     DemSystem sys(periodic_box(0.04, false), {a, b}, SpringCoefficients{},

@@ -18,9 +18,9 @@ namespace
 {
   constexpr double g = 9.81, r = 2.5e-3, rho = 2500, thickness = 5e-3;
 
-  DemSettings plane_settings(bool disks)
+  DemSystemOptions plane_settings(bool disks)
   {
-    DemSettings s;
+    DemSystemOptions s;
     s.dimension      = 2;
     s.disks          = disks;
     s.disk_thickness = thickness;
@@ -37,7 +37,7 @@ TEST_CASE("Disks have the mass and inertia of a solid disk of thickness t", "[de
   CHECK(sys.particles().mass[0] == Approx(m).epsilon(1e-15));
   CHECK(sys.particles().inertia(0) == Approx(0.5 * m * r * r).epsilon(1e-15));
   // Disks need the plane; a thickness must be positive.
-  DemSettings bad = plane_settings(true);
+  DemSystemOptions bad = plane_settings(true);
   bad.dimension   = 3;
   CHECK_THROWS_AS(DemSystem(open_box(0.1), {Material{}}, SpringCoefficients{}, lsd(), bad),
                   granular::InputError);
@@ -55,7 +55,7 @@ TEST_CASE("Two-disk LSD collision: restitution and contact time with the disk ma
       mat.restitution = e;
       SpringCoefficients springs;
       springs.k_n = 1e4;
-      DemSettings set = plane_settings(true);
+      DemSystemOptions set = plane_settings(true);
       set.time_step_fraction = 0.0025; // 400 steps per contact, as the sphere test
       DemSystem sys(open_box(0.1), {mat}, springs, lsd(), set);
       const double v = 0.5;
@@ -96,7 +96,7 @@ namespace
     s.k_n     = 1e5;
     s.k_t     = 2.0 / 7.0 * s.k_n;
     s.gamma_t = std::sqrt(s.k_t); // critical tangential damping for m* = m (as the 3D test)
-    DemSettings set = plane_settings(disks);
+    DemSystemOptions set = plane_settings(disks);
     set.gravity     = g * Vector3(std::sin(theta), -std::cos(theta), 0);
     DemSystem sys(d, {mat}, s, {"hooke", "restitution", "linear_history", "coulomb"}, set);
     PlaneWall floor;

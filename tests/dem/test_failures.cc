@@ -81,7 +81,7 @@ TEST_CASE("A particle too fast after the opening kick is not moved by the failin
   // neighbours), a slow particle elsewhere in the box moves on.
   for (const unsigned threads : {1u, 2u})
     {
-      DemSettings set = quiet_settings(0.02);
+      DemSystemOptions set = quiet_settings(0.02);
       set.threads     = threads;
       DemSystem sys(open_box(1.0), {Material{}}, SpringCoefficients{}, {}, set);
       const Vector3 x_fast(-0.2, 0, 0), x_slow(0.2, 0, 0);

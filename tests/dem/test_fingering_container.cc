@@ -99,7 +99,7 @@ TEST_CASE("start_vibration starts at the next whole period", "[dem][fingering_co
 TEST_CASE("bulk_solid_fraction: the cells below 80 % of the bed, 0.6 without any", "[dem][fingering_container]")
 {
   FingeringContainer   c = build_fingering_container(small_box(), disks());
-  GasMeanFieldSettings gs;
+  GasMeanFieldOptions gs;
   gs.cell_size = 4e-3;
   gs.lo        = c.lo, gs.hi = c.hi;
   gs.hi[1]     = 0.05;

@@ -28,7 +28,7 @@ namespace
     box.lo       = Vector3(0.0, 0.0, -d);
     box.hi       = Vector3(n_x * a, n_y * row, d);
     box.periodic = {{true, true, false}};
-    DemSettings set;
+    DemSystemOptions set;
     set.threads   = threads;
     set.dimension = 2;
     set.disks     = true;

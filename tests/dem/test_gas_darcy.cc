@@ -15,7 +15,7 @@ using granular::dem::testing::CubicBed;
 
 namespace
 {
-  GasMeanFieldSettings darcy(GasMeanFieldSettings s)
+  GasMeanFieldOptions darcy(GasMeanFieldOptions s)
   {
     s.flow = GasFlow::darcy;
     return s;

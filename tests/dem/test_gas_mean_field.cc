@@ -112,7 +112,7 @@ TEST_CASE("mean-field gas: a settled bed of disks is carried above U_mf and not 
   Domain       box;
   box.lo = Vector3(0, 0, -0.01);
   box.hi = Vector3(width, 0.1, 0.01);
-  DemSettings set;
+  DemSystemOptions set;
   set.dimension          = 2;
   set.disks              = true;
   set.disk_thickness     = t;
@@ -138,7 +138,7 @@ TEST_CASE("mean-field gas: a settled bed of disks is carried above U_mf and not 
     REQUIRE(settle(sys, o).settled);
     return sys;
   };
-  GasMeanFieldSettings s;
+  GasMeanFieldOptions s;
   s.lo        = Vector3(0, 0, 0);
   s.hi        = Vector3(width, 0.06, 0);
   s.cell_size = 5e-3;

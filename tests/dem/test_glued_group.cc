@@ -81,7 +81,7 @@ TEST_CASE("The load servo holds a glued plate at the target force", "[dem][glued
   const double r = 2.5e-3, F = 1.0;
   SpringCoefficients s;
   s.k_n = 1e5;
-  DemSettings set;
+  DemSystemOptions set;
   set.gravity  = Vector3::Zero();
   set.rotation = false;
   DemSystem sys(periodic_xy_box(0.02), {Material{}}, s, {"hooke", "restitution", "none", "coulomb"}, set);

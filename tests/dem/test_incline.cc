@@ -41,7 +41,7 @@ namespace
     s.k_n     = c.k_n;
     s.k_t     = 2.0 / 7.0 * c.k_n;  // Table 2.1
     s.gamma_t = std::sqrt(s.k_t);   // critical tangential damping for m* = m: no overshoot
-    DemSettings set;
+    DemSystemOptions set;
     set.gravity  = g * Vector3(std::sin(theta), 0, -std::cos(theta));
     set.rotation = c.rotation;      // time step automatic: 1/50 of the contact time
     DemSystem sys(d, {mat}, s, {"hooke", "restitution", "linear_history", "coulomb"}, set);

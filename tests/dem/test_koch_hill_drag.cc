@@ -58,7 +58,7 @@ TEST_CASE("A sphere falling through still gas reaches the Koch-Hill terminal vel
   flow.gas            = air;
   flow.solid_fraction = phi;
 
-  DemSettings set;
+  DemSystemOptions set;
   set.gravity   = Vector3(0, 0, -g);
   set.time_step = 4e-6; // τ/1000
   Domain dom    = granular::dem::testing::open_box(1e3);

@@ -31,9 +31,9 @@ namespace
     return d;
   }
 
-  DemSettings sheared_settings(double shear_rate)
+  DemSystemOptions sheared_settings(double shear_rate)
   {
-    DemSettings s;
+    DemSystemOptions s;
     s.gravity      = Vector3::Zero();
     s.lees_edwards = true;
     s.shear_rate   = shear_rate;
@@ -44,7 +44,7 @@ namespace
 TEST_CASE("A particle crossing a sheared face jumps by -+Delta in x and -+U in v_x", "[dem][lees-edwards]")
 {
   const double L = 0.03, rate = 50.0, U = rate * L, dt = 1e-4; // U = 1.5 m/s, U dt = 0.15 mm
-  DemSettings  set = sheared_settings(rate);
+  DemSystemOptions  set = sheared_settings(rate);
   set.time_step    = dt;
   set.max_speed    = 1e3; // the crossings below pile up ±U on v_x
   DemSystem sys(sheared_box(L), {Material{}}, SpringCoefficients{}, {}, set);
@@ -85,11 +85,11 @@ TEST_CASE("Lees-Edwards needs periodic shear and gradient directions", "[dem][le
   d.periodic[2] = false;
   CHECK_THROWS_AS(DemSystem(d, {Material{}}, SpringCoefficients{}, {}, sheared_settings(1.0)),
                   granular::InputError);
-  DemSettings same = sheared_settings(1.0);
+  DemSystemOptions same = sheared_settings(1.0);
   same.gradient_direction = 0;
   CHECK_THROWS_AS(DemSystem(sheared_box(0.03), {Material{}}, SpringCoefficients{}, {}, same),
                   granular::InputError);
-  DemSystem plain(sheared_box(0.03), {Material{}}, SpringCoefficients{}, {}, DemSettings{});
+  DemSystem plain(sheared_box(0.03), {Material{}}, SpringCoefficients{}, {}, DemSystemOptions{});
   CHECK_THROWS_AS(plain.set_shear_rate(1.0), granular::InputError);
 }
 

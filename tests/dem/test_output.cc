@@ -39,7 +39,7 @@ namespace
   {
     Domain d = open_box(0.1);
     d.periodic = {{true, true, false}};
-    DemSystem sys(d, {Material{}, Material{}}, SpringCoefficients{}, {}, DemSettings{});
+    DemSystem sys(d, {Material{}, Material{}}, SpringCoefficients{}, {}, DemSystemOptions{});
     PlaneWall floor;
     floor.point = Vector3(0, 0, -0.01);
     sys.add_wall(floor);
@@ -159,7 +159,7 @@ TEST_CASE("LAMMPS data files are read, and a bad line is named", "[dem][output]"
   Domain box;
   box.lo = d.lo;
   box.hi = d.hi;
-  DemSystem sys(box, {Material{}}, SpringCoefficients{}, {}, DemSettings{});
+  DemSystem sys(box, {Material{}}, SpringCoefficients{}, {}, DemSystemOptions{});
   add_particles(sys, d);
   CHECK(sys.particles().radius[1] == 0.002);
   CHECK(sys.particles().v[1].y() == 0.2);

@@ -22,7 +22,7 @@ namespace
     box.lo       = Vector3(0, 0, -0.01);
     box.hi       = Vector3(L, L, 0.2);
     box.periodic = {{true, true, false}};
-    DemSettings set;
+    DemSystemOptions set;
     return DemSystem(box, {Material{}}, SpringCoefficients{}, {}, set);
   }
 } // namespace

@@ -44,7 +44,7 @@ TEST_CASE("build_shear_cell places two walls and a lattice between them", "[dem]
   size.diameter = 1e-3;
   SpringCoefficients k;
   k.k_n = 2e4;
-  DemSettings settings; // default gravity
+  DemSystemOptions settings; // default gravity
   std::mt19937_64 rng(3);
   const ShearCellGeometry g{4, 5, 6, 0.2};
   const ShearCell cell = build_shear_cell(g, {m}, size, k, testing::lsd(), settings, 1.0, rng);

@@ -14,7 +14,7 @@ TEST_CASE("A 2D frictional gas stays in its plane and conserves momentum", "[dem
   d.lo       = Vector3(0, 0, -0.01);
   d.hi       = Vector3(0.06, 0.06, 0.01);
   d.periodic = {{true, true, false}};
-  DemSettings set;
+  DemSystemOptions set;
   set.dimension = 2;
   set.gravity   = Vector3::Zero();
   set.threads   = 2;

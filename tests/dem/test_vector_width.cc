@@ -7,7 +7,7 @@
 // (GRANULAR_DEM_NATIVE_BUILD defined, no -march: SSE2 only). On a machine
 // with AVX-512 it checks that path against the baseline, on one with AVX2
 // that one, on 1 and 2 threads. The prefetch of the pairs' particles
-// (DemSettings::prefetch) must not change a bit either.
+// (DemSystemOptions::prefetch) must not change a bit either.
 //
 // If the arithmetic of the contact law or the integrator is changed on
 // purpose, the expected hash changes: record the new one with a baseline
@@ -33,14 +33,14 @@ namespace
   /// frictional wall, periodic in x and y, random velocities and spins,
   /// falling under gravity: 8000 steps of the reference model of
   /// bench/dem_throughput.cc (Hertz, Mindlin, Coulomb, e = 0.88).
-  DemSystem falling_bed(unsigned threads, DemSettings::Prefetch prefetch = DemSettings::Prefetch::automatic)
+  DemSystem falling_bed(unsigned threads, DemSystemOptions::Prefetch prefetch = DemSystemOptions::Prefetch::automatic)
   {
     const double d = 5e-3, a = d + 1e-4, L = 10 * a;
     Domain       box;
     box.lo       = Vector3::Zero();
     box.hi       = Vector3(L, L, 0.1);
     box.periodic = {{true, true, false}};
-    DemSettings set;
+    DemSystemOptions set;
     set.time_step = 1e-5;
     set.skin      = 1e-3;
     set.threads   = threads;
@@ -79,7 +79,7 @@ TEST_CASE("The wide-vector force pass gives the baseline build's bits", "[dem][t
 
 TEST_CASE("Prefetching the pairs' particles changes no bit", "[dem][threads]")
 {
-  using Prefetch = DemSettings::Prefetch;
+  using Prefetch = DemSystemOptions::Prefetch;
   // The bed is far below the automatic threshold: no prefetch unless asked.
   CHECK_FALSE(falling_bed(1).prefetching());
   for (const unsigned threads : {1u, 2u})

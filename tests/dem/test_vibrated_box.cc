@@ -28,7 +28,7 @@ namespace
     s.k_n = 1e5;
     s.k_t = 2.0 / 7.0 * s.k_n;
     return DemSystem(d, std::vector<Material>(n_species, mat), s, {"hooke", "restitution", "linear_history", "coulomb"},
-                     DemSettings{});
+                     DemSystemOptions{});
   }
 } // namespace
 
@@ -155,7 +155,7 @@ namespace
     mat.density = 2240, mat.restitution = 0.88, mat.friction = 0.5;
     SpringCoefficients c;
     c.k_n = 1e4, c.k_t = 2.0 / 7.0 * c.k_n;
-    DemSettings set;
+    DemSystemOptions set;
     set.time_step_fraction = 0.1, set.skin = 7e-4;
     DemSystem sys(dom, {mat, mat}, c, {"hooke", "restitution", "linear_history", "coulomb"}, set);
     add_side_vibrated_box(sys, Vector3::Zero(), Vector3(L, L, H), {A, SideVibration::frequency_for(A, gamma, 9.81)}, 1);

@@ -67,7 +67,7 @@ namespace
       d.periodic = {{false, true, false}};
       SpringCoefficients springs;
       springs.k_n = k;
-      DemSystem sys(d, {Material{rho, 5e7, 0.3, e, 0.5}}, springs, lsd(), DemSettings{});
+      DemSystem sys(d, {Material{rho, 5e7, 0.3, e, 0.5}}, springs, lsd(), DemSystemOptions{});
       PlaneWall floor, lid, side;
       lid.point   = Vector3(0, 0, 0.05);
       lid.normal  = -Vector3::UnitZ();
@@ -207,7 +207,7 @@ TEST_CASE("The container motion survives a checkpoint; bad motions are InputErro
   CHECK_THROWS_AS(a.set_wall_motion(WallMotion::sinusoidal(1e-3, NAN)), granular::InputError);
   CHECK_THROWS_AS(a.set_wall_motion(WallMotion::sinusoidal(1e-3, 10, Vector3::Zero())),
                   granular::InputError);
-  DemSettings two_d;
+  DemSystemOptions two_d;
   two_d.dimension = 2;
   two_d.gravity   = Vector3(0, -g, 0);
   Domain d;

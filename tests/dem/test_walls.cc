@@ -21,7 +21,7 @@ TEST_CASE("A belt wall drags a resting sphere at mu g until it co-moves", "[dem]
   s.k_n     = k_n;
   s.k_t     = 2.0 / 7.0 * k_n;
   s.gamma_t = std::sqrt(s.k_t); // critical damping: no stick-slip ringing at the end
-  DemSettings set;
+  DemSystemOptions set;
   set.rotation = false;
   DemSystem sys(d, {mat}, s, {"hooke", "restitution", "linear_history", "coulomb"}, set);
   PlaneWall belt;
@@ -60,7 +60,7 @@ TEST_CASE("A vibrated wall moves as A sin(2 pi f t) with the matching velocity",
   d.lo       = Vector3(0, 0, -0.01);
   d.hi       = Vector3(0.02, 0.02, 0.05);
   d.periodic = {{true, true, false}};
-  DemSystem sys(d, {Material{}}, SpringCoefficients{}, {}, DemSettings{});
+  DemSystem sys(d, {Material{}}, SpringCoefficients{}, {}, DemSystemOptions{});
   sys.add_wall(w);
   sys.add_particle(0, 2.5e-3, Vector3(0.01, 0.01, 2.5e-3), w.wall_velocity(0.0));
   double worst = 0;
@@ -89,7 +89,7 @@ TEST_CASE("Tangential history survives neighbour-list rebuilds", "[dem][history]
   s.k_n     = 1e5;
   s.k_t     = 2.0 / 7.0 * s.k_n;
   s.gamma_t = std::sqrt(s.k_t);
-  DemSettings set;
+  DemSystemOptions set;
   set.rotation = false;
   DemSystem sys(d, {Material{}}, s, {"hooke", "restitution", "linear_history", "coulomb"}, set);
   sys.add_fixed_particle(0, r, Vector3::Zero());

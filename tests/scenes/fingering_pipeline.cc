@@ -126,7 +126,7 @@ TEST_CASE("fingering analysis: a particle set and a continuum field give the sam
       points.add(t, p.spectrum);
       p2p_p.push_back(interface_amplitude(p.profile));
     }
-  FingeringOptions o;
+  FingeringFitParameters o;
   o.minimum_wavelength = 8 * d;
   const FingeringAnalysis fc = analyse_fingering(continuum, p2p_c, o), fp = analyse_fingering(points, p2p_p, o);
   INFO("continuum: " << fc.why_not << " linear to " << fc.linear_regime_end << " s; particles: " << fp.why_not

@@ -20,7 +20,7 @@
 
 namespace granular::analysis
 {
-  struct FingeringOptions
+  struct FingeringFitParameters
   {
     /// [s] samples before this time are not fitted (a start-up transient).
     double fit_start_time = 0;
@@ -72,7 +72,7 @@ namespace granular::analysis
    * error: why_not says so and no fit is valid.
    */
   FingeringAnalysis analyse_fingering(const InterfaceHistory &history, const std::vector<double> &peak_to_peak,
-                                      const FingeringOptions &options);
+                                      const FingeringFitParameters &options);
 
   /// Vertex of the parabola through (k_i, n_i), i = 0, 1, 2 (k increasing,
   /// n_1 the largest), clipped to [k_0, k_2].

@@ -24,10 +24,10 @@ namespace granular
   void declare_fingering_fit_parameters(dealii::ParameterHandler &prm);
   /// Reads them back from the current subsection. Minimum wavelength 0
   /// stays 0: the scene puts in its own resolution limit.
-  analysis::FingeringOptions parse_fingering_fit_parameters(dealii::ParameterHandler &prm);
+  analysis::FingeringFitParameters parse_fingering_fit_parameters(dealii::ParameterHandler &prm);
 
   /// What subsection "Yield criterion" holds.
-  struct YieldCriterionSettings
+  struct YieldCriterionParameters
   {
     /// μ_s > 0 of τ_y = μ_s P; empty for 'law': the heavy medium's μ(I)
     /// μ_s where the scene has one, else the thesis' 0.38.
@@ -43,7 +43,7 @@ namespace granular
   void declare_yield_criterion_parameters(dealii::ParameterHandler &prm);
   /// Reads it back; InputError naming the entry for a Static friction that
   /// is neither 'law' nor a number > 0.
-  YieldCriterionSettings parse_yield_criterion_parameters(dealii::ParameterHandler &prm);
+  YieldCriterionParameters parse_yield_criterion_parameters(dealii::ParameterHandler &prm);
 } // namespace granular
 
 #endif

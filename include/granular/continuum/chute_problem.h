@@ -74,7 +74,7 @@ namespace granular::continuum
   std::unique_ptr<StokesProblem<2>> make_chute_problem(MPI_Comm                                      comm,
                                                        const ChuteSetup                             &setup,
                                                        std::shared_ptr<const rheology::ViscosityLaw> law,
-                                                       const StokesSettings                         &settings);
+                                                       const StokesParameters                         &settings);
 } // namespace granular::continuum
 
 #endif

@@ -25,7 +25,7 @@
 
 namespace granular::continuum
 {
-  struct ChuteStartupSettings
+  struct ChuteStartupOptions
   {
     continuum::ChuteGeometry geometry;
     double        grain_density      = 2450.0; ///< ρ_p [kg/m^3]
@@ -45,10 +45,10 @@ namespace granular::continuum
   {
   public:
     /// Starts from rest, u = 0. The law must outlive this object.
-    ChuteStartup1D(const rheology::ViscosityLaw &law, const ChuteStartupSettings &settings);
+    ChuteStartup1D(const rheology::ViscosityLaw &law, const ChuteStartupOptions &settings);
     /// Starts from the given nodal velocities (size n_cells + 1, u[0] = 0).
     ChuteStartup1D(const rheology::ViscosityLaw &law,
-                   const ChuteStartupSettings &settings,
+                   const ChuteStartupOptions &settings,
                    const std::vector<double>  &initial_velocity);
     ~ChuteStartup1D();
     ChuteStartup1D(const ChuteStartup1D &)            = delete;
@@ -68,7 +68,7 @@ namespace granular::continuum
     void start(const std::vector<double> &initial_velocity);
 
     const rheology::ViscosityLaw &law;
-    ChuteStartupSettings       settings;
+    ChuteStartupOptions       settings;
     std::vector<double>        z;
     std::unique_ptr<Integrator> integrator;
   };

@@ -25,7 +25,7 @@
 #include <granular/continuum/boundary_conditions.h>
 #include <granular/continuum/box_geometry.h>
 #include <granular/continuum/material_model.h>
-#include <granular/continuum/stokes_settings.h>
+#include <granular/continuum/stokes_parameters.h>
 #include <granular/io/csv.h>
 
 #include <mpi.h>
@@ -79,7 +79,7 @@ namespace granular::continuum
                   const BoxGeometry                       &geometry,
                   const BoundaryConditions                &boundary_conditions,
                   std::shared_ptr<const MaterialModel<dim>> material,
-                  const StokesSettings                    &settings);
+                  const StokesParameters                    &settings);
     ~StokesProblem();
 
     /// setup_system() then solve(). Throws NumericalFailure if a stage

@@ -17,7 +17,7 @@
  *
  * fully implicit: η, the body force and the convective term are taken at
  * t^{n+1}; each step is one nonlinear solve (the problem's Newton or Picard
- * iteration at the final regularisation, see StokesSettings), started from
+ * iteration at the final regularisation, see StokesParameters), started from
  * the linear extrapolation u^n + ω (u^n − u^{n−1}). The problem's assembly
  * gets the mass coefficient α/Δt and the history (β u^n − γ u^{n−1})/Δt
  * through its TransientTerms (src/continuum/stokes_data.h).
@@ -42,7 +42,7 @@
  */
 
 #include <granular/continuum/stokes_problem.h>
-#include <granular/continuum/time_stepping_settings.h>
+#include <granular/continuum/time_stepping_parameters.h>
 
 #include <filesystem>
 #include <map>
@@ -72,7 +72,7 @@ namespace granular::continuum
   {
   public:
     /// The problem must outlive the stepper. Throws InputError for bad settings.
-    TimeStepper(StokesProblem<dim> &problem, const TimeSteppingSettings &settings);
+    TimeStepper(StokesProblem<dim> &problem, const TimeSteppingParameters &settings);
     ~TimeStepper();
 
     /// Starts at t = 0 from rest (u = boundary data, p = 0; the first step

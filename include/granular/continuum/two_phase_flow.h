@@ -29,9 +29,9 @@
 #include <granular/continuum/darcy_gas.h>
 #include <granular/continuum/box_geometry.h>
 #include <granular/continuum/material_model.h>
-#include <granular/continuum/stokes_settings.h>
+#include <granular/continuum/stokes_parameters.h>
 #include <granular/continuum/time_stepper.h>
-#include <granular/continuum/time_stepping_settings.h>
+#include <granular/continuum/time_stepping_parameters.h>
 
 #include <mpi.h>
 
@@ -44,7 +44,7 @@
 
 namespace granular::continuum
 {
-  struct TwoPhaseSettings
+  struct TwoPhaseOptions
   {
     /// Phase-field stabilisation and solver (phase_field.h).
     double entropy_beta           = 0.052;
@@ -60,8 +60,8 @@ namespace granular::continuum
 
     /// Throws InputError naming the entry if a value is out of range (the
     /// quasi-static steps take CFL number, Initial and Maximum time step
-    /// from the TimeSteppingSettings, whose CFL number must then be > 0).
-    void validate(const TimeSteppingSettings &stepping) const;
+    /// from the TimeSteppingParameters, whose CFL number must then be > 0).
+    void validate(const TimeSteppingParameters &stepping) const;
   };
 
   /// What one step of the two-phase flow did and where it left the phases.
@@ -91,9 +91,9 @@ namespace granular::continuum
                  BoxGeometry                               geometry,
                  const BoundaryConditions                 &boundary_conditions,
                  std::shared_ptr<const MaterialModel<dim>> material,
-                 const StokesSettings                     &stokes,
-                 const TimeSteppingSettings               &stepping,
-                 const TwoPhaseSettings                   &settings);
+                 const StokesParameters                     &stokes,
+                 const TimeSteppingParameters               &stepping,
+                 const TwoPhaseOptions                   &settings);
     ~TwoPhaseFlow();
 
     /// Builds the mesh, refines it (Maximum − Minimum level times) around

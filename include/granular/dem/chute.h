@@ -56,7 +56,7 @@ namespace granular::dem
    */
   Chute build_chute(const ChuteGeometry &geometry, const std::vector<Material> &species,
                     const SpeciesSize &bed_size, const SpringCoefficients &springs,
-                    const ContactModelKeywords &model, const DemSettings &settings,
+                    const ContactModelKeywords &model, const DemSystemOptions &settings,
                     std::mt19937_64 &rng, double extra_height = 0.0);
 
   /// Mass-weighted mean velocity along x [m/s] and kinetic energy per unit

@@ -23,7 +23,7 @@
 
 namespace granular::dem
 {
-  /// Lees–Edwards state (see the file comment). Set through DemSettings; the
+  /// Lees–Edwards state (see the file comment). Set through DemSystemOptions; the
   /// offset advances with the time step (DemSystem::drift).
   struct LeesEdwards
   {

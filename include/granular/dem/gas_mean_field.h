@@ -80,7 +80,7 @@ namespace granular::dem
   /// How the gas crosses the bed: straight up each column, or by a Darcy pressure solve.
   using fluidization::GasFlow;
 
-  struct GasMeanFieldSettings
+  struct GasMeanFieldOptions
   {
     GasProperties gas;
     double        superficial_velocity = 0.0;  ///< U [m/s] upward, relative to the floor
@@ -104,7 +104,7 @@ namespace granular::dem
     /// Reads the system's dimension, up axis, disk thickness, gravity and
     /// species densities. InputError for U < 0 or non-finite, a cell size
     /// ≤ 0, or a container with hi ≤ lo.
-    GasMeanField(const DemSystem &system, const GasMeanFieldSettings &settings);
+    GasMeanField(const DemSystem &system, const GasMeanFieldOptions &settings);
 
     /// Bins the current particles of `system` (container offset included)
     /// and solves the column pressures.
@@ -139,7 +139,7 @@ namespace granular::dem
     unsigned darcy_iterations() const { return picard; }
     /// [Pa] pressure at the centre of cell (i, j, k).
     double pressure(std::size_t i, std::size_t j, std::size_t k) const { return p[index(i, j, k)]; }
-    const GasMeanFieldSettings &settings() const { return s; }
+    const GasMeanFieldOptions &settings() const { return s; }
 
   private:
     std::size_t index(std::size_t i, std::size_t j, std::size_t k) const { return (k * n_depth + j) * n_h + i; }
@@ -158,7 +158,7 @@ namespace granular::dem
     /// Flow `darcy`: p, ∇p and u_f of every cell (gas_darcy.cc).
     void        solve_darcy(const ParticleSet &particles, const std::vector<Stencil> &stencils, double v_box);
 
-    GasMeanFieldSettings s;
+    GasMeanFieldOptions s;
     int                  dimension = 3, up = 2, axis_h = 0, axis_d = 1;
     double               thickness = 0; ///< disk thickness in 2D
     std::vector<double>  density;       ///< per species

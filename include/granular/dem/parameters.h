@@ -31,7 +31,7 @@ namespace granular::dem
     SpringCoefficients       springs;
     std::vector<Material>    species{Material{}};
     std::vector<SpeciesSize> sizes{SpeciesSize{}};
-    DemSettings              settings;
+    DemSystemOptions              settings;
 
     static void declare_parameters(dealii::ParameterHandler &prm);
     /// Reads subsection "DEM"; inconsistent values are an InputError naming the entry.

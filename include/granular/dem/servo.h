@@ -20,7 +20,7 @@
 
 namespace granular::dem
 {
-  struct ServoSettings
+  struct ServoOptions
   {
     double target_force = 0.0; ///< [N] F_target (> 0 pushes the wall inwards)
     double mass         = 0.0; ///< [kg] M, > 0
@@ -34,14 +34,14 @@ namespace granular::dem
   {
   public:
     /// InputError unless mass > 0, damping >= 0 and target finite.
-    explicit LoadServo(const ServoSettings &settings);
+    explicit LoadServo(const ServoOptions &settings);
     /// Advances the wall velocity by dt [s] given the measured contact
     /// force [N]; returns the new velocity [m/s] (outwards positive).
     double update(double contact_force, double dt);
     double velocity() const { return v; }
 
   private:
-    ServoSettings s;
+    ServoOptions s;
     double        v = 0.0;
   };
 } // namespace granular::dem

@@ -53,7 +53,7 @@ namespace granular::dem
    */
   ShearCell build_shear_cell(const ShearCellGeometry &geometry, const std::vector<Material> &species,
                              const SpeciesSize &size, const SpringCoefficients &springs,
-                             const ContactModelKeywords &model, const DemSettings &settings, double speed,
+                             const ContactModelKeywords &model, const DemSystemOptions &settings, double speed,
                              std::mt19937_64 &rng);
 
   /**

@@ -33,7 +33,7 @@
 
 namespace granular::dem
 {
-  struct DemSettings
+  struct DemSystemOptions
   {
     double   time_step = 0.0;               ///< [s]; 0 = automatic
     double   time_step_fraction = 0.02;     ///< dt = fraction · shortest contact time
@@ -72,8 +72,8 @@ namespace granular::dem
     Prefetch prefetch = Prefetch::automatic;
   };
 
-  /// DemSettings::Prefetch of its parameter name: auto, on or off (else InputError).
-  DemSettings::Prefetch prefetch_from_name(const std::string &name);
+  /// DemSystemOptions::Prefetch of its parameter name: auto, on or off (else InputError).
+  DemSystemOptions::Prefetch prefetch_from_name(const std::string &name);
 
   /// Force [N] on particle i at time t (e.g. gas drag). Called concurrently
   /// from several threads: it must not modify shared state, nor read the
@@ -100,7 +100,7 @@ namespace granular::dem
   public:
     DemSystem(const Domain &domain, std::vector<Material> species,
               const SpringCoefficients &springs, const ContactModelKeywords &model,
-              const DemSettings &settings = {});
+              const DemSystemOptions &settings = {});
     ~DemSystem();
     DemSystem(DemSystem &&) noexcept;
     DemSystem &operator=(DemSystem &&) noexcept;
@@ -183,9 +183,9 @@ namespace granular::dem
     /// frictionless walls against a frictional bed. μ ≥ 0 and finite.
     void                         set_pair_friction(int a, int b, double mu);
     const std::vector<Material> &species() const { return materials; }
-    const DemSettings           &settings() const { return config; }
+    const DemSystemOptions           &settings() const { return config; }
     std::size_t                  n_neighbor_builds() const { return neighbors.n_builds; }
-    /// Whether the last force evaluation prefetched (DemSettings::prefetch).
+    /// Whether the last force evaluation prefetched (DemSystemOptions::prefetch).
     bool                         prefetching() const { return prefetch_j; }
     /// Above this estimate of the bytes a step streams (particles and
     /// pairs), Prefetch::automatic prefetches: twice the 32 MiB last-level
@@ -294,7 +294,7 @@ namespace granular::dem
     std::vector<Material>         materials;
     int                           n_species;
     ContactModel                  model;
-    DemSettings                   config;
+    DemSystemOptions                   config;
     std::vector<PairCoefficients> coefficients;
     ParticleSet                   p;
     std::vector<PlaneWall>        wall_list;
@@ -369,7 +369,7 @@ namespace granular::dem
     double                    half_kick    = 0.0; ///< of the force evaluation in progress
     double                    kick_limit   = 0.0; ///< its speed limit
     double                    spring_dt    = 0.0; ///< of the force evaluation in progress
-    bool                      prefetch_j   = false; ///< DemSettings::prefetch, decided for this bed
+    bool                      prefetch_j   = false; ///< DemSystemOptions::prefetch, decided for this bed
   };
 } // namespace granular::dem
 

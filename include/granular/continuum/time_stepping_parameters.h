@@ -41,7 +41,7 @@ namespace granular::continuum
     bdf2  ///< variable-step BDF2, started by one BDF1 step
   };
 
-  struct TimeSteppingSettings
+  struct TimeSteppingParameters
   {
     TimeScheme   scheme             = TimeScheme::bdf2;
     bool         inertia            = true;

@@ -35,7 +35,7 @@ namespace granular::continuum
     newton  ///< full Jacobian from the law's derivatives + backtracking
   };
 
-  struct StokesSettings
+  struct StokesParameters
   {
     NonlinearSolver nonlinear_solver = NonlinearSolver::newton;
     /// Stop when ‖R‖ ≤ tol ‖R(initial guess)‖ (l2 norm of the residual).

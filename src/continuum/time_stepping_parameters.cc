@@ -1,5 +1,5 @@
 // Parameters of the transient solver (subsection "Time stepping").
-#include <granular/continuum/time_stepping_settings.h>
+#include <granular/continuum/time_stepping_parameters.h>
 #include <granular/core/errors.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -17,7 +17,7 @@ namespace granular::continuum
     return scheme == TimeScheme::bdf2 ? "bdf2" : "bdf1";
   }
 
-  void TimeSteppingSettings::declare_parameters(dealii::ParameterHandler &prm)
+  void TimeSteppingParameters::declare_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Time stepping");
     prm.declare_entry("Scheme", "bdf2", dealii::Patterns::Selection("bdf2|bdf1"),
@@ -50,7 +50,7 @@ namespace granular::continuum
     prm.leave_subsection();
   }
 
-  void TimeSteppingSettings::parse_parameters(dealii::ParameterHandler &prm)
+  void TimeSteppingParameters::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Time stepping");
     scheme              = prm.get("Scheme") == "bdf2" ? TimeScheme::bdf2 : TimeScheme::bdf1;
@@ -68,7 +68,7 @@ namespace granular::continuum
     validate();
   }
 
-  void TimeSteppingSettings::validate() const
+  void TimeSteppingParameters::validate() const
   {
     auto require = [](bool ok, const std::string &entry, const std::string &range) {
       if (!ok)

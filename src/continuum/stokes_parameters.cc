@@ -1,5 +1,5 @@
 // Parameters of the nonlinear Stokes solve (subsection "Stokes solver").
-#include <granular/continuum/stokes_settings.h>
+#include <granular/continuum/stokes_parameters.h>
 #include <granular/core/errors.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -14,7 +14,7 @@ namespace granular::continuum
     return solver == NonlinearSolver::newton ? "newton" : "picard";
   }
 
-  void StokesSettings::declare_parameters(dealii::ParameterHandler &prm)
+  void StokesParameters::declare_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Stokes solver");
     prm.declare_entry("Nonlinear solver", "newton", dealii::Patterns::Selection("newton|picard"),
@@ -54,7 +54,7 @@ namespace granular::continuum
     prm.leave_subsection();
   }
 
-  void StokesSettings::parse_parameters(dealii::ParameterHandler &prm)
+  void StokesParameters::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Stokes solver");
     nonlinear_solver = prm.get("Nonlinear solver") == "newton" ? NonlinearSolver::newton : NonlinearSolver::picard;
@@ -72,7 +72,7 @@ namespace granular::continuum
     validate();
   }
 
-  void StokesSettings::validate() const
+  void StokesParameters::validate() const
   {
     auto require = [](bool ok, const std::string &entry, const std::string &range) {
       if (!ok)
