@@ -68,7 +68,22 @@ namespace granular
       std::vector<double> reference_k, reference_n, reference_error;
       std::vector<std::string> reference_labels;
 
-      void resolve_viscosity(io::Json &summary);
+      /// The boxes of the finite-box curves: with the gas (as configured),
+      /// in creeping flow, and without the gas (no drag, no vibration).
+      struct Boxes
+      {
+        LayeredProblem with_gas, creeping, bare;
+        bool           gas      = false; ///< drag or vibration configured
+        bool           darcy_ok = false; ///< every drag > 0: the Darcy limit exists
+      };
+
+      void   resolve_viscosity(io::Json &summary);
+      double characteristic_mode(io::Json &summary) const; ///< returns K_c
+      void   yield_figures(io::Json &summary, double lambda_c);
+      Boxes  boxes() const;
+      void   box_figures(RunContext &ctx, io::Json &summary, const Boxes &b, double K_c) const;
+      io::Table dispersion_table(const Boxes &b) const;
+      void   write_plot(RunContext &ctx, const io::Table &table, const Boxes &b) const;
     };
 
     Wall wall_from(const std::string &name) { return name == "free-slip" ? Wall::free_slip : Wall::no_slip; }
@@ -294,7 +309,26 @@ namespace granular
     {
       io::Json &summary = ctx.summary();
       resolve_viscosity(summary);
+      const double K_c      = characteristic_mode(summary);
+      const double lambda_c = wavelength(K_c);
+      yield_figures(summary, lambda_c);
+      const Boxes b = boxes();
+      box_figures(ctx, summary, b, K_c);
+      const io::Table table = dispersion_table(b);
+      if (!ctx.is_root())
+        return;
+      table.write_csv(ctx.path("dispersion.csv"));
+      write_plot(ctx, table, b);
+      ctx.log() << "  k_c = " << 1e-3 / lambda_c << " 1/mm (lambda_c = " << lambda_c * 1e3
+                << " mm), n(k_c) = " << growth_rate_closed_form(media, K_c) << " 1/s, eta = " << media.eta_H
+                << " Pa s, g = " << media.g << " m/s^2\n"
+                << "  plot: " << ctx.path("dispersion.png").string() << "\n";
+    }
 
+    /// The closed-form figures of the semi-infinite layers at the
+    /// characteristic mode (Eq. 6.12's or the exact fastest of Eq. 6.8).
+    double DispersionScene::characteristic_mode(io::Json &summary) const
+    {
       const FastestMode exact_fastest = fastest_mode_closed_form(media);
       const double      K_c = characteristic == CharacteristicMode::simplified
                                 ? characteristic_wavenumber_simplified(media)
@@ -314,7 +348,13 @@ namespace granular
       summary["exact_fastest_k_per_mm"]    = 1e-3 / wavelength(exact_fastest.K);
       summary["exact_fastest_n_per_s"]     = exact_fastest.n;
       summary["colafigli_eta_at_n_c_Pa_s"] = ColafigliCorrelation{}.viscosity(n_c, media.phi);
+      return K_c;
+    }
 
+    /// The critical interface pressure at the characteristic wavelength,
+    /// and Y with the prediction when the interface pressure is given.
+    void DispersionScene::yield_figures(io::Json &summary, const double lambda_c)
+    {
       yield.rho_H = media.rho_H;
       yield.rho_L = media.rho_L;
       yield.phi = media.phi;
@@ -326,34 +366,46 @@ namespace granular
           summary["yield_parameter_Y"]   = yield_parameter(yield, interface_pressure);
           summary["fingering_predicted"] = fingering_predicted(yield, interface_pressure);
         }
+    }
 
-      LayeredProblem box{media, heavy_layer, light_layer, Inertia::included};
-      LayeredProblem box_creeping = box;
-      box_creeping.inertia        = Inertia::creeping_flow;
+    DispersionScene::Boxes DispersionScene::boxes() const
+    {
+      Boxes b;
+      b.with_gas          = LayeredProblem{media, heavy_layer, light_layer, Inertia::included};
+      b.creeping          = b.with_gas;
+      b.creeping.inertia  = Inertia::creeping_flow;
+      b.bare              = b.with_gas;
+      b.bare.heavy.drag = b.bare.light.drag = 0;
+      b.bare.heavy.vertical_drag = b.bare.light.vertical_drag = std::nullopt;
+      b.gas      = has_drag() || vibration.amplitude > 0;
+      b.darcy_ok = heavy_layer.drag > 0 && light_layer.drag > 0 && heavy_layer.vertical_drag.value_or(1) > 0 &&
+                   light_layer.vertical_drag.value_or(1) > 0;
+      return b;
+    }
+
+    /// The finite box's rate at K_c and, with the gas' drag and the
+    /// vibration, its own fastest mode (the closed-form figures know neither).
+    void DispersionScene::box_figures(RunContext &ctx, io::Json &summary, const Boxes &b, const double K_c) const
+    {
       if (finite_box)
-        summary["n_finite_box_at_k_c_per_s"] = box_rate(box, K_c);
-      // The box with the gas' drag and the vibration: its own fastest mode
-      // (the closed-form figures above know neither).
-      LayeredProblem box_bare = box;
-      box_bare.heavy.drag = box_bare.light.drag = 0;
-      box_bare.heavy.vertical_drag = box_bare.light.vertical_drag = std::nullopt;
-      const bool with_gas = has_drag() || vibration.amplitude > 0;
-      const bool darcy_ok = heavy_layer.drag > 0 && light_layer.drag > 0 &&
-                            heavy_layer.vertical_drag.value_or(1) > 0 && light_layer.vertical_drag.value_or(1) > 0;
-      if (with_gas)
-        {
-          const MaximumResult fastest = maximise_log([&](double K) { return box_rate(box, K); },
-                                                     2 * M_PI * k_min * 1e3, 2 * M_PI * k_max * 1e3, 1e-8);
-          summary["box_k_c_per_mm"]    = 1e-3 / wavelength(fastest.argmax);
-          summary["box_lambda_c_mm"]   = wavelength(fastest.argmax) * 1e3;
-          summary["box_n_c_per_s"]     = fastest.value;
-          summary["box_vibrated"]      = vibration.amplitude > 0;
-          summary["drag_heavy_per_m3_s"] = heavy_layer.drag;
-          summary["drag_light_per_m3_s"] = light_layer.drag;
-          ctx.log() << "  finite box with the gas: lambda_c = " << wavelength(fastest.argmax) * 1e3
-                    << " mm, n(k_c) = " << fastest.value << " 1/s\n";
-        }
+        summary["n_finite_box_at_k_c_per_s"] = box_rate(b.with_gas, K_c);
+      if (!b.gas)
+        return;
+      const MaximumResult fastest = maximise_log([&](double K) { return box_rate(b.with_gas, K); },
+                                                 2 * M_PI * k_min * 1e3, 2 * M_PI * k_max * 1e3, 1e-8);
+      summary["box_k_c_per_mm"]      = 1e-3 / wavelength(fastest.argmax);
+      summary["box_lambda_c_mm"]     = wavelength(fastest.argmax) * 1e3;
+      summary["box_n_c_per_s"]       = fastest.value;
+      summary["box_vibrated"]        = vibration.amplitude > 0;
+      summary["drag_heavy_per_m3_s"] = heavy_layer.drag;
+      summary["drag_light_per_m3_s"] = light_layer.drag;
+      ctx.log() << "  finite box with the gas: lambda_c = " << wavelength(fastest.argmax) * 1e3
+                << " mm, n(k_c) = " << fastest.value << " 1/s\n";
+    }
 
+    /// n(k) of every model on the log-spaced wavenumbers.
+    io::Table DispersionScene::dispersion_table(const Boxes &b) const
+    {
       // n(k) of every model. Columns: the thesis' k = 1/lambda in 1/mm, then K.
       std::vector<std::string> columns = {"k_per_mm", "K_per_m", "n_eq6_8_per_s",
                                           "n_interface_system_per_s", "n_eq6_10_per_s",
@@ -363,9 +415,9 @@ namespace granular
           columns.push_back("n_finite_box_per_s");
           columns.push_back("n_finite_box_creeping_per_s");
         }
-      if (with_gas)
+      if (b.gas)
         columns.push_back("n_finite_box_without_gas_per_s"); // no drag, no vibration
-      if (darcy_ok)
+      if (b.darcy_ok)
         columns.push_back("n_darcy_per_s");
       io::Table table(columns);
       const bool creeping_ok = media.eta_H > 0 && media.eta_L > 0;
@@ -379,19 +431,21 @@ namespace granular
                                      growth_rate_creeping(media, K)};
           if (finite_box)
             {
-              row.push_back(box_rate(box, K));
-              row.push_back(creeping_ok || has_drag() ? growth_rate_layered(box_creeping, K) : NAN);
+              row.push_back(box_rate(b.with_gas, K));
+              row.push_back(creeping_ok || has_drag() ? growth_rate_layered(b.creeping, K) : NAN);
             }
-          if (with_gas)
-            row.push_back(growth_rate_layered(box_bare, K));
-          if (darcy_ok)
-            row.push_back(growth_rate_darcy(box, K));
+          if (b.gas)
+            row.push_back(growth_rate_layered(b.bare, K));
+          if (b.darcy_ok)
+            row.push_back(growth_rate_darcy(b.with_gas, K));
           table.add_row(row);
         }
-      if (!ctx.is_root())
-        return;
-      table.write_csv(ctx.path("dispersion.csv"));
+      return table;
+    }
 
+    void DispersionScene::write_plot(RunContext &ctx, const io::Table &table, const Boxes &b) const
+    {
+      const bool with_gas = b.gas, darcy_ok = b.darcy_ok;
       io::Plot plot("Granular RT dispersion relation (eta = " + std::to_string(media.eta_H).substr(0, 5) +
                       " Pa s, g = " + std::to_string(media.g).substr(0, 5) + " m/s^2)",
                     "k = 1/lambda [1/mm]", "growth rate n [1/s]");
@@ -420,10 +474,6 @@ namespace granular
       plot.log_x().y_range(0, 1.3 * n_top);
       plot.write_png(ctx.path("dispersion.png"));
 
-      ctx.log() << "  k_c = " << 1e-3 / lambda_c << " 1/mm (lambda_c = " << lambda_c * 1e3
-                << " mm), n(k_c) = " << n_c << " 1/s, eta = " << media.eta_H
-                << " Pa s, g = " << media.g << " m/s^2\n"
-                << "  plot: " << ctx.path("dispersion.png").string() << "\n";
     }
   } // namespace
 
