@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <cctype>
 #include <sstream>
@@ -300,14 +301,19 @@ namespace granular
         const auto b = message.find_first_not_of("0123456789", a + line_tag.size());
         if (b == a + line_tag.size() || b == std::string::npos || message.compare(b, file_tag.size(), file_tag) != 0)
           return message;
-        const int n = std::atoi(message.c_str() + a + line_tag.size());
-        auto      s = segments.rbegin();
-        while (s != segments.rend() && s->first > n)
-          ++s;
-        if (s == segments.rend())
+        const int      n = std::atoi(message.c_str() + a + line_tag.size());
+        const Segment *s = segment_of(n);
+        if (!s)
           return message;
         return message.substr(0, a) + line_tag + std::to_string(s->line + (n - s->first)) + "> of file <" +
                s->file.string() + message.substr(b + file_tag.size());
+      }
+
+      // The file that line n of the text came from (empty if none).
+      fs::path file_of_line(int n) const
+      {
+        const Segment *s = segment_of(n);
+        return s ? s->file : fs::path();
       }
 
     private:
@@ -318,6 +324,13 @@ namespace granular
         fs::path file;
         int      line;
       };
+      const Segment *segment_of(int n) const
+      {
+        auto s = segments.rbegin();
+        while (s != segments.rend() && s->first > n)
+          ++s;
+        return s == segments.rend() ? nullptr : &*s;
+      }
       std::vector<Segment> segments;
       int                  n_lines = 0;
     };
@@ -482,6 +495,53 @@ namespace granular
     return scene;
   }
 
+  namespace
+  {
+    /// Directory of the last parameter file parsed (for input_file_path).
+    std::filesystem::path &parameter_file_directory()
+    {
+      static std::filesystem::path dir;
+      return dir;
+    }
+
+    /// The file whose `set` line gave each entry ("Section/Entry") its
+    /// value in the last parameter file parsed, included files resolved;
+    /// an entry set on the command line is not in it.
+    std::map<std::string, fs::path> &entry_source_files()
+    {
+      static std::map<std::string, fs::path> files;
+      return files;
+    }
+
+    /// Fills entry_source_files() from the expanded text (the last `set` wins).
+    void record_entry_sources(const ExpandedText &expanded)
+    {
+      auto &files = entry_source_files();
+      files.clear();
+      std::vector<std::string> sections;
+      for (const auto &l : logical_lines(physical_lines(expanded.text)))
+        if (starts_with_word(l.text, "subsection"))
+          sections.push_back(trim(l.text.substr(10)));
+        else if (l.text == "end" && !sections.empty())
+          sections.pop_back();
+        else if (starts_with_word(l.text, "set") && l.text.find('=') != std::string::npos)
+          {
+            std::string key;
+            for (const auto &section : sections)
+              key += section + "/";
+            files[key + trim(l.text.substr(3, l.text.find('=') - 3))] = expanded.file_of_line(l.first);
+          }
+    }
+
+    std::string joined(const std::vector<std::string> &parts)
+    {
+      std::string out;
+      for (const auto &p : parts)
+        out += (out.empty() ? "" : "/") + p;
+      return out;
+    }
+  } // namespace
+
   void apply_override(ParameterHandler &prm, const std::string &assignment)
   {
     const Assignment  a       = parse_assignment(assignment);
@@ -495,6 +555,9 @@ namespace granular
             ++entered;
           }
         prm.get(a.entry); // throws if undeclared
+        std::vector<std::string> key = a.sections;
+        key.push_back(a.entry);
+        entry_source_files().erase(joined(key)); // from the command line now
         const std::string target = alias_target(prm, a);
         if (!target.empty())
           std::cerr << "granular: warning: " << shown << ": '" << a.entry
@@ -514,27 +577,22 @@ namespace granular
     check_parameter_values(prm, shown);
   }
 
-  namespace
-  {
-    /// Directory of the last parameter file parsed (for input_file_path).
-    std::filesystem::path &parameter_file_directory()
-    {
-      static std::filesystem::path dir;
-      return dir;
-    }
-  } // namespace
 
   std::filesystem::path input_file_path(const std::string &value, const std::string &entry)
   {
+    // A relative path is read from the directory of the file that set the
+    // entry (an included file's own), else the top-level file's.
+    const auto                  source = entry_source_files().find(entry);
+    const std::filesystem::path dir    = source != entry_source_files().end() && !source->second.empty() ?
+                                           fs::absolute(source->second).parent_path() :
+                                           parameter_file_directory();
     const std::filesystem::path given(value);
     std::filesystem::path       found = given;
-    if (given.is_relative() && !parameter_file_directory().empty() &&
-        std::filesystem::exists(parameter_file_directory() / given))
-      found = parameter_file_directory() / given;
+    if (given.is_relative() && !dir.empty() && std::filesystem::exists(dir / given))
+      found = dir / given;
     if (!std::filesystem::is_regular_file(found))
-      throw InputError(entry + ": file '" + value + "' not found (relative paths are taken from the parameter "
-                       "file's directory '" + parameter_file_directory().string() + "', then from the working "
-                       "directory)");
+      throw InputError(entry + ": file '" + value + "' not found (relative paths are taken from the directory '" +
+                       dir.string() + "' of the parameter file that sets it, then from the working directory)");
     return found;
   }
 
@@ -548,6 +606,7 @@ namespace granular
     int                   n_includes = 0;
     ExpandedText          expanded;
     expand_includes(file, text, false, chain, n_includes, expanded);
+    record_entry_sources(expanded);
     try
       {
         std::istringstream in(expanded.text);
@@ -668,10 +727,13 @@ namespace granular
          [&](const std::vector<std::string> &path, const EntryInfo &e) {
            auto entry = path;
            entry.push_back(e.name);
-           std::string name;
-           for (const auto &p : entry)
-             name += (name.empty() ? "" : "/") + p;
-           const std::string where = source + ": " + name + " = '" + value_for_message(e.value) + "': ";
+           const std::string name   = joined(entry);
+           const auto        origin = entry_source_files().find(name);
+           // A value set in an included file is named with that file.
+           const std::string where = (origin != entry_source_files().end() && !origin->second.empty() ?
+                                        origin->second.string() :
+                                        source) +
+                                     ": " + name + " = '" + value_for_message(e.value) + "': ";
            // deal.II does not check a value with '{' against the pattern
            // (its syntax for parameter loops, which granular does not use).
            if (e.value.find('{') != std::string::npos)

@@ -157,6 +157,57 @@ TEST_CASE("A relative include is taken from the directory of the file that holds
   CHECK(fs::current_path() == cwd);
 }
 
+TEST_CASE("A file an entry names is found next to the included file that sets it; --set falls back to the top level")
+{
+  // main.prm includes media/solid.prm, which names table.csv: the table next
+  // to the fragment is the one meant, not a decoy next to main.prm.
+  const fs::path dir = fresh_directory("entry-file");
+  put(dir / "main.prm", "set Scene = s\ninclude media/solid.prm\n");
+  put(dir / "media" / "solid.prm", "subsection Media\n  set Label = table.csv\nend\n");
+  put(dir / "media" / "table.csv", "x\n");
+  put(dir / "table.csv", "decoy\n");
+  dealii::ParameterHandler prm;
+  REQUIRE(parse_message(prm, dir / "main.prm").empty());
+  CHECK(input_file_path(media_entry(prm, "Label"), "Media/Label") == dir / "media" / "table.csv");
+
+  // The same value given with --set is the command line's: from the
+  // top-level file's directory.
+  apply_override(prm, "Media/Label=table.csv");
+  CHECK(input_file_path(media_entry(prm, "Label"), "Media/Label") == dir / "table.csv");
+
+  // Without a file next to the fragment the message names that directory.
+  put(dir / "media" / "solid.prm", "subsection Media\n  set Label = missing.csv\nend\n");
+  dealii::ParameterHandler prm_missing;
+  REQUIRE(parse_message(prm_missing, dir / "main.prm").empty());
+  try
+    {
+      input_file_path(media_entry(prm_missing, "Label"), "Media/Label");
+      FAIL("a missing file was accepted");
+    }
+  catch (const InputError &e)
+    {
+      CHECK_THAT(std::string(e.what()), Catch::Contains("Media/Label") && Catch::Contains("missing.csv") &&
+                                          Catch::Contains((dir / "media").string()));
+    }
+}
+
+TEST_CASE("A value refused after parsing names the included file that set it")
+{
+  // 1e-310 passes deal.II's Double(0, 1) and is refused by
+  // check_parameter_values (below the smallest normal double).
+  const fs::path dir = fresh_directory("value-origin");
+  put(dir / "main.prm", "set Scene = s\ninclude media/solid.prm\n");
+  put(dir / "media" / "solid.prm", "subsection Media\n  set Solid fraction = 1e-310\nend\n");
+  dealii::ParameterHandler prm;
+  CHECK_THAT(parse_message(prm, dir / "main.prm"),
+             Catch::StartsWith((dir / "media" / "solid.prm").string() + ": Media/Solid fraction = '1e-310'"));
+  // Set in the top-level file, the top-level file is named.
+  put(dir / "top.prm", "set Scene = s\nsubsection Media\n  set Solid fraction = 1e-310\nend\n");
+  dealii::ParameterHandler prm_top;
+  CHECK_THAT(parse_message(prm_top, dir / "top.prm"),
+             Catch::StartsWith((dir / "top.prm").string() + ": Media/Solid fraction = '1e-310'"));
+}
+
 TEST_CASE("A file included by relative path from a file given by relative path is found")
 {
   const fs::path dir = fresh_directory("relative");

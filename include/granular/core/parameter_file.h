@@ -82,10 +82,12 @@ namespace granular
                             const std::filesystem::path    &file,
                             const std::vector<std::string> &overrides);
 
-  /// The file an entry names (a mesh, a data table): a relative path is
-  /// taken from the directory of the (top-level) parameter file parsed
-  /// last, also when an included file sets the entry, then from the working
-  /// directory. Throws InputError naming `entry` if neither exists.
+  /// The file an entry ("Section/Entry") names (a mesh, a data table): a
+  /// relative path is taken from the directory of the file whose `set` line
+  /// gave the value in the parameter file parsed last (an included file's
+  /// own directory), or of that top-level file for a value from --set or a
+  /// default, then from the working directory. Throws InputError naming
+  /// `entry` if neither exists.
   std::filesystem::path input_file_path(const std::string &value, const std::string &entry);
 
   /// Applies one "Section/Sub/Entry=value" override; throws InputError for
@@ -98,8 +100,9 @@ namespace granular
   /// 1e-310, which Patterns::Double accepts and get_double() cannot
   /// convert) or beyond the largest, in an entry of Double pattern or a
   /// value made of numbers only; and a value with '{' (deal.II skips the
-  /// pattern check for those). Throws InputError naming `source` (the file
-  /// or the override), the entry and its allowed values.
+  /// pattern check for those). Throws InputError naming the included file
+  /// that set the value, else `source` (the file or the override), the
+  /// entry and its allowed values.
   void check_parameter_values(const dealii::ParameterHandler &prm, const std::string &source);
 
   /// The human part of a deal.II exception message ("Additional information"),
