@@ -142,7 +142,7 @@ namespace granular::continuum
     double operator_time              = 0.0;   ///< [s] MaterialInputs::time of the next assembly
     TransientTerms<BlockVector> transient;     ///< off for a steady solve
     /// output_results' .pvd series, by file (stokes_output.cc).
-    mutable std::map<std::string, std::vector<io::PvdFrame>> pvd_frames;
+    mutable std::map<std::string, io::PvdCollection> pvd_series;
     /// The phase (composition) at a cell's points, for a two-phase flow
     /// (two_phase_flow.cc attaches it); empty for a single-phase flow.
     std::function<void(const typename dealii::Triangulation<dim>::cell_iterator &,

@@ -117,13 +117,11 @@ namespace granular::continuum
         // The .pvd lists the frames 0..cycle; ParaView opens it as a series.
         // Frames of a run this object did not write (a resumed run) come
         // from the .pvd already there.
-        const std::filesystem::path pvd    = dir / (base + ".pvd");
-        std::vector<io::PvdFrame>  &frames = d->pvd_frames[pvd.string()];
-        if (frames.empty() && cycle > 0)
-          frames = io::read_pvd(pvd);
-        frames.resize(std::min<std::size_t>(frames.size(), cycle));
-        frames.push_back({time >= 0 ? time : static_cast<double>(cycle), pvtu});
-        io::write_pvd(pvd, frames);
+        const std::filesystem::path pvd = dir / (base + ".pvd");
+        auto series = d->pvd_series.find(pvd.string());
+        if (series == d->pvd_series.end())
+          series = d->pvd_series.emplace(pvd.string(), io::PvdCollection::resume(pvd, cycle)).first;
+        series->second.set(cycle, time >= 0 ? time : static_cast<double>(cycle), pvtu);
       }
   }
 

@@ -14,6 +14,8 @@
 
 #include <sstream>
 
+#include <unistd.h>
+
 namespace granular::continuum
 {
   using namespace dealii;
@@ -78,8 +80,6 @@ namespace granular::continuum
                                           const std::map<std::string, double>      &extra,
                                           const std::map<std::string, std::string> &files) const
   {
-    using BlockVector = typename StokesProblem<dim>::Data::BlockVector;
-    using Vector      = typename PhaseField<dim>::Vector;
     auto                         &P = *d->problem.d;
     const auto                   *S = d->stepper ? d->stepper->d.get() : nullptr;
     std::map<std::string, double> state = {{"time", d->time},
@@ -98,32 +98,93 @@ namespace granular::continuum
       if (!state.emplace(key, value).second)
         throw InternalError("TwoPhaseFlow::save_checkpoint: the extra entry '" + key + "' is the flow's own");
     std::map<std::string, std::string> all = files;
-    std::ostringstream                 frames;
-    frames << std::hexfloat;
-    for (const auto &[t, name] : d->pvd_records)
-      frames << t << " " << name << "\n";
-    if (!all.emplace(frames_file, frames.str()).second)
+    if (!all.emplace(frames_file, d->field_series.to_text()).second)
       throw InternalError("TwoPhaseFlow::save_checkpoint: the file name '" + std::string(frames_file) +
                           "' is the flow's own");
 
-    checkpoint::write(dir, d->comm, [&](const fs::path &fresh) {
-      const std::vector<const BlockVector *> flow = S ? std::vector<const BlockVector *>{&S->current, &S->previous} :
-                                                        std::vector<const BlockVector *>{&P.solution, &P.solution};
-      parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(P.dof_handler);
-      flow_transfer.prepare_for_serialization(flow);
-      parallel::distributed::SolutionTransfer<dim, Vector> phase_transfer(d->phase->dofs());
-      phase_transfer.prepare_for_serialization(
-        std::vector<const Vector *>{&d->phase->current(), &d->phase->previous()});
-      P.triangulation.save((fresh / "mesh").string());
-    }, state, all);
+    checkpoint::write(dir, d->comm, [&](const fs::path &fresh) { d->save_mesh_and_fields(fresh / "mesh"); }, state,
+                      all);
+  }
+
+  template <int dim>
+  void TwoPhaseFlow<dim>::Data::save_mesh_and_fields(const std::filesystem::path &file) const
+  {
+    using BlockVector = typename StokesProblem<dim>::Data::BlockVector;
+    using Vector      = typename PhaseField<dim>::Vector;
+    auto       &P = *problem.d;
+    const auto *S = stepper ? stepper->d.get() : nullptr;
+    const std::vector<const BlockVector *> flow = S ? std::vector<const BlockVector *>{&S->current, &S->previous} :
+                                                      std::vector<const BlockVector *>{&P.solution, &P.solution};
+    parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(P.dof_handler);
+    flow_transfer.prepare_for_serialization(flow);
+    parallel::distributed::SolutionTransfer<dim, Vector> phase_transfer(phase->dofs());
+    phase_transfer.prepare_for_serialization(std::vector<const Vector *>{&phase->current(), &phase->previous()});
+    P.triangulation.save(file.string());
+  }
+
+  template <int dim>
+  void TwoPhaseFlow<dim>::Data::load_mesh_and_fields(const std::filesystem::path &file,
+                                                     const std::function<void()> &check_dofs)
+  {
+    using BlockVector = typename StokesProblem<dim>::Data::BlockVector;
+    using Vector      = typename PhaseField<dim>::Vector;
+    // The coarse mesh as at the start, then p4est restores the refinement.
+    auto &P = *problem.d;
+    P.triangulation.clear();
+    P.make_grid(false);
+    P.triangulation.load(file.string());
+    P.setup_dofs();
+    phase->setup_dofs();
+    check_dofs();
+
+    BlockVector current(P.owned_partitioning, P.comm), previous(P.owned_partitioning, P.comm);
+    parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(P.dof_handler);
+    std::vector<BlockVector *> flow{&current, &previous};
+    flow_transfer.deserialize(flow);
+    const IndexSet owned = phase->dofs().locally_owned_dofs();
+    Vector         c_now(owned, comm), c_old(owned, comm);
+    parallel::distributed::SolutionTransfer<dim, Vector> phase_transfer(phase->dofs());
+    std::vector<Vector *> phase_out{&c_now, &c_old};
+    phase_transfer.deserialize(phase_out);
+    phase->current()  = c_now;
+    phase->previous() = c_old;
+    phase->finish_transfer();
+    connect_phase_to_material();
+    P.solution = current;
+    if (stepper)
+      {
+        auto &S = *stepper->d;
+        S.reinit_vectors();
+        S.current  = current;
+        S.previous = previous;
+      }
+  }
+
+  template <int dim>
+  void TwoPhaseFlow<dim>::Data::rebuild_mesh_in_canonical_order()
+  {
+    if (scratch_directory.empty())
+      return;
+    // One name for all ranks (rank 0's pid), in the hidden ".NAME.tmp.PID"
+    // form that a resumed run removes if a kill left it behind.
+    const long pid = Utilities::MPI::broadcast(comm, long(::getpid()), 0);
+    const fs::path file = scratch_directory / (".mesh-order.tmp." + std::to_string(pid));
+    save_mesh_and_fields(file);
+    load_mesh_and_fields(file, [] {});
+    MPI_Barrier(comm);
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      for (const fs::path &f : {file, fs::path(file.string() + "_fixed.data"), fs::path(file.string() + ".info"),
+                                fs::path(file.string() + "_variable.data")})
+        {
+          std::error_code ignored;
+          fs::remove(f, ignored);
+        }
   }
 
   template <int dim>
   std::map<std::string, double> TwoPhaseFlow<dim>::load_checkpoint(const std::filesystem::path        &dir,
                                                                    std::map<std::string, std::string> *files)
   {
-    using BlockVector = typename StokesProblem<dim>::Data::BlockVector;
-    using Vector      = typename PhaseField<dim>::Vector;
     std::map<std::string, std::string> all;
     fs::path                           from;
     std::map<std::string, double>      state = read_two_phase(dir, all, from);
@@ -131,40 +192,18 @@ namespace granular::continuum
       throw InputError("Resume from checkpoint: " + (from / "state").string() + " was written with Inertia = " +
                        (state.at("inertia") != 0 ? "true" : "false") + ", this run has the other");
 
-    // The coarse mesh as at the start, then p4est restores the refinement.
     auto &P = *d->problem.d;
-    P.triangulation.clear();
-    P.make_grid(false);
-    P.triangulation.load((from / "mesh").string());
-    P.setup_dofs();
-    d->phase->setup_dofs();
-    if (double(P.dof_handler.n_dofs()) != state.at("n_flow_dofs") ||
-        double(d->phase->n_dofs()) != state.at("n_phase_dofs"))
-      throw InputError("Resume from checkpoint: " + (from / "state").string() + " has " +
-                       std::to_string(state.at("n_flow_dofs")) + " + " + std::to_string(state.at("n_phase_dofs")) +
-                       " DoFs, this set-up " + std::to_string(P.dof_handler.n_dofs()) + " + " +
-                       std::to_string(d->phase->n_dofs()) + " (different geometry or refinement)");
-
-    BlockVector current(P.owned_partitioning, P.comm), previous(P.owned_partitioning, P.comm);
-    parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(P.dof_handler);
-    std::vector<BlockVector *> flow{&current, &previous};
-    flow_transfer.deserialize(flow);
-    const IndexSet owned = d->phase->dofs().locally_owned_dofs();
-    Vector         c_now(owned, d->comm), c_old(owned, d->comm);
-    parallel::distributed::SolutionTransfer<dim, Vector> phase_transfer(d->phase->dofs());
-    std::vector<Vector *> phase{&c_now, &c_old};
-    phase_transfer.deserialize(phase);
-    d->phase->current()  = c_now;
-    d->phase->previous() = c_old;
-    d->phase->finish_transfer();
-    d->connect_phase_to_material();
-    P.solution = current;
+    d->load_mesh_and_fields(from / "mesh", [&] {
+      if (double(P.dof_handler.n_dofs()) != state.at("n_flow_dofs") ||
+          double(d->phase->n_dofs()) != state.at("n_phase_dofs"))
+        throw InputError("Resume from checkpoint: " + (from / "state").string() + " has " +
+                         std::to_string(state.at("n_flow_dofs")) + " + " + std::to_string(state.at("n_phase_dofs")) +
+                         " DoFs, this set-up " + std::to_string(P.dof_handler.n_dofs()) + " + " +
+                         std::to_string(d->phase->n_dofs()) + " (different geometry or refinement)");
+    });
     if (d->stepper)
       {
         auto &S = *d->stepper->d;
-        S.reinit_vectors();
-        S.current        = current;
-        S.previous       = previous;
         S.time           = state.at("time");
         S.time_step      = state.at("stepper_time_step");
         S.previous_step  = state.at("stepper_previous_step");
@@ -177,11 +216,7 @@ namespace granular::continuum
     d->next_step     = state.at("next_step");
     d->step_number   = static_cast<unsigned int>(state.at("step_number"));
     d->solved_once   = state.at("solved_once") != 0;
-    d->pvd_records.clear();
-    std::istringstream frames(all.at(frames_file));
-    std::string        t, name;
-    while (frames >> t >> name)
-      d->pvd_records.push_back({std::strtod(t.c_str(), nullptr), name});
+    d->field_series = io::PvdCollection(std::filesystem::path(), io::PvdCollection::from_text(all.at(frames_file)));
     all.erase(frames_file);
     if (files)
       *files = std::move(all);
@@ -191,6 +226,10 @@ namespace granular::continuum
   }
 
 #define GRANULAR_INSTANTIATE(dim)                                                                       \
+  template void TwoPhaseFlow<dim>::Data::save_mesh_and_fields(const std::filesystem::path &) const;      \
+  template void TwoPhaseFlow<dim>::Data::load_mesh_and_fields(const std::filesystem::path &,             \
+                                                              const std::function<void()> &);           \
+  template void TwoPhaseFlow<dim>::Data::rebuild_mesh_in_canonical_order();                             \
   template void TwoPhaseFlow<dim>::save_checkpoint(const std::filesystem::path &,                       \
                                                    const std::map<std::string, double> &,               \
                                                    const std::map<std::string, std::string> &) const;   \

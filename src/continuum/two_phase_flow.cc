@@ -139,7 +139,7 @@ namespace granular::continuum
         d->next_step = d->stepping.initial_time_step;
       }
     d->time = 0, d->previous_step = 0, d->step_number = 0, d->solved_once = false;
-    d->pvd_records.clear();
+    d->field_series = io::PvdCollection(std::filesystem::path());
   }
 
   template <int dim>
@@ -291,6 +291,13 @@ namespace granular::continuum
     d->phase->current()  = c_now;
     d->phase->previous() = c_old;
     d->phase->finish_transfer();
+    d->rebuild_mesh_in_canonical_order();
+  }
+
+  template <int dim>
+  void TwoPhaseFlow<dim>::set_scratch_directory(const std::filesystem::path &dir)
+  {
+    d->scratch_directory = dir;
   }
 
   template <int dim>

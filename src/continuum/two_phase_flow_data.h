@@ -12,6 +12,8 @@
 #include <granular/io/pvd.h>
 
 #include <chrono>
+#include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -60,6 +62,25 @@ namespace granular::continuum
       return n;
     }
 
+    /// The mesh (p4est's save, as `file` plus its data files) with the
+    /// flow's two levels (u^n, u^{n−1}; the quasi-static velocity twice)
+    /// and the phase's c^n, c^{n−1}: the one format of a checkpoint and of
+    /// the reordering below. Collective.
+    void save_mesh_and_fields(const std::filesystem::path &file) const;
+    /// The mesh rebuilt from the coarse mesh and `file`, the DoFs set up and
+    /// the fields of save_mesh_and_fields restored. `check_dofs` runs after
+    /// the DoFs are set up and before the fields are read (it may throw).
+    void load_mesh_and_fields(const std::filesystem::path &file, const std::function<void()> &check_dofs);
+    /// After an adaptation: the mesh written to the scratch directory and
+    /// read back. p4est rebuilds a loaded mesh level by level from the
+    /// coarse cells, while an adapted one keeps its cells in the order its
+    /// history of refining and coarsening left; the order decides the DoF
+    /// numbering, the AMG's aggregates and the order of every sum, so only
+    /// a run whose meshes are all rebuilt this way goes on bit for bit like
+    /// its resume from a checkpoint. No-op without a scratch directory.
+    void rebuild_mesh_in_canonical_order();
+
+    std::filesystem::path              scratch_directory; ///< empty: no reordering
     MPI_Comm                           comm;
     BoxGeometry                        geometry;
     TimeSteppingParameters               stepping;
@@ -76,7 +97,9 @@ namespace granular::continuum
     double       next_step     = 0.0; ///< quasi-static: the step to try next [s]
     unsigned int step_number   = 0;
     bool         solved_once   = false; ///< quasi-static: the first solve continues from zero
-    mutable std::vector<io::PvdFrame> pvd_records; ///< the field frames, by physical time
+    /// The field frames, by physical time; its file is set by the first
+    /// output_results (the series travels in the checkpoint).
+    mutable io::PvdCollection field_series{std::filesystem::path()};
   };
 
 } // namespace granular::continuum

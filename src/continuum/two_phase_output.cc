@@ -179,9 +179,12 @@ namespace granular::continuum
     MPI_Barrier(d->comm);
     const std::string pvtu = data_out.write_vtu_with_pvtu_record(dir.string() + "/", base, cycle, d->comm, 4);
     // The .pvd lists every frame by its physical time (ParaView's time axis).
-    d->pvd_records.push_back({d->time, pvtu});
-    if (Utilities::MPI::this_mpi_process(d->comm) == 0)
-      io::write_pvd(dir / (base + ".pvd"), d->pvd_records);
+    // Every rank keeps the list (the checkpoint saves it); the first writes it.
+    const std::filesystem::path pvd =
+      Utilities::MPI::this_mpi_process(d->comm) == 0 ? dir / (base + ".pvd") : std::filesystem::path();
+    if (d->field_series.path() != pvd)
+      d->field_series = io::PvdCollection(pvd, d->field_series.frames());
+    d->field_series.add(d->time, pvtu);
   }
 
   // Member-wise instantiation: the class itself is instantiated in

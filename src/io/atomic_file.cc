@@ -24,7 +24,7 @@ namespace granular::io
 
   std::size_t remove_stale_temporaries(const std::filesystem::path &dir)
   {
-    static const std::regex temporary_name(R"(\..+\.tmp\.([0-9]+))");
+    static const std::regex temporary_name(R"(\..+\.tmp\.([0-9]+)(_fixed\.data|_variable\.data|\.info)?)");
     std::size_t             removed = 0;
     std::error_code         ignored;
     for (const auto &entry : std::filesystem::directory_iterator(dir, ignored))

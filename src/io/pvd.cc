@@ -2,6 +2,7 @@
 #include <granular/io/atomic_file.h>
 #include <granular/io/pvd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <regex>
@@ -40,9 +41,42 @@ namespace granular::io
     : file(std::move(pvd_file)), list(std::move(frames))
   {}
 
+  PvdCollection PvdCollection::resume(std::filesystem::path pvd_file, std::size_t n_frames)
+  {
+    std::vector<PvdFrame> frames = read_pvd(pvd_file);
+    frames.resize(std::min(frames.size(), n_frames));
+    return PvdCollection(std::move(pvd_file), std::move(frames));
+  }
+
   void PvdCollection::add(double time, const std::string &frame_file)
   {
+    set(list.size(), time, frame_file);
+  }
+
+  void PvdCollection::set(std::size_t index, double time, const std::string &frame_file)
+  {
+    list.resize(std::min(list.size(), index));
     list.push_back({time, frame_file});
-    write_pvd(file, list);
+    if (!file.empty())
+      write_pvd(file, list);
+  }
+
+  std::string PvdCollection::to_text() const
+  {
+    std::ostringstream s;
+    s << std::hexfloat;
+    for (const PvdFrame &f : list)
+      s << f.time << " " << f.file << "\n";
+    return s.str();
+  }
+
+  std::vector<PvdFrame> PvdCollection::from_text(const std::string &text)
+  {
+    std::vector<PvdFrame> frames;
+    std::istringstream    in(text);
+    std::string           t, name;
+    while (in >> t >> name)
+      frames.push_back({std::strtod(t.c_str(), nullptr), name});
+    return frames;
   }
 } // namespace granular::io

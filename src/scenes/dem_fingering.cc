@@ -747,10 +747,7 @@ namespace granular
       n_samples = std::size_t(std::llround(c.end_time / c.output_interval));
       std::filesystem::create_directories(ctx.path("snapshots"));
       // A resumed run continues the series up to its checkpoint's snapshots.
-      std::vector<io::PvdFrame> frames =
-        c.resume ? io::read_pvd(ctx.path("dem-fingering.pvd")) : std::vector<io::PvdFrame>{};
-      frames.resize(std::min(frames.size(), std::size_t(state.n_snap)));
-      pvd.emplace(ctx.path("dem-fingering.pvd"), frames);
+      pvd.emplace(io::PvdCollection::resume(ctx.path("dem-fingering.pvd"), c.resume ? state.n_snap : 0));
       if (c.resume)
         return;
       const cg::Snapshot first = calibration::dem_snapshot(sys());

@@ -252,6 +252,9 @@ namespace granular
                                         setup.stokes, setup.stepping, setup.two_phase);
       if (setup.darcy_gas())
         flow.enable_darcy_gas(setup.darcy_gas_parameters());
+      // Adapted meshes rebuilt in the order a resume rebuilds them in: a
+      // resumed run then goes on bit for bit as the uninterrupted one.
+      flow.set_scratch_directory(ctx.output_dir());
       Record      r;
       Progression p;
       start_or_resume(ctx, flow, r, p);

@@ -5,6 +5,7 @@ usage: check_run.py --exit N [--absent DIR] [--stderr TEXT] [--stdout TEXT]
                     [--figure DIR KEY VALUE RELTOL]... [--below DIR KEY BOUND]...
                     [--above DIR KEY BOUND]... [--same DIR_A DIR_B KEY RELTOL]...
                     [--ratio DIR KEY_A KEY_B LOW HIGH]... [--status DIR STATUS] [--file DIR NAME]...
+                    [--same-csv DIR_A DIR_B NAME EXCEPT_COLUMNS]...
                     [--parameter DIR SECTION/ENTRY VALUE]...
                     [--once TEXT] [--stderr-below BYTES] -- COMMAND...
 
@@ -14,7 +15,10 @@ DIR/summary.json has key_figures[KEY] within RELTOL of VALUE, that files
 exist, that key_figures[KEY_A] / key_figures[KEY_B] lies in [LOW, HIGH],
 that DIR/summary.json records parameter SECTION/ENTRY as VALUE (None: not at all),
 that two runs' key_figures[KEY] agree within RELTOL (--same: a
-resumed run against the uninterrupted one, two ranks against one), and that
+resumed run against the uninterrupted one, two ranks against one), that
+two runs wrote the CSV file NAME with the same rows, character for
+character, in every column but the comma-separated EXCEPT_COLUMNS (--same-csv:
+a resume that must be bit for bit the uninterrupted run; wall times differ), and that
 TEXT is printed exactly once (MPI runs print on rank 0), and that stderr
 is shorter than BYTES (a refused value of megabytes is not printed back).
 A check that needs DIR/summary.json fails with a message naming it when
@@ -27,6 +31,30 @@ from mpi_start import run_retrying_mpi_start
 
 class MissingSummary(Exception):
     """DIR/summary.json is absent, unreadable or lacks a section: a failed check, not a crash."""
+
+
+def compare_csv(path_a, path_b, ignored):
+    """Failures (none: the same) of two CSV files compared as text, row by
+    row, in every column but `ignored`; the first differing row is named."""
+    rows = []
+    for path in (path_a, path_b):
+        try:
+            with open(path) as f:
+                rows.append([line.rstrip("\n").split(",") for line in f])
+        except OSError as e:
+            return [f"cannot read {path}: {e}"]
+    a, b = rows
+    if not a or a[0] != b[0]:
+        return [f"{path_a} and {path_b} have different headers"]
+    keep = [j for j, name in enumerate(a[0]) if name not in ignored]
+    if len(a) != len(b):
+        return [f"{path_a} has {len(a) - 1} rows, {path_b} {len(b) - 1}"]
+    for n, (ra, rb) in enumerate(zip(a[1:], b[1:]), start=1):
+        differ = [a[0][j] for j in keep if ra[j] != rb[j]]
+        if differ:
+            return [f"row {n} of {path_a} and {path_b} differs in {', '.join(differ)}"]
+    print(f"  {os.path.basename(path_a)}: {len(a) - 1} rows the same in {len(keep)} columns")
+    return []
 
 
 def load_summary(d, section):
@@ -106,6 +134,9 @@ def main(argv):
                     failures.append(f"{key}: {got[0]} ({a}) and {got[1]} ({b}) differ by more than {tol} relative")
                 else:
                     print(f"  {key}: {got[0]} and {got[1]} agree within {tol}")
+            elif o == "--same-csv":
+                a, b, name, ignored = opts[i + 1:i + 5]; i += 5
+                failures += compare_csv(os.path.join(a, name), os.path.join(b, name), set(ignored.split(",")))
             elif o == "--ratio":
                 d, key_a, key_b, low, high = opts[i + 1:i + 6]; i += 6
                 figures = load_summary(d, "key_figures")

@@ -206,6 +206,23 @@ granular_e2e(rayleigh_taylor_restart
   --stdout "removed 1 temporary file(s) of the interrupted run"
   -- sh -c "${rt_restart_cmd} --output '${work}/rayleigh_taylor_uninterrupted' > /dev/null && ${rt_restart_cmd} --set 'Time stepping/End time=0.3' --output '${work}/rayleigh_taylor_restart' > /dev/null && dead=$(sh -c 'echo $$') && touch '${work}/rayleigh_taylor_restart/.interface.csv.tmp.'$dead && ${rt_restart_cmd} --set 'Time stepping/Resume from checkpoint=true' --output '${work}/rayleigh_taylor_restart' && test ! -e '${work}/rayleigh_taylor_restart/.interface.csv.tmp.'$dead")
 
+# Resume after kill -9 = uninterrupted, bit for bit, on an adapted mesh of
+# the main job (mu(I) media, a mesh coarsened and refined every 5 steps): the
+# statistics (but the wall times), the interface, the spectrum and the last
+# fields (but the writer's date line) are the same characters. Before the
+# adapted meshes were rebuilt in the order a load rebuilds them, the first
+# step after the resume differed at 1e-8 in v_rms (the AMG's aggregates
+# follow the DoF numbering, which followed the cells' history).
+set(rt_main_short "'${granular}' '${params}/rayleigh-taylor.prm' --set 'Time stepping/End time=0.6' --set 'Time stepping/Checkpoint interval=5' --set 'Rayleigh-Taylor/Field output interval=0.6'")
+set(rt_killed ${work}/rayleigh_taylor_resume_after_kill)
+set(rt_whole ${work}/rayleigh_taylor_resume_after_kill_uninterrupted)
+granular_e2e(rayleigh_taylor_resume_after_kill_bit_exact
+  --exit 0 --stdout "resumed from the checkpoint at t = "
+  --same-csv ${rt_whole} ${rt_killed} statistics.csv wall_time_s
+  --same-csv ${rt_whole} ${rt_killed} interface.csv none
+  --same-csv ${rt_whole} ${rt_killed} spectrum.csv none
+  -- sh -c "rm -rf '${rt_whole}' '${rt_killed}' && ${rt_main_short} --output '${rt_whole}' > /dev/null && '${GRANULAR_PYTHON}' '${CMAKE_CURRENT_SOURCE_DIR}/probe/interrupt.py' --signal KILL --after 0 --dir '${rt_killed}' --file statistics.csv --lines 13 -- ${rt_main_short} --output '${rt_killed}' > /dev/null && test -f '${rt_killed}/checkpoint/manifest' && ${rt_main_short} --set 'Time stepping/Resume from checkpoint=true' --output '${rt_killed}' && last=$(ls '${rt_whole}' | grep '_[0-9]*[.]0[.]vtu$' | tail -1) && sed 4d '${rt_whole}/'$last > '${rt_killed}/whole.vtu' && sed 4d '${rt_killed}/'$last | cmp - '${rt_killed}/whole.vtu' && echo \"fields $last the same\" && ! ls -a '${rt_killed}' | grep -q mesh-order")
+
 # A resume that would change the result is bad input: exit 2, the entry named.
 granular_e2e(rayleigh_taylor_resume_changed_entry
   --exit 2 --stderr "Heavy medium/Particle density = 6500 (checkpoint: 6000"

@@ -106,6 +106,14 @@ namespace granular::continuum
     /// zero). Call before start() or load_checkpoint().
     void enable_darcy_gas(const DarcyGasParameters &parameters);
 
+    /// Where the flow may keep scratch files (the run's output directory,
+    /// seen by every rank). With one, the mesh is written there and read
+    /// back after each adaptation, so that a run and its resume from a
+    /// checkpoint hold their cells in the same order and go on bit for bit
+    /// alike; without (the default) an adapted mesh keeps the order of its
+    /// history and a resume agrees only to the solvers' tolerances.
+    void set_scratch_directory(const std::filesystem::path &dir);
+
     /// One step not passing t_stop. NumericalFailure on collapse or a
     /// failed solve: the last accepted state stays the current one.
     TwoPhaseStepReport step(double t_stop);

@@ -36,7 +36,9 @@ namespace granular::io
 
   /**
    * Removes the temporary files that writers killed without warning
-   * (kill -9, a node lost) left in `dir`: hidden ".NAME.tmp.PID" files whose
+   * (kill -9, a node lost) left in `dir`: hidden ".NAME.tmp.PID" files (and
+   * the "_fixed.data", "_variable.data" and ".info" files that a mesh saved
+   * under such a name comes with) whose
    * process no longer runs (a live writer's file is left alone). Returns
    * how many were removed. A resumed run calls it before writing.
    */

@@ -11,6 +11,7 @@
  * collection of what it wrote.
  */
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -31,14 +32,34 @@ namespace granular::io
   /// there is no such file. A resumed run continues its series from it.
   std::vector<PvdFrame> read_pvd(const std::filesystem::path &pvd_file);
 
-  /// A growing collection: add() appends a frame and rewrites the file.
+  /**
+   * The one resumable frame list of every series the project writes
+   * (continuum single-phase and two-phase fields, DEM snapshots): add()
+   * appends a frame and rewrites the file. A resumed run continues it
+   * either from the frames its checkpoint recorded (to_text/from_text:
+   * exact hexadecimal times) or, where the checkpoint records only how many
+   * frames it had, from the .pvd on disk cut to that count (resume()):
+   * frames a killed run wrote after its checkpoint are dropped, because the
+   * resumed run writes them again. With an empty path the list is kept and
+   * nothing is written (the ranks of a parallel run but the first).
+   */
   class PvdCollection
   {
   public:
     explicit PvdCollection(std::filesystem::path pvd_file, std::vector<PvdFrame> frames = {});
+    /// The first `n_frames` frames of the .pvd on disk (fewer if it has fewer).
+    static PvdCollection resume(std::filesystem::path pvd_file, std::size_t n_frames);
     /// Records `file` (relative to the .pvd's folder) at `time` [s].
     void add(double time, const std::string &file);
-    const std::vector<PvdFrame> &frames() const { return list; }
+    /// Frame `index` becomes (time, file) and the frames after it go (a
+    /// study that writes cycle by cycle); index = size() appends.
+    void set(std::size_t index, double time, const std::string &file);
+    const std::vector<PvdFrame>     &frames() const { return list; }
+    const std::filesystem::path     &path() const { return file; }
+    std::size_t                      size() const { return list.size(); }
+    /// "time file" per line, times in hexadecimal (read back exactly).
+    std::string                  to_text() const;
+    static std::vector<PvdFrame> from_text(const std::string &text);
 
   private:
     std::filesystem::path file;

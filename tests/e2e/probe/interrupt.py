@@ -2,15 +2,17 @@
 """Start a granular run, send it a signal once it has run for a while, and
 return its exit code (for check_run.py, which then checks it and summary.json).
 
-usage: interrupt.py --signal TERM|INT --after SECONDS --dir DIR [--file NAME] [--within SECONDS]
-                    [--to process|group|ranks|rank] -- COMMAND...
+usage: interrupt.py --signal TERM|INT|KILL --after SECONDS --dir DIR [--file NAME [--lines N]]
+                    [--within SECONDS] [--to process|group|ranks|rank] -- COMMAND...
 
 Waits until DIR exists (the run has passed its input checks and started),
 or with --file until DIR/NAME exists (the run has reached a stage that
-writes it, however loaded the machine), then SECONDS more, sends the
-signal, and waits at most 120 s (or --within SECONDS) for the exit.
-A process killed by the signal (instead of catching it and exiting with
-128 + its number) or one that does not end is reported as failure (exit 1).
+writes it, however loaded the machine; with --lines until it has N
+lines), then SECONDS more, sends the signal, and waits at most 120 s (or
+--within SECONDS) for the exit. A process killed by the signal (instead of
+catching it and exiting with 128 + its number) or one that does not end is
+reported as failure (exit 1); with KILL, which cannot be caught, being
+killed is what is expected (exit 0), as after a lost node or an OOM kill.
 
 --to says whom the signal is sent to: the process started (the default;
 under MPI, mpirun), its process group, as Ctrl-C in a terminal does (the
@@ -72,7 +74,17 @@ def main(argv):
         return 1
     proc = subprocess.Popen(cmd, start_new_session=(to == "group"))
     deadline = time.monotonic() + 300
-    while not os.path.exists(ready) and proc.poll() is None and time.monotonic() < deadline:
+    lines = int(opts.get("--lines", 0))
+
+    def is_ready():
+        if not os.path.exists(ready):
+            return False
+        if lines == 0:
+            return True
+        with open(ready) as f:
+            return sum(1 for _ in f) >= lines
+
+    while not is_ready() and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.05)
     time.sleep(after)
     if proc.poll() is not None:
@@ -90,6 +102,8 @@ def main(argv):
         print(f"interrupt.py: no exit within {within:g} s of the signal", file=sys.stderr)
         return 1
     print(f"interrupt.py: the run exited {time.monotonic() - sent:.2f} s after the signal")
+    if sig == signal.SIGKILL:
+        return 0 if rc == -signal.SIGKILL else 1
     if rc < 0:
         print(f"interrupt.py: killed by signal {-rc}, the signal was not caught", file=sys.stderr)
         return 1
