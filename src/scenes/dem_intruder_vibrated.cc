@@ -11,10 +11,9 @@
 // F_lift = k ⟨z − z_0⟩ + m_I g (Eq. 4.8, 4.13) with its batch-means
 // standard error, and a radical Voronoi tessellation of the packing every
 // Voronoi interval gives the intruder's φ_I = V_I/Ṽ_I, the solid fraction
-// around it and in the bulk (segregation/intruder_voronoi.h), from which
+// around it and in the bulk (segregation/vibrated_box_voronoi.h), from which
 // the models of segregation/buoyancy.h and slow_drag.h are evaluated
 // (docs/theory/segregation.md, "The vibrated-box scene").
-#include <granular/analysis/linear_fit.h>
 #include <granular/calibration/steady_state.h>
 #include <granular/core/errors.h>
 #include <granular/core/progress.h>
@@ -29,9 +28,10 @@
 #include <granular/dem/vibrated_box.h>
 #include <granular/io/csv.h>
 #include <granular/io/plot.h>
+#include <granular/segregation/bed_mobility.h>
 #include <granular/segregation/buoyancy.h>
-#include <granular/segregation/intruder_voronoi.h>
 #include <granular/segregation/slow_drag.h>
+#include <granular/segregation/vibrated_box_voronoi.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -40,7 +40,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
-#include <numeric>
+#include <memory>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -231,6 +231,38 @@ namespace granular
       std::vector<double> phi_I, shell, local, bulk, fill_height;
     };
 
+    /// The state one run's phases share: the system, its records, the
+    /// intruder's spring and the window's samples.
+    struct VibratedRun
+    {
+      VibratedRun(RunContext &ctx, dem::DemSystem &&system, std::size_t spheres)
+        : sys(std::move(system))
+        , n_bed(spheres)
+        , snapshots(ctx.output_dir(), "dem-intruder-vibrated.pvd", ctx.is_root())
+      {}
+      dem::DemSystem      sys;
+      std::size_t         n_bed;
+      dem::ParticleSeries snapshots;
+      double              sample = 0; ///< [s] between two records of the series
+      io::Table           series{{"time_s", "phase", "height_above_anchor_m", "spring_force_N", "x_m", "y_m", "z_m",
+                                  "mean_velocity_m_per_s", "kinetic_energy_J_per_kg", "bed_mean_height_m",
+                                  "bed_msd_horizontal_dp2", "bed_msd_horizontal_centre_dp2",
+                                  "bed_msd_horizontal_wall_dp2", "bed_msd_vertical_dp2", "bed_rise_centre_dp",
+                                  "bed_rise_wall_dp", "intruder_msd_horizontal_dp2"}};
+      io::Table           voronoi{{"time_s", "voronoi_volume_m3", "intruder_solid_fraction", "shell_solid_fraction",
+                                   "local_solid_fraction", "bulk_solid_fraction", "filling_height_m"}};
+      dem::IntruderSpring spring;
+      /// The bed's displacements from the window's start (zero before it).
+      std::optional<dem::BedDisplacement> tracker;
+      Vector3                             x_I0 = Vector3::Zero();
+      std::vector<double>                 extension; ///< [m] the window's spring extensions
+      VoronoiMeans                        vm;
+      double                              t_window0 = 0;
+
+      bool has_intruder() const { return spring.particle < sys.particles().size(); }
+      void snapshot() { snapshots.add(sys.time(), sys.particles()); }
+    };
+
     class DemIntruderVibratedScene : public Scene
     {
     public:
@@ -247,10 +279,22 @@ namespace granular
       double d() const { return dem_prm.sizes[0].diameter; }
       double g() const { return dem_prm.settings.gravity.norm(); }
       dem::DemSystem build(std::mt19937_64 &rng, std::size_t &n_bed) const;
-      void voronoi_frame(const dem::DemSystem &sys, std::size_t i_I, VoronoiMeans &m, io::Table &t) const;
-      void report(RunContext &ctx, dem::DemSystem &sys, const calibration::BatchMeans &ext,
-                  const VoronoiMeans &m, const io::Table &series, double t_window0, double anchor_z) const;
+      // The phases of run(), in order.
+      std::unique_ptr<VibratedRun> setup(RunContext &ctx) const;
+      void fill(RunContext &ctx, VibratedRun &r) const;
+      void make_intruder(RunContext &ctx, VibratedRun &r) const;
+      void relax(RunContext &ctx, VibratedRun &r) const;
+      void run_window(RunContext &ctx, VibratedRun &r) const;
+      void write(RunContext &ctx, VibratedRun &r) const;
+      void report(RunContext &ctx, VibratedRun &r) const;
       void report_mobility(RunContext &ctx, const io::Table &series) const;
+      // Their steps.
+      double record(VibratedRun &r, double phase) const;
+      void   samples(VibratedRun &r, double duration, double phase, const char *what,
+                     std::vector<double> *extensions) const;
+      void   advance(RunContext &ctx, VibratedRun &r, double duration, double phase, const char *what) const;
+      void   voronoi_frame(VibratedRun &r) const;
+      void   plot_spring(RunContext &ctx, const VibratedRun &r, double weight, double classic, double voronoi) const;
     };
 
     void DemIntruderVibratedScene::declare_parameters(ParameterHandler &prm) const
@@ -315,213 +359,208 @@ namespace granular
       return sys;
     }
 
-    /// One tessellation of the packing in the walls' box of now: φ_I, the
-    /// first shell's and the local φ, the bulk φ away from walls, floor and
-    /// surface, and the filling height Σ V / (φ_bulk L_x L_y).
-    void DemIntruderVibratedScene::voronoi_frame(const dem::DemSystem &sys, std::size_t i_I, VoronoiMeans &m,
-                                                 io::Table &t) const
+    /// One tessellation of the packing (segregation/vibrated_box_voronoi.h)
+    /// into the window's means and table.
+    void DemIntruderVibratedScene::voronoi_frame(VibratedRun &r) const
     {
-      const auto  &p = sys.particles();
-      const double D = d(), r_I = p.radius[i_I];
-      std::vector<std::array<double, 3>> centres(p.size());
-      std::vector<double>                radii(p.size());
-      double                             top = 0, solid = 0;
-      for (std::size_t i = 0; i < p.size(); ++i)
-        {
-          centres[i] = {{p.x[i].x(), p.x[i].y(), p.x[i].z()}};
-          radii[i]   = p.radius[i];
-          top        = std::max(top, p.x[i].z() + p.radius[i]);
-          solid += 4.0 / 3.0 * M_PI * std::pow(p.radius[i], 3);
-        }
-      const dem::AxisBox walls = dem::wall_bounds(sys, sys.time(), Vector3::Zero(), Vector3(0, 0, top + D));
-      segregation::VoronoiBox vb;
-      for (int a = 0; a < 3; ++a)
-        {
-          vb.lower[a] = walls.lo[a], vb.upper[a] = walls.hi[a];
-          for (const auto &c : centres) // a centre pushed a hair past a wall stays in the box
-            vb.lower[a] = std::min(vb.lower[a], c[a]), vb.upper[a] = std::max(vb.upper[a], c[a]);
-        }
-      const segregation::VoronoiTessellation tess = segregation::voronoi_tessellation(vb, centres, radii);
-      const segregation::IntruderVoronoi     v    = segregation::intruder_voronoi(tess, i_I, r_I + schedule.local_distance * D);
-      const double h_nominal = box.fill_height * D;
-      const double bulk = segregation::region_solid_fraction(
-        tess,
-        [&](const std::array<double, 3> &c) {
-          return c[0] > walls.lo.x() + 2 * D && c[0] < walls.hi.x() - 2 * D && c[1] > walls.lo.y() + 2 * D &&
-                 c[1] < walls.hi.y() - 2 * D && c[2] > 2 * D && c[2] < h_nominal - 2 * D;
-        },
-        i_I);
-      const double area = (walls.hi.x() - walls.lo.x()) * (walls.hi.y() - walls.lo.y());
+      const double D = d();
+      const segregation::VibratedBoxVoronoiFrame v = segregation::vibrated_box_voronoi(
+        r.sys, r.spring.particle, {D, box.fill_height * D, schedule.local_distance * D});
+      VoronoiMeans &m = r.vm;
       m.phi_I.push_back(v.intruder_fraction), m.shell.push_back(v.shell_fraction), m.local.push_back(v.local_fraction);
-      m.bulk.push_back(bulk), m.fill_height.push_back(solid / (bulk * area));
-      t.add_row({sys.time(), v.voronoi_volume, v.intruder_fraction, v.shell_fraction, v.local_fraction, bulk,
-                 m.fill_height.back()});
-    }
-
-    double mean_of(const std::vector<double> &x)
-    {
-      double s = 0;
-      for (const double v : x)
-        s += v / double(x.size());
-      return s;
+      m.bulk.push_back(v.bulk_fraction), m.fill_height.push_back(v.filling_height);
+      r.voronoi.add_row({r.sys.time(), v.voronoi_volume, v.intruder_fraction, v.shell_fraction, v.local_fraction,
+                         v.bulk_fraction, v.filling_height});
     }
 
     void DemIntruderVibratedScene::run(RunContext &ctx)
     {
-      const auto      t_wall0 = std::chrono::steady_clock::now();
-      const double    D = d(), d_I = intruder.size_ratio * D;
+      const auto                   t_wall0 = std::chrono::steady_clock::now();
+      std::unique_ptr<VibratedRun> r       = setup(ctx);
+      fill(ctx, *r);
+      make_intruder(ctx, *r);
+      relax(ctx, *r);
+      run_window(ctx, *r);
+      write(ctx, *r);
+      report(ctx, *r);
+      report_mobility(ctx, r->series);
+      ctx.summary()["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
+    }
+
+    /// The box and its bed, the records' cadence, and the run's first log line.
+    std::unique_ptr<VibratedRun> DemIntruderVibratedScene::setup(RunContext &ctx) const
+    {
       std::mt19937_64 rng(schedule.seed);
       std::size_t     n_bed = 0;
       dem::DemSystem  sys   = build(rng, n_bed);
-      const auto     &p     = sys.particles();
       const dem::SideVibration vib = box.vibration(g());
       ctx.log() << "dem_intruder_vibrated: " << n_bed << " spheres in " << box.length << " d x " << box.width
                 << " d, side walls A = " << vib.amplitude << " m, f = " << fmt(vib.frequency) << " Hz (Gamma = "
                 << fmt(vib.peak_acceleration(g())) << "), wall friction " << box.wall_friction << "; intruder d_I/d_p = "
                 << intruder.size_ratio << ", rho_I/rho_p = " << intruder.density_ratio << ", k = " << intruder.stiffness
                 << " N/m at " << intruder.height << " d\n";
-      dem::ParticleSeries snapshots(ctx.output_dir(), "dem-intruder-vibrated.pvd", ctx.is_root());
-      auto                snapshot = [&] { snapshots.add(sys.time(), p); };
-      const double period = 1.0 / vib.frequency, sample = period / schedule.samples_per_period;
-      io::Table    series({"time_s", "phase", "height_above_anchor_m", "spring_force_N", "x_m", "y_m", "z_m",
-                           "mean_velocity_m_per_s", "kinetic_energy_J_per_kg", "bed_mean_height_m",
-                           "bed_msd_horizontal_dp2", "bed_msd_horizontal_centre_dp2", "bed_msd_horizontal_wall_dp2",
-                           "bed_msd_vertical_dp2", "bed_rise_centre_dp", "bed_rise_wall_dp",
-                           "intruder_msd_horizontal_dp2"});
-      dem::IntruderSpring spring;
-      spring.particle = p.size(); // none yet
-      // The bed's displacements from the window's start (zero before it).
-      std::optional<dem::BedDisplacement> tracker;
-      Vector3                             x_I0 = Vector3::Zero();
-      auto record = [&](double phase) {
-        const dem::FlowState f = dem::mean_flow_state(p);
-        const bool   on = spring.particle < p.size();
-        const double e  = on ? spring.extension(p) : 0.0;
-        const Vector3 x = on ? Vector3(p.x[spring.particle]) : Vector3::Zero();
-        const dem::BedDisplacement::Sample b = tracker ? tracker->measure(p) : dem::BedDisplacement::Sample{};
-        double z_bed = 0;
-        for (std::size_t i = 0; i < p.size(); ++i)
-          if (i != spring.particle)
-            z_bed += p.x[i].z() / double(p.size() - (on ? 1 : 0));
-        const double D2 = D * D, dI = tracker ? (x - x_I0).head<2>().squaredNorm() / D2 : 0.0;
-        series.add_row({sys.time(), phase, e, -intruder.stiffness * e, x.x(), x.y(), x.z(), f.mean_velocity,
+      auto r = std::make_unique<VibratedRun>(ctx, std::move(sys), n_bed);
+      r->sample          = 1.0 / vib.frequency / schedule.samples_per_period;
+      r->spring.particle = r->sys.particles().size(); // none yet
+      return r;
+    }
+
+    /// One row of the series; returns the spring's extension (0 before the intruder).
+    double DemIntruderVibratedScene::record(VibratedRun &r, double phase) const
+    {
+      const auto          &p = r.sys.particles();
+      const double         D = d();
+      const dem::FlowState f = dem::mean_flow_state(p);
+      const bool           on = r.has_intruder();
+      const double         e  = on ? r.spring.extension(p) : 0.0;
+      const Vector3        x  = on ? Vector3(p.x[r.spring.particle]) : Vector3::Zero();
+      const dem::BedDisplacement::Sample b = r.tracker ? r.tracker->measure(p) : dem::BedDisplacement::Sample{};
+      const double z_bed = segregation::mean_height_without(p, r.spring.particle);
+      const double D2 = D * D, dI = r.tracker ? (x - r.x_I0).head<2>().squaredNorm() / D2 : 0.0;
+      r.series.add_row({r.sys.time(), phase, e, -intruder.stiffness * e, x.x(), x.y(), x.z(), f.mean_velocity,
                         f.kinetic_energy, z_bed, b.all.horizontal / D2, b.centre.horizontal / D2,
                         b.wall.horizontal / D2, b.all.vertical / D2, b.centre.rise / D, b.wall.rise / D, dI});
-        return e;
-      };
-      // Runs `duration` [s] in samples, recording each (and the extension
-      // into `extensions`); throws if a sphere left the box.
-      auto samples = [&](double duration, double phase, const char *what, std::vector<double> *extensions) {
-        for (std::size_t k = 0, n = std::size_t(std::round(duration / sample)); k < n; ++k)
-          {
-            dem::run_interruptibly(sys, std::max<std::size_t>(1, std::size_t(std::round(sample / sys.time_step()))));
-            const double e = record(phase);
-            if (extensions)
-              extensions->push_back(e);
-          }
-        if (!sys.lost_particles().empty())
-          {
-            const std::int64_t id = sys.lost_particles().front();
-            std::size_t        i  = 0;
-            while (i + 1 < p.size() && p.id[i] != id)
-              ++i;
-            throw NumericalFailure("dem_intruder_vibrated: particle " + std::to_string(id) + " left the box during the " +
-                                   what + " at t = " + fmt(sys.time()) + " s, last at (" + fmt(p.x[i].x()) + ", " +
-                                   fmt(p.x[i].y()) + ", " + fmt(p.x[i].z()) + ") m");
-          }
-      };
-      // The same in chunks of 0.05 s with a progress line.
-      auto advance = [&](double duration, double phase, const char *what) {
-        const std::size_t n = std::size_t(std::ceil(duration / 0.05 - 1e-9));
-        Progress          progress(std::string("dem_intruder_vibrated ") + what, duration, ctx.is_root());
-        for (std::size_t k = 0; k < n; ++k)
-          {
-            samples(std::min(0.05, duration - 0.05 * double(k)), phase, what, nullptr);
-            progress.update(std::min(duration, 0.05 * double(k + 1)), "t = " + fmt(sys.time()) + " s");
-          }
-        progress.finish();
-      };
-      snapshot();
-      advance(schedule.fill_time, 0, "filling");
-      snapshot();
+      return e;
+    }
 
-      // The intruder: the bed sphere nearest the box's centre at the Intruder
-      // height, anchored where it is (the thesis' spring to its initial
-      // position) while it grows; with Anchor = grown, then where the growth left it.
-      double        dist   = 0;
-      const Vector3 target = Vector3(0.5 * box.length * D, 0.5 * box.width * D, intruder.height * D);
-      spring.particle  = dem::nearest_moving_particle(sys, target, &dist);
+    /// Runs `duration` [s] in samples, recording each (and the extension
+    /// into `extensions`); throws if a sphere left the box.
+    void DemIntruderVibratedScene::samples(VibratedRun &r, double duration, double phase, const char *what,
+                                           std::vector<double> *extensions) const
+    {
+      dem::DemSystem &sys = r.sys;
+      for (std::size_t k = 0, n = std::size_t(std::round(duration / r.sample)); k < n; ++k)
+        {
+          dem::run_interruptibly(sys, std::max<std::size_t>(1, std::size_t(std::round(r.sample / sys.time_step()))));
+          const double e = record(r, phase);
+          if (extensions)
+            extensions->push_back(e);
+        }
+      if (sys.lost_particles().empty())
+        return;
+      const auto        &p  = sys.particles();
+      const std::int64_t id = sys.lost_particles().front();
+      std::size_t        i  = 0;
+      while (i + 1 < p.size() && p.id[i] != id)
+        ++i;
+      throw NumericalFailure("dem_intruder_vibrated: particle " + std::to_string(id) + " left the box during the " +
+                             what + " at t = " + fmt(sys.time()) + " s, last at (" + fmt(p.x[i].x()) + ", " +
+                             fmt(p.x[i].y()) + ", " + fmt(p.x[i].z()) + ") m");
+    }
+
+    /// samples() in chunks of 0.05 s with a progress line.
+    void DemIntruderVibratedScene::advance(RunContext &ctx, VibratedRun &r, double duration, double phase,
+                                           const char *what) const
+    {
+      const std::size_t n = std::size_t(std::ceil(duration / 0.05 - 1e-9));
+      Progress          progress(std::string("dem_intruder_vibrated ") + what, duration, ctx.is_root());
+      for (std::size_t k = 0; k < n; ++k)
+        {
+          samples(r, std::min(0.05, duration - 0.05 * double(k)), phase, what, nullptr);
+          progress.update(std::min(duration, 0.05 * double(k + 1)), "t = " + fmt(r.sys.time()) + " s");
+        }
+      progress.finish();
+    }
+
+    /// The poured bed under the vibration before the intruder is made.
+    void DemIntruderVibratedScene::fill(RunContext &ctx, VibratedRun &r) const
+    {
+      r.snapshot();
+      advance(ctx, r, schedule.fill_time, 0, "filling");
+      r.snapshot();
+    }
+
+    /// The intruder: the bed sphere nearest the box's centre at the Intruder
+    /// height, anchored where it is (the thesis' spring to its initial
+    /// position) while it grows; with Anchor = grown, then where the growth left it.
+    void DemIntruderVibratedScene::make_intruder(RunContext &ctx, VibratedRun &r) const
+    {
+      const double         D = d(), d_I = intruder.size_ratio * D;
+      const auto          &p = r.sys.particles();
+      dem::IntruderSpring &spring = r.spring;
+      double               dist   = 0;
+      const Vector3        target = Vector3(0.5 * box.length * D, 0.5 * box.width * D, intruder.height * D);
+      spring.particle  = dem::nearest_moving_particle(r.sys, target, &dist);
       spring.anchor    = p.x[spring.particle];
       spring.stiffness = intruder.stiffness;
       spring.all_axes  = intruder.all_axes;
-      dem::attach_spring(sys, spring);
+      dem::attach_spring(r.sys, spring);
       const unsigned stages = schedule.growth_time > 0 ? 50 : 1;
-      dem::grow_particle(sys, spring.particle, 1, 0.5 * d_I, stages,
-                         [&] { samples(schedule.growth_time / stages, 1, "growth", nullptr); });
+      dem::grow_particle(r.sys, spring.particle, 1, 0.5 * d_I, stages,
+                         [&] { samples(r, schedule.growth_time / stages, 1, "growth", nullptr); });
       const double grown_rise = p.x[spring.particle].z() - spring.anchor.z();
       if (intruder.anchor_grown)
         {
           spring.anchor = p.x[spring.particle];
-          dem::attach_spring(sys, spring);
+          dem::attach_spring(r.sys, spring);
         }
       ctx.summary()["growth_rise_d"] = grown_rise / D;
       ctx.log() << "  intruder made from sphere " << spring.particle << " (" << fmt(dist / D, 3)
                 << " d from the target), grown " << fmt(grown_rise / D, 3) << " d above its seed; dt = "
-                << sys.time_step() << " s\n";
-      advance(schedule.relaxation_time, 2, "relaxation");
-      snapshot();
-
-      // The window: spring samples, and a tessellation every Voronoi interval.
-      std::vector<double> extension;
-      VoronoiMeans        vm;
-      io::Table           voronoi({"time_s", "voronoi_volume_m3", "intruder_solid_fraction", "shell_solid_fraction",
-                                   "local_solid_fraction", "bulk_solid_fraction", "filling_height_m"});
-      const double        t_window0 = sys.time();
-      tracker.emplace(p, spring.particle, Vector3::Zero(), Vector3(box.length * D, box.width * D, 0), wall_margin * D);
-      x_I0 = p.x[spring.particle];
-      const std::size_t   n_frames  = std::size_t(std::round(schedule.averaging_time / schedule.voronoi_interval));
-      {
-        Progress progress("dem_intruder_vibrated window", double(n_frames), ctx.is_root());
-        for (std::size_t k = 0; k < n_frames; ++k)
-          {
-            samples(schedule.voronoi_interval, 3, "window", &extension);
-            voronoi_frame(sys, spring.particle, vm, voronoi);
-            progress.update(double(k + 1), "t = " + fmt(sys.time()) + " s, height " +
-                                             fmt(extension.back() / D, 3) + " d, phi_I " + fmt(vm.phi_I.back(), 3));
-          }
-        progress.finish();
-      }
-      snapshot();
-      if (ctx.is_root())
-        {
-          series.write_csv(ctx.path("dem-intruder-vibrated-series.csv"));
-          voronoi.write_csv(ctx.path("dem-intruder-vibrated-voronoi.csv"));
-        }
-      ctx.summary()["snapshots"] = double(snapshots.count());
-      ctx.summary()["spheres"]   = double(n_bed);
-      report(ctx, sys, calibration::batch_means(extension, 0, extension.size(), schedule.sub_windows), vm, series,
-             t_window0, spring.anchor.z());
-      report_mobility(ctx, series);
-      ctx.summary()["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
+                << r.sys.time_step() << " s\n";
     }
 
-    void DemIntruderVibratedScene::report(RunContext &ctx, dem::DemSystem &sys, const calibration::BatchMeans &ext,
-                                          const VoronoiMeans &m, const io::Table &series, double t_window0, double anchor_z) const
+    void DemIntruderVibratedScene::relax(RunContext &ctx, VibratedRun &r) const
     {
-      const double D = d(), rho_p = dem_prm.species[0].density, k = intruder.stiffness;
+      advance(ctx, r, schedule.relaxation_time, 2, "relaxation");
+      r.snapshot();
+    }
+
+    /// The window: spring samples, and a tessellation every Voronoi interval.
+    void DemIntruderVibratedScene::run_window(RunContext &ctx, VibratedRun &r) const
+    {
+      const auto &p = r.sys.particles();
+      const double D = d();
+      r.t_window0 = r.sys.time();
+      r.tracker.emplace(p, r.spring.particle, Vector3::Zero(), Vector3(box.length * D, box.width * D, 0),
+                        wall_margin * D);
+      r.x_I0 = p.x[r.spring.particle];
+      const std::size_t n_frames = std::size_t(std::round(schedule.averaging_time / schedule.voronoi_interval));
+      Progress          progress("dem_intruder_vibrated window", double(n_frames), ctx.is_root());
+      for (std::size_t k = 0; k < n_frames; ++k)
+        {
+          samples(r, schedule.voronoi_interval, 3, "window", &r.extension);
+          voronoi_frame(r);
+          progress.update(double(k + 1), "t = " + fmt(r.sys.time()) + " s, height " +
+                                           fmt(r.extension.back() / D, 3) + " d, phi_I " + fmt(r.vm.phi_I.back(), 3));
+        }
+      progress.finish();
+      r.snapshot();
+    }
+
+    /// The series' files and the run's counts.
+    void DemIntruderVibratedScene::write(RunContext &ctx, VibratedRun &r) const
+    {
+      if (ctx.is_root())
+        {
+          r.series.write_csv(ctx.path("dem-intruder-vibrated-series.csv"));
+          r.voronoi.write_csv(ctx.path("dem-intruder-vibrated-voronoi.csv"));
+        }
+      ctx.summary()["snapshots"] = double(r.snapshots.count());
+      ctx.summary()["spheres"]   = double(r.n_bed);
+    }
+
+    /// The lift from the spring, the Voronoi figures and the models, over m_I g.
+    void DemIntruderVibratedScene::report(RunContext &ctx, VibratedRun &r) const
+    {
+      dem::DemSystem               &sys = r.sys; // time_step() is not const
+      const VoronoiMeans           &m   = r.vm;
+      const calibration::BatchMeans ext = calibration::batch_means(r.extension, 0, r.extension.size(), schedule.sub_windows);
+      const double D = d(), rho_p = dem_prm.species[0].density, k = intruder.stiffness, anchor_z = r.spring.anchor.z();
       const segregation::Intruder sphere{intruder.size_ratio * D, intruder.density_ratio * rho_p};
       segregation::Bed bed;
-      bed.solid_fraction = mean_of(m.bulk), bed.particle_density = rho_p, bed.particle_diameter = D, bed.gravity = g();
+      bed.solid_fraction = segregation::mean_of(m.bulk), bed.particle_density = rho_p, bed.particle_diameter = D;
+      bed.gravity = g();
       const double weight = sphere.weight(bed);
       const double F_s = -k * ext.mean, F_s_se = k * ext.standard_error, F_lift = -F_s + weight;
-      const double phi_I = mean_of(m.phi_I), z = anchor_z + ext.mean, y_b = mean_of(m.fill_height);
+      const double phi_I = segregation::mean_of(m.phi_I), z = anchor_z + ext.mean, y_b = segregation::mean_of(m.fill_height);
       const calibration::BatchMeans phi_I_bm = calibration::batch_means(m.phi_I, 0, m.phi_I.size(), schedule.sub_windows);
       io::Json &s = ctx.summary();
       s["size_ratio"] = intruder.size_ratio, s["density_ratio"] = intruder.density_ratio;
       s["spring_stiffness_N_per_m"] = k, s["wall_friction"] = box.wall_friction;
       s["vibration_amplitude_m"] = box.amplitude, s["vibration_frequency_Hz"] = box.vibration(g()).frequency;
       s["peak_acceleration_Gamma"] = box.vibration(g()).peak_acceleration(g());
-      s["time_step_s"] = sys.time_step(), s["window_s"] = sys.time() - t_window0;
+      s["time_step_s"] = sys.time_step(), s["window_s"] = sys.time() - r.t_window0;
       s["spring_samples"] = double(ext.n_batches * ext.batch_size), s["sub_windows"] = double(ext.n_batches);
       s["extension_mean_d"] = ext.mean / D, s["extension_standard_error_d"] = ext.standard_error / D;
       s["spring_force_N"] = F_s, s["spring_force_standard_error_N"] = F_s_se, s["spring_force_batch_lag1"] = ext.lag1_correlation;
@@ -530,7 +569,7 @@ namespace granular
       s["lift_over_rho_p_g_V"] = F_lift / (rho_p * g() * sphere.volume());
       s["voronoi_frames"] = double(m.phi_I.size());
       s["intruder_solid_fraction_voronoi"] = phi_I, s["intruder_solid_fraction_standard_error"] = phi_I_bm.standard_error;
-      s["shell_solid_fraction"] = mean_of(m.shell), s["local_solid_fraction"] = mean_of(m.local);
+      s["shell_solid_fraction"] = segregation::mean_of(m.shell), s["local_solid_fraction"] = segregation::mean_of(m.local);
       s["bulk_solid_fraction"] = bed.solid_fraction, s["filling_height_d"] = y_b / D, s["anchor_height_d"] = anchor_z / D;
       // The models, over m_I g; φ is the bulk's.
       const double classic = segregation::classic_archimedean_buoyancy(bed, sphere) / weight;
@@ -547,26 +586,35 @@ namespace granular
               bed, sphere, phi_fit, segregation::slow_drag_coefficient_thesis, y_b, z) / weight;
         }
       if (ctx.is_root())
-        {
-          std::vector<double> t, f;
-          const auto tc = series.column("time_s"), fc = series.column("spring_force_N"), ph = series.column("phase");
-          for (std::size_t i = 0; i < tc.size(); ++i)
-            if (ph[i] >= 1)
-              t.push_back(tc[i]), f.push_back(fc[i] / weight);
-          const std::vector<double> tl = {t_window0, sys.time()};
-          io::Plot plot("Vibrated box: d_I/d_p = " + fmt(intruder.size_ratio, 3) + ", rho_I/rho_p = " +
-                          fmt(intruder.density_ratio, 3) + ", Gamma = " + fmt(box.vibration(g()).peak_acceleration(g()), 3),
-                        "t [s]", "spring force / (m_I g)");
-          plot.add({"spring force -k (z - z_0)", t, f, "-"})
-            .add({"window mean " + fmt(F_s / weight, 3) + " +- " + fmt(F_s_se / weight, 2), tl, {F_s / weight, F_s / weight}, "--"})
-            .add({"classic phi rho_p/rho_I: 1 - F_b/(m_I g)", tl, {1 - classic, 1 - classic}, ":"})
-            .add({"Eq. 4.4, Voronoi phi_I", tl, {1 - voronoi, 1 - voronoi}, "-."});
-          plot.write_png(ctx.path("dem-intruder-vibrated-spring.png"));
-        }
+        plot_spring(ctx, r, weight, classic, voronoi);
       ctx.log() << "  spring force " << fmt(F_s) << " +- " << fmt(F_s_se, 2) << " N; F_lift/(m_I g) = " << fmt(F_lift / weight)
                 << " +- " << fmt(F_s_se / weight, 2) << "\n  phi bulk " << fmt(bed.solid_fraction) << ", local "
-                << fmt(mean_of(m.local)) << ", phi_I (Voronoi) " << fmt(phi_I) << "; models: classic " << fmt(classic)
-                << ", Eq. 4.4 Voronoi " << fmt(voronoi) << (fit ? ", Eq. 4.4 c = -1.2 " + fmt(*fit) : "") << "\n";
+                << fmt(segregation::mean_of(m.local)) << ", phi_I (Voronoi) " << fmt(phi_I) << "; models: classic "
+                << fmt(classic) << ", Eq. 4.4 Voronoi " << fmt(voronoi) << (fit ? ", Eq. 4.4 c = -1.2 " + fmt(*fit) : "")
+                << "\n";
+    }
+
+    /// dem-intruder-vibrated-spring.png: the spring force over m_I g from the
+    /// growth on, its window mean and the models' 1 − F_b/(m_I g).
+    void DemIntruderVibratedScene::plot_spring(RunContext &ctx, const VibratedRun &r, double weight, double classic,
+                                               double voronoi) const
+    {
+      const calibration::BatchMeans ext = calibration::batch_means(r.extension, 0, r.extension.size(), schedule.sub_windows);
+      const double              F_s = -intruder.stiffness * ext.mean, F_s_se = intruder.stiffness * ext.standard_error;
+      std::vector<double>       t, f;
+      const auto tc = r.series.column("time_s"), fc = r.series.column("spring_force_N"), ph = r.series.column("phase");
+      for (std::size_t i = 0; i < tc.size(); ++i)
+        if (ph[i] >= 1)
+          t.push_back(tc[i]), f.push_back(fc[i] / weight);
+      const std::vector<double> tl = {r.t_window0, r.sys.time()};
+      io::Plot plot("Vibrated box: d_I/d_p = " + fmt(intruder.size_ratio, 3) + ", rho_I/rho_p = " +
+                      fmt(intruder.density_ratio, 3) + ", Gamma = " + fmt(box.vibration(g()).peak_acceleration(g()), 3),
+                    "t [s]", "spring force / (m_I g)");
+      plot.add({"spring force -k (z - z_0)", t, f, "-"})
+        .add({"window mean " + fmt(F_s / weight, 3) + " +- " + fmt(F_s_se / weight, 2), tl, {F_s / weight, F_s / weight}, "--"})
+        .add({"classic phi rho_p/rho_I: 1 - F_b/(m_I g)", tl, {1 - classic, 1 - classic}, ":"})
+        .add({"Eq. 4.4, Voronoi phi_I", tl, {1 - voronoi, 1 - voronoi}, "-."});
+      plot.write_png(ctx.path("dem-intruder-vibrated-spring.png"));
     }
 
     /// The bed's fluidization and compaction over the window (phase 3 of
@@ -575,7 +623,8 @@ namespace granular
     /// diffusion coefficient from the MSD's slope over the window's second
     /// half (⟨Δx² + Δy²⟩ = 4 D_h t), the mean rise of the centre and of the
     /// near-wall ring (a convection roll), and the drift of the bed's mean
-    /// height between the first and the last sub-window (compaction).
+    /// height between the first and the last sub-window (compaction);
+    /// segregation/bed_mobility.h.
     void DemIntruderVibratedScene::report_mobility(RunContext &ctx, const io::Table &series) const
     {
       const double D = d();
@@ -588,27 +637,20 @@ namespace granular
         const auto c = series.column(name);
         return std::vector<double>(c.begin() + std::ptrdiff_t(first), c.end());
       };
-      auto at_end = [&](const std::vector<double> &x) {
-        return std::accumulate(x.end() - std::ptrdiff_t(last_period), x.end(), 0.0) / double(last_period);
-      };
       io::Json &s = ctx.summary();
       for (const char *name : {"bed_msd_horizontal_dp2", "bed_msd_horizontal_centre_dp2", "bed_msd_horizontal_wall_dp2",
                                "bed_msd_vertical_dp2", "bed_rise_centre_dp", "bed_rise_wall_dp",
                                "intruder_msd_horizontal_dp2"})
-        s[name] = at_end(window(name));
-      const std::vector<double> t = window("time_s"), msd = window("bed_msd_horizontal_centre_dp2");
-      const std::size_t         half = n / 2;
-      const analysis::LineFit   fit  = analysis::fit_line(std::vector<double>(t.begin() + std::ptrdiff_t(half), t.end()),
-                                                          std::vector<double>(msd.begin() + std::ptrdiff_t(half), msd.end()));
+        s[name] = segregation::mean_of_last(window(name), last_period);
+      const double D_h    = segregation::horizontal_diffusion(window("time_s"), window("bed_msd_horizontal_centre_dp2"));
       const double centre = s["bed_msd_horizontal_centre_dp2"].as_number();
-      s["bed_diffusion_horizontal_centre_dp2_per_s"] = fit.slope / 4;
+      s["bed_diffusion_horizontal_centre_dp2_per_s"] = D_h;
       s["bed_fluidized"] = centre >= fluidized_msd;
       s["bed_fluidized_threshold_dp2"] = fluidized_msd;
-      const calibration::BatchMeans z = calibration::batch_means(window("bed_mean_height_m"), 0, n, schedule.sub_windows);
-      s["bed_height_drift_dp"] = (z.batch_values.back() - z.batch_values.front()) / D;
+      s["bed_height_drift_dp"] = segregation::batch_drift(window("bed_mean_height_m"), schedule.sub_windows) / D;
       ctx.log() << "  bed over the window: horizontal MSD " << fmt(s["bed_msd_horizontal_dp2"].as_number(), 3)
                 << " d^2 (centre " << fmt(centre, 3) << ", near the walls "
-                << fmt(s["bed_msd_horizontal_wall_dp2"].as_number(), 3) << "), D_h centre " << fmt(fit.slope / 4, 3)
+                << fmt(s["bed_msd_horizontal_wall_dp2"].as_number(), 3) << "), D_h centre " << fmt(D_h, 3)
                 << " d^2/s: " << (centre >= fluidized_msd ? "fluidized" : "caged") << "; mean height drift "
                 << fmt(s["bed_height_drift_dp"].as_number(), 3) << " d, rise centre "
                 << fmt(s["bed_rise_centre_dp"].as_number(), 3) << " d, near the walls "
