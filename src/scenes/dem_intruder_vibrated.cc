@@ -29,6 +29,7 @@
 #include <granular/io/csv.h>
 #include <granular/io/plot.h>
 #include <granular/segregation/bed_mobility.h>
+#include <granular/segregation/bed_pressure_gradient.h>
 #include <granular/segregation/buoyancy.h>
 #include <granular/segregation/slow_drag.h>
 #include <granular/segregation/vibrated_box_voronoi.h>
@@ -37,6 +38,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -228,7 +230,7 @@ namespace granular
     /// Time means of the window's Voronoi measurements.
     struct VoronoiMeans
     {
-      std::vector<double> phi_I, shell, local, bulk, fill_height;
+      std::vector<double> phi_I, shell, local, bulk, fill_height, volume;
     };
 
     /// The state one run's phases share: the system, its records, the
@@ -258,6 +260,9 @@ namespace granular
       std::vector<double>                 extension; ///< [m] the window's spring extensions
       VoronoiMeans                        vm;
       double                              t_window0 = 0;
+      /// [Pa/m] ∂P/∂z of the reference bed (no intruder yet), a frame each
+      /// chunk of the filling's second half.
+      std::vector<double> pressure_gradient;
 
       bool has_intruder() const { return spring.particle < sys.particles().size(); }
       void snapshot() { snapshots.add(sys.time(), sys.particles()); }
@@ -292,9 +297,13 @@ namespace granular
       double record(VibratedRun &r, double phase) const;
       void   samples(VibratedRun &r, double duration, double phase, const char *what,
                      std::vector<double> *extensions) const;
-      void   advance(RunContext &ctx, VibratedRun &r, double duration, double phase, const char *what) const;
+      void   advance(RunContext &ctx, VibratedRun &r, double duration, double phase, const char *what,
+                     const std::function<void(double elapsed)> &after_chunk = {}) const;
+      void   pressure_frame(VibratedRun &r) const;
+      void   report_hydrostatic(RunContext &ctx, const VibratedRun &r, double weight) const;
       void   voronoi_frame(VibratedRun &r) const;
-      void   plot_spring(RunContext &ctx, const VibratedRun &r, double weight, double classic, double voronoi) const;
+      void   plot_spring(RunContext &ctx, const VibratedRun &r, double weight, double classic, double voronoi,
+                         double hydrostatic) const;
     };
 
     void DemIntruderVibratedScene::declare_parameters(ParameterHandler &prm) const
@@ -368,7 +377,7 @@ namespace granular
         r.sys, r.spring.particle, {D, box.fill_height * D, schedule.local_distance * D});
       VoronoiMeans &m = r.vm;
       m.phi_I.push_back(v.intruder_fraction), m.shell.push_back(v.shell_fraction), m.local.push_back(v.local_fraction);
-      m.bulk.push_back(v.bulk_fraction), m.fill_height.push_back(v.filling_height);
+      m.bulk.push_back(v.bulk_fraction), m.fill_height.push_back(v.filling_height), m.volume.push_back(v.voronoi_volume);
       r.voronoi.add_row({r.sys.time(), v.voronoi_volume, v.intruder_fraction, v.shell_fraction, v.local_fraction,
                          v.bulk_fraction, v.filling_height});
     }
@@ -448,26 +457,46 @@ namespace granular
                              fmt(p.x[i].y()) + ", " + fmt(p.x[i].z()) + ") m");
     }
 
-    /// samples() in chunks of 0.05 s with a progress line.
+    /// samples() in chunks of 0.05 s with a progress line; `after_chunk`
+    /// (if any) is called after each with the time run so far.
     void DemIntruderVibratedScene::advance(RunContext &ctx, VibratedRun &r, double duration, double phase,
-                                           const char *what) const
+                                           const char *what, const std::function<void(double)> &after_chunk) const
     {
       const std::size_t n = std::size_t(std::ceil(duration / 0.05 - 1e-9));
       Progress          progress(std::string("dem_intruder_vibrated ") + what, duration, ctx.is_root());
       for (std::size_t k = 0; k < n; ++k)
         {
           samples(r, std::min(0.05, duration - 0.05 * double(k)), phase, what, nullptr);
+          if (after_chunk)
+            after_chunk(std::min(duration, 0.05 * double(k + 1)));
           progress.update(std::min(duration, 0.05 * double(k + 1)), "t = " + fmt(r.sys.time()) + " s");
         }
       progress.finish();
     }
 
-    /// The poured bed under the vibration before the intruder is made.
+    /// The poured bed under the vibration before the intruder is made. Its
+    /// second half is the reference bed of Eq. 4.12: the bed as it will be
+    /// around the intruder, without it (docs/theory/segregation.md).
     void DemIntruderVibratedScene::fill(RunContext &ctx, VibratedRun &r) const
     {
       r.snapshot();
-      advance(ctx, r, schedule.fill_time, 0, "filling");
+      advance(ctx, r, schedule.fill_time, 0, "filling", [&](double elapsed) {
+        if (elapsed > 0.5 * schedule.fill_time)
+          pressure_frame(r);
+      });
       r.snapshot();
+    }
+
+    /// ∂P/∂z of the bed now over the intruder's height ± (r_I + d_p), within
+    /// a diameter of the floor and of the filling height: the gradient
+    /// across the cell Eq. 4.12 integrates over (segregation/bed_pressure_gradient.h).
+    void DemIntruderVibratedScene::pressure_frame(VibratedRun &r) const
+    {
+      const double D = d(), half = 0.5 * intruder.size_ratio * D + D, z_0 = intruder.height * D;
+      segregation::BedPressureGradientOptions o;
+      o.kernel_width = 0.5 * D, o.spacing = 0.25 * D;
+      o.lower = std::max(D, z_0 - half), o.upper = std::min((box.fill_height - 1) * D, z_0 + half);
+      r.pressure_gradient.push_back(segregation::pressure_profile_fit(r.sys, o).slope);
     }
 
     /// The intruder: the bed sphere nearest the box's centre at the Intruder
@@ -585,19 +614,47 @@ namespace granular
             s["lift_normalised_convective_model"] = segregation::convective_lift(
               bed, sphere, phi_fit, segregation::slow_drag_coefficient_thesis, y_b, z) / weight;
         }
+      report_hydrostatic(ctx, r, weight);
+      const double hydrostatic = s.contains("buoyancy_hydrostatic_over_weight") ?
+                                   s["buoyancy_hydrostatic_over_weight"].as_number() : std::nan("");
       if (ctx.is_root())
-        plot_spring(ctx, r, weight, classic, voronoi);
+        plot_spring(ctx, r, weight, classic, voronoi, hydrostatic);
       ctx.log() << "  spring force " << fmt(F_s) << " +- " << fmt(F_s_se, 2) << " N; F_lift/(m_I g) = " << fmt(F_lift / weight)
                 << " +- " << fmt(F_s_se / weight, 2) << "\n  phi bulk " << fmt(bed.solid_fraction) << ", local "
                 << fmt(segregation::mean_of(m.local)) << ", phi_I (Voronoi) " << fmt(phi_I) << "; models: classic "
                 << fmt(classic) << ", Eq. 4.4 Voronoi " << fmt(voronoi) << (fit ? ", Eq. 4.4 c = -1.2 " + fmt(*fit) : "")
-                << "\n";
+                << ", Eq. 4.12 " << fmt(hydrostatic) << "\n";
+    }
+
+    /**
+     * Eq. 4.12: F_b = −(∂P/∂z) Ṽ_I, the reference bed's mean gradient times
+     * the window's mean Voronoi volume. Its standard error: the two means'
+     * batch-means errors in quadrature, relative (they come from different
+     * times of the run, so independent). Nothing without reference frames
+     * (a Filling time under 0.1 s).
+     */
+    void DemIntruderVibratedScene::report_hydrostatic(RunContext &ctx, const VibratedRun &r, double weight) const
+    {
+      const std::vector<double> &G = r.pressure_gradient, &V = r.vm.volume;
+      if (G.size() < 2)
+        return;
+      const calibration::BatchMeans dP = calibration::batch_means(G, 0, G.size(), std::min<std::size_t>(schedule.sub_windows, G.size()));
+      const calibration::BatchMeans Vm = calibration::batch_means(V, 0, V.size(), schedule.sub_windows);
+      const double F = segregation::hydrostatic_buoyancy(dP.mean, Vm.mean);
+      const double relative = std::hypot(dP.standard_error / dP.mean, Vm.standard_error / Vm.mean);
+      io::Json    &s = ctx.summary();
+      s["pressure_gradient_Pa_per_m"] = dP.mean, s["pressure_gradient_standard_error_Pa_per_m"] = dP.standard_error;
+      s["pressure_gradient_over_rho_p_g"] = -dP.mean / (dem_prm.species[0].density * g());
+      s["pressure_reference_frames"] = double(G.size());
+      s["intruder_voronoi_volume_m3"] = Vm.mean;
+      s["buoyancy_hydrostatic_N"] = F, s["buoyancy_hydrostatic_over_weight"] = F / weight;
+      s["buoyancy_hydrostatic_over_weight_standard_error"] = std::abs(F / weight) * relative;
     }
 
     /// dem-intruder-vibrated-spring.png: the spring force over m_I g from the
     /// growth on, its window mean and the models' 1 − F_b/(m_I g).
     void DemIntruderVibratedScene::plot_spring(RunContext &ctx, const VibratedRun &r, double weight, double classic,
-                                               double voronoi) const
+                                               double voronoi, double hydrostatic) const
     {
       const calibration::BatchMeans ext = calibration::batch_means(r.extension, 0, r.extension.size(), schedule.sub_windows);
       const double              F_s = -intruder.stiffness * ext.mean, F_s_se = intruder.stiffness * ext.standard_error;
@@ -614,6 +671,8 @@ namespace granular
         .add({"window mean " + fmt(F_s / weight, 3) + " +- " + fmt(F_s_se / weight, 2), tl, {F_s / weight, F_s / weight}, "--"})
         .add({"classic phi rho_p/rho_I: 1 - F_b/(m_I g)", tl, {1 - classic, 1 - classic}, ":"})
         .add({"Eq. 4.4, Voronoi phi_I", tl, {1 - voronoi, 1 - voronoi}, "-."});
+      if (std::isfinite(hydrostatic))
+        plot.add({"Eq. 4.12, -dP/dz V_Voronoi", tl, {1 - hydrostatic, 1 - hydrostatic}, "-"});
       plot.write_png(ctx.path("dem-intruder-vibrated-spring.png"));
     }
 
