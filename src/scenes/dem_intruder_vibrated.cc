@@ -12,8 +12,11 @@
 // standard error, and a radical Voronoi tessellation of the packing every
 // Voronoi interval gives the intruder's φ_I = V_I/Ṽ_I, the solid fraction
 // around it and in the bulk (segregation/vibrated_box_voronoi.h), from which
-// the models of segregation/buoyancy.h and slow_drag.h are evaluated
-// (docs/theory/segregation.md, "The vibrated-box scene").
+// the models of segregation/buoyancy.h and slow_drag.h are evaluated;
+// the coarse-grained pressure gradient of the bed before the intruder is
+// made (the filling's second half, segregation/bed_pressure_gradient.h)
+// times the intruder's Voronoi volume gives Eq. 4.12's hydrostatic
+// buoyancy (docs/theory/segregation.md, "The vibrated-box scene").
 #include <granular/calibration/steady_state.h>
 #include <granular/core/errors.h>
 #include <granular/core/progress.h>

@@ -17,8 +17,21 @@ set(vib ${work}/intruder_vibrated)
 # The bed's centre moves over the 2 s window (horizontal MSD 0.52 d^2,
 # the cage alone ~0.01): in [0.05, 3] d^2; a tracker never started, reset
 # at every sample or in metres fails.
+# Eq. 4.12's hydrostatic buoyancy, −(∂P/∂z) Ṽ_I over m_I g, the CG
+# gradient from the filling's second half (the bed without its intruder):
+# with P = tr σ / 3 it is (1 + 2K)/3 times Eq. 4.4's φ/φ_I for a stress
+# ratio K = σ_xx/σ_zz, so between 0.5 (K = 1/4) and 1 (isotropic) of it,
+# widened by its standard error (0.16 here): [0.4, 1.25]. Measured 0.603
+# ± 0.155 against Eq. 4.4's 0.736 (ratio 0.82), −(∂P/∂z)/(ρ_p g) = 0.505
+# against φ = 0.617 (K ≈ 0.73). It fails for the domain's cross-section
+# instead of the walls' (the gradient 2.8 × too small), for P = tr σ
+# (3 × too large), for a gradient of the wrong sign and for a missing key;
+# the normalised gradient in [0.2, 0.7] (φ/3 to past φ) for the same.
 granular_e2e(intruder_vibrated_tiny
   --exit 0 --ratio ${vib}_tiny intruder_solid_fraction_voronoi intruder_solid_fraction_fit 0.95 1.05
+  --ratio ${vib}_tiny buoyancy_hydrostatic_over_weight lift_normalised_generalised_voronoi 0.4 1.25
+  --above ${vib}_tiny pressure_gradient_over_rho_p_g 0.2 --below ${vib}_tiny pressure_gradient_over_rho_p_g 0.7
+  --above ${vib}_tiny buoyancy_hydrostatic_over_weight_standard_error 0
   --above ${vib}_tiny bulk_solid_fraction 0.5 --below ${vib}_tiny bulk_solid_fraction 0.66
   --above ${vib}_tiny bed_msd_horizontal_centre_dp2 0.05 --below ${vib}_tiny bed_msd_horizontal_centre_dp2 3
   --file ${vib}_tiny dem-intruder-vibrated-series.csv --file ${vib}_tiny dem-intruder-vibrated-voronoi.csv
