@@ -1,10 +1,16 @@
 #!/usr/bin/env python3
 """The intruder sweep of the vibrated box (thesis ch. 4): for every size
-ratio d_I/d_p, peak acceleration Gamma, wall friction and seed of a study
-file, one dem_intruder_vibrated run; one table and the plot of the thesis'
-Fig. 4.9 (the buoyancy from the spring over m_I g against d_I/d_p, with the
-generalised Archimedes model of Eq. 4.4, c = -1.2, and the classic one)
-beside Fig. 4.8 (the intruder's Voronoi solid fraction phi_I against the fit).
+ratio d_I/d_p, density ratio rho_I/rho_p, peak acceleration Gamma, wall
+friction and seed of a study file, one dem_intruder_vibrated run; one table
+and the plot of the thesis' Fig. 4.9 (the buoyancy from the spring over
+m_I g against d_I/d_p, with the generalised Archimedes model of Eq. 4.4,
+c = -1.2, the hydrostatic one of Eq. 4.12 as Fig. 4.11 and the classic one)
+beside Fig. 4.8 (the intruder's Voronoi solid fraction phi_I against the
+fit); with wall friction on at two sizes or more, Fig. 4.13
+(<name>-lift-size.png/.csv: the lift with convection against d_I/d_p beside
+Eq. 4.4 and Eq. 4.14, beta = 0.59), and with more than one density ratio
+Fig. 4.15 (<name>-lift-density.png/.csv: F_lift/(rho_p g V_I) against
+rho_I/rho_p at each size, which Eq. 4.14 says does not depend on rho_I).
 
   /usr/bin/python3 scripts/intruder-vibrated-sweep.py params/dem-intruder-vibrated-sweep.prm
   /usr/bin/python3 scripts/intruder-vibrated-sweep.py params/dem-intruder-vibrated-sweep.prm --report
@@ -28,7 +34,9 @@ THESIS_PHI, THESIS_C = 0.62, -1.2
 COLUMNS = ["lift_normalised", "lift_normalised_standard_error", "lift_normalised_generalised_fit",
            "lift_normalised_generalised_voronoi", "lift_normalised_classic_archimedes",
            "intruder_solid_fraction_voronoi", "intruder_solid_fraction_fit", "bulk_solid_fraction",
-           "local_solid_fraction", "lift_normalised_convective_model", "extension_mean_d", "peak_acceleration_Gamma",
+           "local_solid_fraction", "lift_normalised_convective_model", "lift_over_rho_p_g_V",
+           "buoyancy_hydrostatic_over_weight", "buoyancy_hydrostatic_over_weight_standard_error",
+           "pressure_gradient_over_rho_p_g", "extension_mean_d", "peak_acceleration_Gamma",
            "bed_msd_horizontal_centre_dp2", "bed_msd_horizontal_wall_dp2", "bed_diffusion_horizontal_centre_dp2_per_s",
            "bed_rise_centre_dp", "bed_rise_wall_dp", "bed_height_drift_dp", "wall_time_s"]
 
@@ -47,19 +55,23 @@ def read_study(path):
         "prm": prm,
         "set": {k.split("/", 2)[2]: v for k, v in e.items() if k.startswith("Study/Set/")},
         "sizes": number_list(e.get("Study/Size ratios", ""), "Study/Size ratios", 0, strict=False),
+        "densities": number_list(e.get("Study/Density ratios", "1"), "Study/Density ratios", 0, strict=False),
         "gammas": number_list(e.get("Study/Peak accelerations", "8"), "Study/Peak accelerations", 0, strict=False),
         "frictions": number_list(e.get("Study/Wall frictions", "0"), "Study/Wall frictions", 0, strict=False),
         "seeds": [int(s) for s in number_list(e.get("Study/Seeds", "1"), "Study/Seeds", 0, strict=False)],
     }
 
 
-def run(study, size, gamma, friction, seed):
-    out = os.path.join(study["out"], f"D{size:g}-G{gamma:g}-mu{friction:g}-seed{seed}")
+def run(study, size, density, gamma, friction, seed):
+    # rho_I = rho_p keeps the folder names the runs before the density sweep had.
+    rho = "" if density == 1 else f"-rho{density:g}"
+    out = os.path.join(study["out"], f"D{size:g}{rho}-G{gamma:g}-mu{friction:g}-seed{seed}")
     settings = dict(study["set"])
-    settings.update({f"{SECTION}/Intruder diameter ratio": f"{size:g}", f"{SECTION}/Peak acceleration": f"{gamma:g}",
-                     f"{SECTION}/Wall friction": f"{friction:g}", f"{SECTION}/Seed": seed})
+    settings.update({f"{SECTION}/Intruder diameter ratio": f"{size:g}", f"{SECTION}/Intruder density ratio": f"{density:g}",
+                     f"{SECTION}/Peak acceleration": f"{gamma:g}", f"{SECTION}/Wall friction": f"{friction:g}",
+                     f"{SECTION}/Seed": seed})
     return run_scene(out, study["prm"], settings, REPORT_ONLY,
-                     f"d_I/d_p {size:g}, Gamma {gamma:g}, wall friction {friction:g}, seed {seed}")
+                     f"d_I/d_p {size:g}, rho_I/rho_p {density:g}, Gamma {gamma:g}, wall friction {friction:g}, seed {seed}")
 
 
 def generalised(D, phi, c):
@@ -67,7 +79,19 @@ def generalised(D, phi, c):
     return phi / ((phi - 1.0) * D ** c + 1.0)
 
 
+def label_axes(ax, xlabel, ylabel, title, ncol=2):
+    """Labels, grid and the legend below the axes (no point hidden)."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=ncol)
+
+
 def plot(study, runs):
+    runs = [r for r in runs if r[5] == 1]  # Fig. 4.8-4.9 are at rho_I = rho_p
+    if not runs:
+        return
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 5.2))
     D = np.linspace(1.0, max(max(r[0] for r in runs), 4.0), 200)
     for (gamma, friction) in sorted({(r[1], r[2]) for r in runs}):
@@ -78,25 +102,85 @@ def plot(study, runs):
                     fmt="o", capsize=3, label=f"DEM spring, {tag}")
         ax.plot(x, [s["lift_normalised_generalised_voronoi"] for _, s in pts], "s", mfc="none",
                 label=f"Eq. 4.4 with the measured phi, phi_I ({tag})")
+        hydro = [(D_, s) for D_, s in pts if "buoyancy_hydrostatic_over_weight" in s]
+        if hydro:  # Fig. 4.11: the CG pressure gradient times the Voronoi volume
+            ax.errorbar([h[0] for h in hydro], [s["buoyancy_hydrostatic_over_weight"] for _, s in hydro],
+                        yerr=[s["buoyancy_hydrostatic_over_weight_standard_error"] for _, s in hydro], fmt="D",
+                        mfc="none", capsize=3, label=f"Eq. 4.12, -dP/dz V_Voronoi ({tag})")
         if friction > 0:  # the walls drive convection: Eq. 4.14's buoyancy plus slow drag (beta = 0.59)
             ax.plot(x, [s.get("lift_normalised_convective_model", np.nan) for _, s in pts], "^", mfc="none",
                     label=f"Eq. 4.14, beta = 0.59 ({tag})")
         bx.plot(x, [s["intruder_solid_fraction_voronoi"] for _, s in pts], "o", label=f"DEM Voronoi phi_I, {tag}")
-    phi = float(np.mean([s["bulk_solid_fraction"] for *_, s in runs]))
+    phi = float(np.mean([r[4]["bulk_solid_fraction"] for r in runs]))
     ax.plot(D, generalised(D, phi, THESIS_C), "-", label=f"Eq. 4.4, c = -1.2, our phi = {phi:.3f}")
     ax.plot(D, generalised(D, THESIS_PHI, THESIS_C), "--", label="thesis: Eq. 4.4 with phi = 0.62, c = -1.2 (Fig. 4.9)")
     ax.plot(D, np.full_like(D, phi), ":", label="classic phi rho_p g V_I")
     ax.axhline(1.0, color="grey", lw=0.8)
     bx.plot(D, (phi - 1.0) * D ** THESIS_C + 1.0, "-", label=f"fit, c = -1.2, phi = {phi:.3f}")
     bx.plot(D, (THESIS_PHI - 1.0) * D ** THESIS_C + 1.0, "--", label="thesis: phi = 0.62, c = -1.2 (Fig. 4.8)")
-    for a, yl, t in ((ax, "F_lift / (m_I g)", "Buoyancy from the spring (Fig. 4.9)"),
-                     (bx, "phi_I = V_I / V_Voronoi", "Intruder solid fraction (Fig. 4.8)")):
-        a.set_xlabel("d_I / d_p")
-        a.set_ylabel(yl)
-        a.set_title(t)
-        a.grid(True, alpha=0.3)
-        a.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)  # below: no point hidden
+    label_axes(ax, "d_I / d_p", "F_lift / (m_I g)", "Buoyancy from the spring (Fig. 4.9)")
+    label_axes(bx, "d_I / d_p", "phi_I = V_I / V_Voronoi", "Intruder solid fraction (Fig. 4.8)")
     save_figure(fig, study["report"], f"{study['name']}.png")
+
+
+def lift_size_figure(study, runs):
+    """Fig. 4.13: with the walls' friction on (convection), the spring's
+    F_lift/(m_I g) against d_I/d_p beside the buoyancy alone (Eq. 4.4 with
+    the measured phi_I; Eq. 4.12) and buoyancy plus slow drag (Eq. 4.14)."""
+    runs = sorted((r for r in runs if r[2] > 0 and r[5] == 1), key=lambda r: (r[2], r[1], r[0]))
+    if len({r[0] for r in runs}) < 2:  # a curve against the size needs two sizes
+        return
+    fig, ax = plt.subplots(figsize=(6.5, 5.2))
+    rows = []
+    for (gamma, friction) in sorted({(r[1], r[2]) for r in runs}):
+        pts = [(r[0], r[4]) for r in runs if (r[1], r[2]) == (gamma, friction)]
+        x, tag = [p[0] for p in pts], f"Gamma {gamma:g}, wall friction {friction:g}"
+        ax.errorbar(x, [s["lift_normalised"] for _, s in pts], yerr=[s["lift_normalised_standard_error"] for _, s in pts],
+                    fmt="o", capsize=3, label=f"DEM spring, {tag}")
+        ax.plot(x, [s["lift_normalised_generalised_voronoi"] for _, s in pts], "s", mfc="none",
+                label="Eq. 4.4, measured phi_I (buoyancy only)")
+        ax.plot(x, [s.get("lift_normalised_convective_model", np.nan) for _, s in pts], "^", mfc="none",
+                label="Eq. 4.14, beta = 0.59 (buoyancy + drag)")
+        rows += [[D, gamma, friction, s["lift_normalised"], s["lift_normalised_standard_error"],
+                  s["lift_normalised_generalised_voronoi"], s.get("lift_normalised_convective_model", ""),
+                  s.get("buoyancy_hydrostatic_over_weight", "")] for D, s in pts]
+    D = np.linspace(1.0, max(4.0, max(r[0] for r in runs)), 200)
+    ax.plot(D, generalised(D, THESIS_PHI, -1.35), "-", label="thesis' Fig. 4.13 line: Eq. 4.4, phi = 0.62, c = -1.35")
+    ax.axhline(1.0, color="grey", ls="--", lw=0.8)
+    label_axes(ax, "d_I / d_p", "F_lift / (m_I g)", "Lift with convection (Fig. 4.13)")
+    write_table(study["report"], study["name"] + "-lift-size.csv",
+                ["size_ratio", "gamma", "wall_friction", "lift_normalised", "lift_normalised_standard_error",
+                 "eq_4_4_voronoi", "eq_4_14", "eq_4_12_hydrostatic"], rows)
+    save_figure(fig, study["report"], f"{study['name']}-lift-size.png")
+
+
+def lift_density_figure(study, runs):
+    """Fig. 4.15: F_lift/(rho_p g V_I) against rho_I/rho_p at each size,
+    Gamma and wall friction: Eq. 4.14 makes the lift itself independent of
+    rho_I (only its weight-normalised value falls as 1/rho_I)."""
+    groups = sorted({(r[0], r[1], r[2]) for r in runs})
+    groups = [g for g in groups if len({r[5] for r in runs if (r[0], r[1], r[2]) == g}) > 1]
+    if not groups:
+        return
+    fig, ax = plt.subplots(figsize=(6.5, 5.2))
+    rows = []
+    for (size, gamma, friction) in groups:
+        pts = sorted((r[5], r[4]) for r in runs if (r[0], r[1], r[2]) == (size, gamma, friction))
+        x, tag = [p[0] for p in pts], f"d_I/d_p {size:g}, Gamma {gamma:g}, wall friction {friction:g}"
+        # Over rho_p g V_I: the weight-normalised figures times rho_I/rho_p.
+        lift = [s["lift_over_rho_p_g_V"] for _, s in pts]
+        err = [s["lift_normalised_standard_error"] * rho for rho, s in pts]
+        model = [s.get("lift_normalised_convective_model", np.nan) * rho for rho, s in pts]
+        buoy = [s["lift_normalised_generalised_voronoi"] * rho for rho, s in pts]
+        ax.errorbar(x, lift, yerr=err, fmt="o", capsize=3, label=f"DEM spring, {tag}")
+        ax.plot(x, model, "^--", mfc="none", label=f"Eq. 4.14, beta = 0.59 ({tag})")
+        ax.plot(x, buoy, "s:", mfc="none", label=f"Eq. 4.4, measured phi_I ({tag})")
+        rows += [[size, gamma, friction, rho, l, e, m, b] for (rho, _), l, e, m, b in zip(pts, lift, err, model, buoy)]
+    label_axes(ax, "rho_I / rho_p", "F_lift / (rho_p g V_I)", "Lift against the intruder's density (Fig. 4.15)", ncol=1)
+    write_table(study["report"], study["name"] + "-lift-density.csv",
+                ["size_ratio", "gamma", "wall_friction", "density_ratio", "lift_over_rho_p_g_V",
+                 "standard_error", "eq_4_14", "eq_4_4_voronoi"], rows)
+    save_figure(fig, study["report"], f"{study['name']}-lift-density.png")
 
 
 def main():
@@ -107,17 +191,22 @@ def main():
     for friction in study["frictions"]:
         for gamma in study["gammas"]:
             for size in study["sizes"]:
-                for seed in study["seeds"]:
-                    s = run(study, size, gamma, friction, seed)
-                    if s is not None:
-                        runs.append((size, gamma, friction, seed, s))
-    total = len(study["sizes"]) * len(study["gammas"]) * len(study["frictions"]) * len(study["seeds"])
+                for density in study["densities"]:
+                    for seed in study["seeds"]:
+                        s = run(study, size, density, gamma, friction, seed)
+                        if s is not None:
+                            runs.append((size, gamma, friction, seed, s, density))
+    total = (len(study["sizes"]) * len(study["densities"]) * len(study["gammas"]) * len(study["frictions"])
+             * len(study["seeds"]))
     print(f"{len(runs)} of {total} runs exist")
     if not runs:  # a --report without runs keeps the table and plot that are there
         return
-    rows = [[D, G, mu, seed] + [s.get(k, "") for k in COLUMNS] for D, G, mu, seed, s in runs]
-    write_table(study["report"], study["name"] + ".csv", ["size_ratio", "gamma", "wall_friction", "seed"] + COLUMNS, rows)
+    rows = [[D, rho, G, mu, seed] + [s.get(k, "") for k in COLUMNS] for D, G, mu, seed, s, rho in runs]
+    write_table(study["report"], study["name"] + ".csv",
+                ["size_ratio", "density_ratio", "gamma", "wall_friction", "seed"] + COLUMNS, rows)
     plot(study, runs)
+    lift_size_figure(study, runs)
+    lift_density_figure(study, runs)
 
 
 if __name__ == "__main__":
