@@ -641,8 +641,9 @@ namespace granular
       const std::vector<double> &G = r.pressure_gradient, &V = r.vm.volume;
       if (G.size() < 2)
         return;
-      const calibration::BatchMeans dP = calibration::batch_means(G, 0, G.size(), std::min<std::size_t>(schedule.sub_windows, G.size()));
-      const calibration::BatchMeans Vm = calibration::batch_means(V, 0, V.size(), schedule.sub_windows);
+      const std::size_t             batches = std::min<std::size_t>(schedule.sub_windows, G.size());
+      const calibration::BatchMeans dP      = calibration::batch_means(G, 0, G.size(), batches);
+      const calibration::BatchMeans Vm      = calibration::batch_means(V, 0, V.size(), schedule.sub_windows);
       const double F = segregation::hydrostatic_buoyancy(dP.mean, Vm.mean);
       const double relative = std::hypot(dP.standard_error / dP.mean, Vm.standard_error / Vm.mean);
       io::Json    &s = ctx.summary();
