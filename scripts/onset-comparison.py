@@ -3,8 +3,10 @@
 configuration of a study file, the DEM fingering runs (several seeds), the
 DEM calibration of both media, the continuum rayleigh_taylor run with those
 calibrated constants, the continuum run with the stability module's
-(eta, g_eff) calibration, the linear theory for the same box, and the
-thesis' figures where the configuration matches; one table and its plots.
+(eta, g_eff) calibration (with the gas' drag and the vibration; optionally
+also the drag-free one beside it), the linear theory for the same box, and
+the thesis' figures where the configuration matches; one table and its
+plots.
 
   /usr/bin/python3 scripts/onset-comparison.py params/onset-comparison.prm
   /usr/bin/python3 scripts/onset-comparison.py params/onset-comparison.prm --report
@@ -94,6 +96,9 @@ def read_study(path):
         "calibration_set": {k.split("/", 2)[2]: v for k, v in e.items() if k.startswith("DEM calibration/Set/")},
         "continuum_prm": file_entry("Continuum/Parameter file"),
         "theory_prm": file_entry("Continuum/Theory-calibrated parameter file"),
+        # Optional: the drag-free (eta, g_eff) calibration, reported beside it.
+        "theory_drag_free_prm": (file_entry("Continuum/Drag-free theory-calibrated parameter file")
+                                 if "Continuum/Drag-free theory-calibrated parameter file" in e else None),
         "continuum_set": {k.split("/", 2)[2]: v for k, v in e.items() if k.startswith("Continuum/Set/")},
         "cell": number(e, "Continuum/Coarse cell size", path, 1e-5, 1),
         "yield_mu_s": number(e, "Study/Yield criterion static friction", path, 1e-6, 10),
@@ -240,12 +245,25 @@ def configuration_time(c):
     return {} if c["end_time"] is None else {"Time stepping/End time": c["end_time"]}
 
 
-def continuum_theory_calibrated(study, c):
-    """rayleigh_taylor with the stability module's (eta, g_eff) calibration in
-    the same box; its summary also carries the linear theory of that box."""
-    out = os.path.join(study["out"], "continuum", f"{c['name']}-theory-calibrated")
-    return run_scene(out, study["theory_prm"], {**box_settings(study, c), **configuration_time(c)}, REPORT_ONLY,
-                     f"continuum {c['name']}, theory-calibrated"), out
+# The theory-calibrated runs: (parameter-file key, run-folder suffix, source
+# label, note of its row, note of its linear-theory row). The drag-free runs
+# keep the folder they always had, so finished ones are reused.
+THEORY_RUNS = [
+    ("theory_prm", "theory-calibrated-gas", "continuum (theory-calibrated)",
+     "(eta, g_eff) of the stability module with the gas' drag and the vibration",
+     "fastest box mode (Floquet), the same calibration, drag and vibration"),
+    ("theory_drag_free_prm", "theory-calibrated", "continuum (theory-calibrated, drag-free)",
+     "drag-free (eta, g_eff) of the stability module", "fastest box mode, the drag-free calibration"),
+]
+
+
+def continuum_theory_calibrated(study, c, prm, suffix, label):
+    """rayleigh_taylor with one of the stability module's (eta, g_eff)
+    calibrations in the same box; its summary also carries the linear theory
+    of that box."""
+    out = os.path.join(study["out"], "continuum", f"{c['name']}-{suffix}")
+    return run_scene(out, prm, {**box_settings(study, c), **configuration_time(c)}, REPORT_ONLY,
+                     f"{label}, {c['name']}"), out
 
 
 # ---------------------------------------------------------------------------
@@ -349,9 +367,9 @@ def compare(study):
         curves += [(c["name"], "DEM", out, s) for s, out in dem if s is not None]
 
         # The DEM-calibrated continuum runs the DEM row's gas flow; the
-        # theory-calibrated one has no gas (its g_eff is fitted), so a
-        # configuration that differs from another only by the gas flow
-        # (darcy) shares that one's theory rows.
+        # theory-calibrated ones have their own gas (the column gas, fitted
+        # g_eff), so a configuration that differs from another only by the
+        # gas flow (darcy) shares that one's theory rows.
         cal = calibrations[c["friction"]]
         if dem_figures and all(p for p, _ in cal.values()):
             s, out = continuum_dem_calibrated(study, c, dem_figures[0], {m: p for m, (p, _) in cal.items()})
@@ -364,15 +382,18 @@ def compare(study):
                              f"{s.get('gas_flow', 'columns')}"])
                 curves.append((c["name"], "continuum (DEM-calibrated)", out, s))
 
-        if c["gas_flow"] == "columns":
-            s, out = continuum_theory_calibrated(study, c)
+        for key, suffix, source, note, theory_note in THEORY_RUNS:
+            if c["gas_flow"] != "columns" or study[key] is None:
+                continue
+            s, out = continuum_theory_calibrated(study, c, study[key], suffix, source)
             if s is not None:
-                rows.append([label, "continuum (theory-calibrated)", int(fitted(s) is not None), 1] +
-                            [cell(single(s)[k]) for k in COLUMNS] + ["(eta, g_eff) of the stability module"])
-                curves.append((c["name"], "continuum (theory-calibrated)", out, s))
+                rows.append([label, source, int(fitted(s) is not None), 1] +
+                            [cell(single(s)[k]) for k in COLUMNS] + [note])
+                curves.append((c["name"], source, out, s))
                 if "theory_n_c_per_s" in s:
-                    rows.append([label, "linear theory (box)", 1, 1, "", f"{s['theory_lambda_c_mm']:.4g}",
-                                 f"{s['theory_n_c_per_s']:.4g}", "", "", "fastest box mode, (eta, g_eff) calibration"])
+                    rows.append([label, source.replace("continuum (theory-calibrated", "linear theory (box"), 1, 1,
+                                 "", f"{s['theory_lambda_c_mm']:.4g}", f"{s['theory_n_c_per_s']:.4g}", "", "",
+                                 theory_note])
 
         for applies, source, figures in THESIS_ROWS:
             if applies(c):
@@ -464,7 +485,8 @@ def plot_amplitudes(study, curves):
     cols = min(2, len(configs))
     fig, axes = plt.subplots(math.ceil(len(configs) / cols), cols, figsize=(6 * cols, 4 * math.ceil(len(configs) / cols)),
                              squeeze=False)
-    styles = {"DEM": "-", "continuum (DEM-calibrated)": "--", "continuum (theory-calibrated)": ":"}
+    styles = {"DEM": "-", "continuum (DEM-calibrated)": "--", "continuum (theory-calibrated)": ":",
+              "continuum (theory-calibrated, drag-free)": "-."}
     for ax, conf in zip(axes.flat, configs):
         for name, src, out, summary in curves:
             if name == conf:
