@@ -246,6 +246,17 @@ namespace granular
 
   void RayleighTaylorSetup::parse_parameters(ParameterHandler &prm)
   {
+    parse_box(prm);
+    parse_initial_interface(prm);
+    parse_media_and_gas(prm);
+    parse_solvers(prm);
+    check_consistency();
+    // Builds the material once, so that its checks run before anything is written.
+    (void)make_material<2>();
+  }
+
+  void RayleighTaylorSetup::parse_box(ParameterHandler &prm)
+  {
     prm.enter_subsection(section);
     dimension       = prm.get_integer("Dimension");
     width           = prm.get_double("Width");
@@ -284,7 +295,10 @@ namespace granular
     if (2 * wall_margin >= width)
       throw InputError(std::string(section) + "/Wall margin: must be < Width/2 (" + std::to_string(width / 2) +
                        " m), got " + std::to_string(wall_margin));
+  }
 
+  void RayleighTaylorSetup::parse_initial_interface(ParameterHandler &prm)
+  {
     prm.enter_subsection("Initial interface");
     interface_function = prm.get("Function");
     interface_width    = prm.get_double("Width");
@@ -296,7 +310,10 @@ namespace granular
     prm.leave_subsection();
     if (!profile_file.empty())
       read_profile_file();
+  }
 
+  void RayleighTaylorSetup::parse_media_and_gas(ParameterHandler &prm)
+  {
     heavy = parse_medium(prm, "Heavy medium");
     light = parse_medium(prm, "Light medium");
     prm.enter_subsection("Mixing");
@@ -324,7 +341,10 @@ namespace granular
       throw InputError("Fluidization/Gas flow = darcy needs Superficial velocity > 0 m/s");
     support = fluidization.support_fractions({heavy.grain_diameter, heavy.particle_density, heavy.solid_fraction},
                                              {light.grain_diameter, light.particle_density, light.solid_fraction});
+  }
 
+  void RayleighTaylorSetup::parse_solvers(ParameterHandler &prm)
+  {
     prm.enter_subsection("Phase field");
     two_phase.entropy_beta           = prm.get_double("Entropy viscosity beta");
     two_phase.entropy_c_R            = prm.get_double("Entropy viscosity c_R");
@@ -352,6 +372,10 @@ namespace granular
                        std::to_string(vibration_step) + " s");
     stepping.maximum_time_step = std::min(stepping.maximum_time_step, vibration_step);
     stepping.initial_time_step = std::min(stepping.initial_time_step, vibration_step);
+  }
+
+  void RayleighTaylorSetup::check_consistency() const
+  {
     two_phase.validate(stepping);
     if (output_interval > stepping.end_time)
       throw InputError(std::string(section) + "/Output interval: must be <= Time stepping/End time (" +
@@ -368,8 +392,6 @@ namespace granular
                          " m: thinner than two of the finest cells (" + number(2 * finest_cell_height()) +
                          " m), the mesh cannot hold the layer");
     check_initial_interface();
-    // Builds the material once, so that its checks run before anything is written.
-    (void)make_material<2>();
   }
 
   namespace

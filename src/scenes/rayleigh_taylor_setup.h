@@ -154,6 +154,13 @@ namespace granular
     double finest_cell_width() const;
 
   private:
+    // The phases of parse_parameters, in its order.
+    void parse_box(dealii::ParameterHandler &prm);             ///< the scene's own subsection
+    void parse_initial_interface(dealii::ParameterHandler &prm);
+    void parse_media_and_gas(dealii::ParameterHandler &prm);   ///< media, mixing, yield, fluidization
+    void parse_solvers(dealii::ParameterHandler &prm);         ///< phase field, refinement, Stokes, time stepping
+    /// The entries against each other and the mesh the run will have.
+    void check_consistency() const;
     /// InputError naming the entry for an initial interface that is not one
     /// finite height inside the box, uses y in 2D, or noise the mesh cannot hold.
     void check_initial_interface() const;
