@@ -32,7 +32,7 @@ namespace granular::continuum
                       "[Pa] Floor applied to the solution pressure before the law sees it "
                       "(the free surface has P = 0).");
     prm.declare_entry("Mesh file", "", Patterns::Anything(),
-                      "[-] Gmsh coarse mesh (e.g. ../meshes/chute-graded.msh, relative to this file) "
+                      "[-] Gmsh coarse mesh (e.g. ../meshes/chute-graded.msh, relative to the parameter file that sets it) "
                       "spanning [0, h Cells along slope/Cells across depth] x [0, h] with the box's "
                       "face ids as physical tags; empty: uniform square cells. With a file, mesh m of "
                       "a refinement study is it refined m times.");

@@ -144,7 +144,7 @@ namespace granular
     prm.declare_entry("Coarse cells", "10, 10", Patterns::List(Patterns::Integer(1, 100000), 2, 3),
                       "[-] Coarse mesh cells per axis: 'nx, nz' in 2D, 'nx, ny, nz' in 3D (level 0 of the refinement).");
     prm.declare_entry("Mesh file", "", Patterns::Anything(),
-                      "[-] Gmsh 2.2 coarse mesh of the box instead (relative to the parameter file); boundary ids "
+                      "[-] Gmsh 2.2 coarse mesh of the box instead (relative to the parameter file that sets it); boundary ids "
                       "0..2dim-1 as for the box: 0 left, 1 right, then bottom/top (2D) or front/back, bottom/top (3D).");
     prm.declare_entry("Boundary conditions", "left: free slip, right: free slip, bottom: no slip, top: free slip, "
                                              "front: no slip, back: no slip",

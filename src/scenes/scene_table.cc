@@ -54,7 +54,7 @@ namespace granular
        "species CG interface, spectrum, n(k), k_c, onset, Y.",
        &make_dem_fingering_scene},
       {"dem_intruder_chute", "Lift on one intruder on a virtual spring in a DEM chute flow (thesis ch. 5): reference and intruder runs, spring force, CG dP/P_0 and dT/T_0, the lift model and the comparison models.", [] { extern std::unique_ptr<Scene> make_dem_intruder_chute_scene(); return make_dem_intruder_chute_scene(); }},
-      {"dem_intruder_vibrated", "Buoyancy on one intruder on a virtual spring in a DEM bed vibrated through its side walls (thesis ch. 4), convection-free or with wall friction: spring force, Voronoi phi_I and local phi, the generalised and classic Archimedes models.", [] { extern std::unique_ptr<Scene> make_dem_intruder_vibrated_scene(); return make_dem_intruder_vibrated_scene(); }},
+      {"dem_intruder_vibrated", "Buoyancy on one intruder on a virtual spring in a DEM bed vibrated through its side walls (thesis ch. 4), convection-free or with wall friction: spring force, Voronoi phi_I and local phi, the generalised and classic Archimedes models and the hydrostatic one (the CG pressure gradient times the Voronoi volume, Eq. 4.12).", [] { extern std::unique_ptr<Scene> make_dem_intruder_vibrated_scene(); return make_dem_intruder_vibrated_scene(); }},
       {"plane_shear",
        "Simple shear of a mu(I) layer between plates at imposed normal stress (continuum "
        "Stokes solver): uniform I, checks tau/P = mu(I), the linear profile and phi(I).",
