@@ -43,8 +43,10 @@ granular_module(cg          DEPENDS core io LIBS Eigen3::Eigen)
 granular_module(continuum   DEALII DEPENDS core io rheology
                             LIBS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 granular_module(calibration DEALII DEPENDS core io dem cg rheology analysis)
-# The chute intruder scene's measurement (segregation/chute_lift_measurement.h)
-# coarse-grains DEM frames and takes batch means: segregation uses calibration.
+# The intruder scenes' measurements (segregation/chute_lift_measurement.h,
+# vibrated_box_voronoi.h, bed_mobility.h, bed_pressure_gradient.h) read DEM
+# systems, coarse-grain their frames and take batch means: segregation uses
+# calibration, and through it dem and cg.
 if(TARGET granular_segregation AND TARGET granular_calibration)
   target_link_libraries(granular_segregation PUBLIC granular_calibration)
 endif()
