@@ -10,6 +10,7 @@
 // the exact solution the chute_flow scene reproduces) with the constants of
 // the included calibration.prm (docs/theory/dem.md §11).
 #include <granular/analysis/linear_fit.h>
+#include <granular/analysis/sample_mean.h>
 #include <granular/calibration/bagnold_fit.h>
 #include <granular/calibration/chute_profile.h>
 #include <granular/calibration/dem_snapshot.h>
@@ -494,13 +495,6 @@ namespace granular
       ps.write_png(ctx.path("dem-chute-stress.png"));
     }
 
-    double mean_of(const std::vector<double> &x)
-    {
-      double m = 0;
-      for (const double v : x)
-        m += v / double(x.size());
-      return m;
-    }
 
     void DemChuteScene::write_summary(RunContext &ctx) const
     {
@@ -550,8 +544,8 @@ namespace granular
       s["base"]                       = c.geometry.base == dem::RoughBase::Kind::random ? "random" : "lattice";
       s["base_coverage"]              = chute->base.coverage;
       // Over the averaging window (dem/layering.h; docs/theory/dem.md §11).
-      s["layering_order_base"]        = mean_of(layering_base_avg);
-      s["layering_order_bulk"]        = mean_of(layering_bulk_avg);
+      s["layering_order_base"]        = analysis::mean(layering_base_avg);
+      s["layering_order_bulk"]        = analysis::mean(layering_bulk_avg);
       s["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
 
       ctx.log() << "  flow depth " << fmt(H / d) << " d, bulk phi = " << fmt(surface.solid_fraction)
@@ -563,7 +557,7 @@ namespace granular
                 << ", u_s = " << fmt(u_cont_surface) << " m/s (DEM " << fmt(u_surface)
                 << " m/s); local DEM I = " << fmt(bulk.inertial_number)
                 << ", mu - mu_cal(I) = " << fmt(bulk.friction_residual) << "\n  layering order "
-                << fmt(mean_of(layering_base_avg), 3) << " near the base, " << fmt(mean_of(layering_bulk_avg), 3)
+                << fmt(analysis::mean(layering_base_avg), 3) << " near the base, " << fmt(analysis::mean(layering_bulk_avg), 3)
                 << " in the bulk\n";
     }
 

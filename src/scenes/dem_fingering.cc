@@ -16,6 +16,7 @@
 #include "fingering_report.h"
 #include "scene_checkpoint.h"
 
+#include <granular/analysis/sample_mean.h>
 #include <granular/analysis/interface.h>
 #include <granular/analysis/interface_measures.h>
 #include <granular/calibration/dem_snapshot.h>
@@ -512,14 +513,8 @@ namespace granular
       s["mean_height_difference_final_m"]   = hu.back() - hl.back();
       // The agitation of the grains against the continuum's closure for it
       // (the upper medium's kinetic pressure φ ρ_p (A ω)²/2 at this bed's φ).
-      const auto mean_of = [](const std::vector<double> &v) {
-        double sum = 0;
-        for (const double x : v)
-          sum += x;
-        return sum / double(v.size());
-      };
-      s["kinetic_pressure_upper_mean_Pa"] = mean_of(r.statistics.column("kinetic_pressure_upper_Pa"));
-      s["kinetic_pressure_lower_mean_Pa"] = mean_of(r.statistics.column("kinetic_pressure_lower_Pa"));
+      s["kinetic_pressure_upper_mean_Pa"] = analysis::mean(r.statistics.column("kinetic_pressure_upper_Pa"));
+      s["kinetic_pressure_lower_mean_Pa"] = analysis::mean(r.statistics.column("kinetic_pressure_lower_Pa"));
       fluidization::Grains upper;
       upper.particle_density = dem_prm.species[1].density;
       upper.solid_fraction   = r.solid_fraction0;

@@ -17,6 +17,7 @@
 // made (the filling's second half, segregation/bed_pressure_gradient.h)
 // times the intruder's Voronoi volume gives Eq. 4.12's hydrostatic
 // buoyancy (docs/theory/segregation.md, "The vibrated-box scene").
+#include <granular/analysis/sample_mean.h>
 #include <granular/calibration/steady_state.h>
 #include <granular/core/errors.h>
 #include <granular/core/progress.h>
@@ -581,11 +582,11 @@ namespace granular
       const double D = d(), rho_p = dem_prm.species[0].density, k = intruder.stiffness, anchor_z = r.spring.anchor.z();
       const segregation::Intruder sphere{intruder.size_ratio * D, intruder.density_ratio * rho_p};
       segregation::Bed bed;
-      bed.solid_fraction = segregation::mean_of(m.bulk), bed.particle_density = rho_p, bed.particle_diameter = D;
+      bed.solid_fraction = analysis::mean(m.bulk), bed.particle_density = rho_p, bed.particle_diameter = D;
       bed.gravity = g();
       const double weight = sphere.weight(bed);
       const double F_s = -k * ext.mean, F_s_se = k * ext.standard_error, F_lift = -F_s + weight;
-      const double phi_I = segregation::mean_of(m.phi_I), z = anchor_z + ext.mean, y_b = segregation::mean_of(m.fill_height);
+      const double phi_I = analysis::mean(m.phi_I), z = anchor_z + ext.mean, y_b = analysis::mean(m.fill_height);
       const calibration::BatchMeans phi_I_bm = calibration::batch_means(m.phi_I, 0, m.phi_I.size(), schedule.sub_windows);
       io::Json &s = ctx.summary();
       s["size_ratio"] = intruder.size_ratio, s["density_ratio"] = intruder.density_ratio;
@@ -601,7 +602,7 @@ namespace granular
       s["lift_over_rho_p_g_V"] = F_lift / (rho_p * g() * sphere.volume());
       s["voronoi_frames"] = double(m.phi_I.size());
       s["intruder_solid_fraction_voronoi"] = phi_I, s["intruder_solid_fraction_standard_error"] = phi_I_bm.standard_error;
-      s["shell_solid_fraction"] = segregation::mean_of(m.shell), s["local_solid_fraction"] = segregation::mean_of(m.local);
+      s["shell_solid_fraction"] = analysis::mean(m.shell), s["local_solid_fraction"] = analysis::mean(m.local);
       s["bulk_solid_fraction"] = bed.solid_fraction, s["filling_height_d"] = y_b / D, s["anchor_height_d"] = anchor_z / D;
       // The models, over m_I g; φ is the bulk's.
       const double classic = segregation::classic_archimedean_buoyancy(bed, sphere) / weight;
@@ -624,7 +625,7 @@ namespace granular
         plot_spring(ctx, r, weight, classic, voronoi, hydrostatic);
       ctx.log() << "  spring force " << fmt(F_s) << " +- " << fmt(F_s_se, 2) << " N; F_lift/(m_I g) = " << fmt(F_lift / weight)
                 << " +- " << fmt(F_s_se / weight, 2) << "\n  phi bulk " << fmt(bed.solid_fraction) << ", local "
-                << fmt(segregation::mean_of(m.local)) << ", phi_I (Voronoi) " << fmt(phi_I) << "; models: classic "
+                << fmt(analysis::mean(m.local)) << ", phi_I (Voronoi) " << fmt(phi_I) << "; models: classic "
                 << fmt(classic) << ", Eq. 4.4 Voronoi " << fmt(voronoi) << (fit ? ", Eq. 4.4 c = -1.2 " + fmt(*fit) : "")
                 << ", Eq. 4.12 " << fmt(hydrostatic) << "\n";
     }

@@ -6,14 +6,6 @@
 
 namespace granular::segregation
 {
-  double mean_of(const std::vector<double> &x)
-  {
-    double s = 0;
-    for (const double v : x)
-      s += v / double(x.size());
-    return s;
-  }
-
   double mean_height_without(const dem::ParticleSet &p, std::size_t excluded)
   {
     const double n = double(p.size() - (excluded < p.size() ? 1 : 0));

@@ -1,3 +1,4 @@
+#include <granular/analysis/sample_mean.h>
 #include <granular/calibration/dem_snapshot.h>
 #include <granular/dem/system.h>
 #include <granular/segregation/buoyancy.h>
@@ -40,13 +41,6 @@ namespace granular::segregation
       return cg::CoarseGrainer(go, cg::EvaluationSet::profile_at(2, {l.anchor_height}));
     }
 
-    double mean_of(const std::vector<double> &x)
-    {
-      double m = 0;
-      for (const double v : x)
-        m += v / double(x.size());
-      return m;
-    }
   } // namespace
 
   ChuteProbes::ChuteProbes(const ChuteProbeLayout &layout)
@@ -139,17 +133,17 @@ namespace granular::segregation
     r.pressure_change_standard_error    = ratio_error(r.P1, r.P0);
     r.temperature_change_standard_error = ratio_error(r.T1, r.T0);
 
-    r.overburden     = mean_of(samples.overburden);
-    r.solid_fraction = mean_of(samples.solid_fraction);
-    r.shear_rate     = mean_of(samples.shear_rate);
-    r.friction       = mean_of(samples.friction);
+    r.overburden     = analysis::mean(samples.overburden);
+    r.solid_fraction = analysis::mean(samples.solid_fraction);
+    r.shear_rate     = analysis::mean(samples.shear_rate);
+    r.friction       = analysis::mean(samples.friction);
     Bed bed;
     bed.solid_fraction    = r.solid_fraction;
     bed.particle_density  = rho_p;
     bed.particle_diameter = d;
     bed.gravity           = g_y;
     const Intruder   sphere{d_I, rho_I};
-    const ShearState flow{inertial_number(bed, r.shear_rate, mean_of(samples.profile_pressure)), r.friction,
+    const ShearState flow{inertial_number(bed, r.shear_rate, analysis::mean(samples.profile_pressure)), r.friction,
                           r.shear_rate};
     r.inertial_number         = flow.inertial_number;
     r.lift_model              = normalised_thermal_lift(r.perturbation, setting.density_ratio);

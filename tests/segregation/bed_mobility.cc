@@ -1,5 +1,6 @@
 // The vibrated bed's time-series reductions (segregation/bed_mobility.h) on
 // series whose answers are known.
+#include <granular/analysis/sample_mean.h>
 #include <granular/segregation/bed_mobility.h>
 
 #include <catch2/catch.hpp>
@@ -29,7 +30,7 @@ TEST_CASE("Batch drift, last-period mean, mean of a series")
   // 10 batches of 10: first mean 4.25, last 49.25.
   CHECK(batch_drift(y, 10) == Approx(45.0).epsilon(1e-13));
   CHECK(mean_of_last(y, 4) == Approx(2.0 + 0.5 * 97.5).epsilon(1e-14));
-  CHECK(mean_of(y) == Approx(2.0 + 0.5 * 49.5).epsilon(1e-14));
+  CHECK(granular::analysis::mean(y) == Approx(2.0 + 0.5 * 49.5).epsilon(1e-14));
 }
 
 TEST_CASE("The bed's mean height leaves the intruder out")

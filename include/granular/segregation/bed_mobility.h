@@ -19,9 +19,6 @@
 
 namespace granular::segregation
 {
-  /// Mean of x, summed as x_i/n (the order the scenes' figures were made with).
-  double mean_of(const std::vector<double> &x);
-
   /// Mean height [m] of the particles' centres but `excluded` (p.size(): none).
   double mean_height_without(const dem::ParticleSet &particles, std::size_t excluded);
 
