@@ -1,5 +1,6 @@
 #include <granular/dem/bed.h>
 #include <granular/dem/rough_base.h>
+#include <granular/dem/servo.h>
 #include <granular/dem/shear_cell.h>
 
 #include <algorithm>
@@ -68,6 +69,22 @@ namespace granular::dem
     for (const auto i : cell.top_members)
       cell.top_mass += sys.particles().mass[i];
     return cell;
+  }
+
+  double advance_with_servo(ShearCell &cell, LoadServo &servo, const std::size_t steps,
+                            const std::function<double(double t)> &x_velocity)
+  {
+    DemSystem   &sys       = cell.system;
+    const double dt        = sys.time_step();
+    double       mean_load = 0;
+    for (std::size_t s = 0; s < steps; ++s)
+      {
+        sys.step();
+        const double f = sys.group_force(cell.top_group).z();
+        mean_load += f / double(steps);
+        sys.set_group_velocity(cell.top_group, Vector3(x_velocity(sys.time()), 0, servo.update(f, dt)));
+      }
+    return mean_load;
   }
 
   double typical_contact_stiffness(const ContactModelKeywords &model, const Material &material,

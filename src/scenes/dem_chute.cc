@@ -10,7 +10,7 @@
 // the exact solution the chute_flow scene reproduces) with the constants of
 // the included calibration.prm (docs/theory/dem.md §11).
 #include <granular/analysis/linear_fit.h>
-#include <granular/analysis/sample_mean.h>
+#include <granular/analysis/series_statistics.h>
 #include <granular/calibration/bagnold_fit.h>
 #include <granular/calibration/chute_profile.h>
 #include <granular/calibration/dem_snapshot.h>

@@ -16,7 +16,7 @@
 #include "fingering_report.h"
 #include "scene_checkpoint.h"
 
-#include <granular/analysis/sample_mean.h>
+#include <granular/analysis/series_statistics.h>
 #include <granular/analysis/interface.h>
 #include <granular/analysis/interface_measures.h>
 #include <granular/calibration/dem_snapshot.h>

@@ -17,7 +17,7 @@
 // made (the filling's second half, segregation/bed_pressure_gradient.h)
 // times the intruder's Voronoi volume gives Eq. 4.12's hydrostatic
 // buoyancy (docs/theory/segregation.md, "The vibrated-box scene").
-#include <granular/analysis/sample_mean.h>
+#include <granular/analysis/series_statistics.h>
 #include <granular/calibration/steady_state.h>
 #include <granular/core/errors.h>
 #include <granular/core/progress.h>

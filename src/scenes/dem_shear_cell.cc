@@ -378,14 +378,7 @@ namespace granular
       std::size_t       chunk = 0, quiet = 0;
       for (; chunk < max_chunks && quiet < 5; ++chunk)
         {
-          double f_mean = 0;
-          for (std::size_t s = 0; s < n_chunk; ++s)
-            {
-              sys.step();
-              const double f = sys.group_force(cell->top_group).z();
-              f_mean += f / double(n_chunk);
-              sys.set_group_velocity(cell->top_group, Vector3(0, 0, servo->update(f, dt)));
-            }
+          const double f_mean = dem::advance_with_servo(*cell, *servo, n_chunk, [](double) { return 0.0; });
           const double gap = cell->gap();
           const bool   settled =
             std::abs(gap - gap_old) < 1e-3 * d && std::abs(f_mean / (c.pressure * A) - 1.0) < 0.05;
@@ -444,16 +437,11 @@ namespace granular
       // linear ramp from the previous rate's over Ramp strain (default 0.1; an
       // impulsive start at I ~ 1 crushes the first layer: overlap explosion).
       run.V         = gamma * cell->gap();
-      double f_wall = 0; // mean wall force over the output interval
-      for (std::size_t s = 0; s < run.steps_per_output; ++s)
-        {
-          sys.step();
-          const double f    = sys.group_force(cell->top_group).z();
-          const double ramp = std::min(1.0, gamma * (sys.time() - run.t0) / c.ramp_strain);
-          f_wall += f / double(run.steps_per_output);
-          sys.set_group_velocity(cell->top_group,
-                                 Vector3(V_previous + ramp * (run.V - V_previous), 0, servo->update(f, dt)));
-        }
+      const double f_wall = // mean wall force over the output interval
+        dem::advance_with_servo(*cell, *servo, run.steps_per_output, [&](const double t) {
+          const double ramp = std::min(1.0, gamma * (t - run.t0) / c.ramp_strain);
+          return V_previous + ramp * (run.V - V_previous);
+        });
       run.wall_stress.push_back(f_wall / A);
       const double z_t = cell->top_height(), z_bottom = cell->z_bottom;
       const calibration::BulkState b =

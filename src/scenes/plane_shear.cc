@@ -12,6 +12,7 @@
 // traction-free top would instead give P = 0 at the plate.
 #include "continuum_solver_parameters.h"
 
+#include <granular/analysis/series_statistics.h>
 #include <granular/continuum/boundary_conditions.h>
 #include <granular/continuum/box_geometry.h>
 #include <granular/continuum/stokes_problem.h>
@@ -164,20 +165,13 @@ namespace granular
       names.insert(names.end(), {"u_exact_m_per_s", "shear_stress_Pa", "friction_fe", "friction_exact",
                                  "solid_fraction_fe"});
       io::Table out(names);
-      double err_mu = 0, err_I = 0, err_rate = 0, dev_p = 0, mu_mean = 0, I_mean = 0;
-      std::vector<double> yv, uv, uev, muv, muev;
+      std::vector<double> yv, uv, muv, muev, Iv, rate_v, pv;
       for (std::size_t i = 0; i < profile.n_rows(); ++i)
         {
           const double y = profile.at(i, cy), P = normal_stress + profile.at(i, cp);
           const double tau = profile.at(i, ce) * profile.at(i, cg);
           const double mu  = tau / P;
           const double I   = profile.at(i, ci);
-          err_mu   = std::max(err_mu, std::abs(mu - exact.friction) / exact.friction);
-          err_I    = std::max(err_I, std::abs(I - exact.inertial_number) / exact.inertial_number);
-          err_rate = std::max(err_rate, std::abs(profile.at(i, cg) - rate) / rate);
-          dev_p    = std::max(dev_p, std::abs(profile.at(i, cp)) / normal_stress);
-          mu_mean += mu / profile.n_rows();
-          I_mean += I / profile.n_rows();
           std::vector<double> row;
           for (std::size_t c = 0; c < profile.n_columns(); ++c)
             row.push_back(profile.at(i, c));
@@ -185,10 +179,17 @@ namespace granular
           out.add_row(row);
           yv.push_back(y / gap);
           uv.push_back(profile.at(i, cu) / wall_velocity);
-          uev.push_back(y / gap);
           muv.push_back(mu);
           muev.push_back(exact.friction);
+          Iv.push_back(I);
+          rate_v.push_back(profile.at(i, cg));
+          pv.push_back(profile.at(i, cp));
         }
+      const double err_mu   = analysis::max_relative_deviation(muv, exact.friction, exact.friction);
+      const double err_I    = analysis::max_relative_deviation(Iv, exact.inertial_number, exact.inertial_number);
+      const double err_rate = analysis::max_relative_deviation(rate_v, rate, rate);
+      const double dev_p    = analysis::max_relative_deviation(pv, 0.0, normal_stress);
+      const double mu_mean = analysis::mean(muv), I_mean = analysis::mean(Iv);
       if (!std::isfinite(err_mu) || !std::isfinite(e.max))
         throw NumericalFailure("plane_shear: non-finite friction or velocity error");
 
@@ -228,7 +229,7 @@ namespace granular
                       ", mu(I) = " + std::to_string(exact.friction).substr(0, 6),
                     "u/V [-]  and  mu = tau/P [-]", "y/h [-]");
       plot.add({"u/V, finite elements", uv, yv, "o"});
-      plot.add({"u/V exact", uev, yv, "-"});
+      plot.add({"u/V exact", yv, yv, "-"});
       plot.add({"tau/P, finite elements", muv, yv, "s"});
       plot.add({"mu(I) exact", muev, yv, "--"});
       plot.write_png(ctx.path("plane-shear-profile.png"));

@@ -16,6 +16,7 @@
 #include <granular/analysis/growth_fit.h>
 #include <granular/analysis/interface.h>
 #include <granular/analysis/interface_history.h>
+#include <granular/analysis/series_statistics.h>
 #include <granular/analysis/spectrum.h>
 #include <granular/continuum/checkpoint_location.h>
 #include <granular/continuum/two_phase_flow.h>
@@ -135,11 +136,7 @@ namespace granular
       std::vector<std::pair<double, double>> points;
       for (std::size_t i = 0; i < profile.x.size(); ++i)
         points.emplace_back(profile.x[i], profile.z[i]);
-      const std::vector<double> p = flow.pressure_at(points);
-      double                    sum = 0;
-      for (const double v : p)
-        sum += v;
-      r.add_sample(t, profile, spectrum, sum / p.size());
+      r.add_sample(t, profile, spectrum, analysis::mean(flow.pressure_at(points)));
     }
 
     template <int dim>

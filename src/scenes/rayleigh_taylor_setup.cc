@@ -3,6 +3,7 @@
 #include "rayleigh_taylor_setup.h"
 
 #include <granular/analysis/fingering_parameters.h>
+#include <granular/analysis/interface_seed.h>
 #include <granular/core/errors.h>
 #include <granular/core/parameter_file.h>
 #include <granular/io/csv.h>
@@ -18,7 +19,6 @@
 #include <cctype>
 #include <cmath>
 #include <map>
-#include <random>
 #include <regex>
 #include <sstream>
 
@@ -624,47 +624,9 @@ namespace granular
 
   std::vector<double> RayleighTaylorSetup::profile_modes() const
   {
-    // a_m = (2/L) ∫ (z − z̄) cos(π m x / L) dx over the walls, z(x) piecewise
-    // linear through the points and constant beyond the first and last
-    // (midpoint rule on a fine grid), for the modes the mesh resolves.
-    std::vector<double> a;
-    if (profile_x.empty())
-      return a;
-    std::vector<std::size_t> order(profile_x.size());
-    for (std::size_t i = 0; i < order.size(); ++i)
-      order[i] = i;
-    std::sort(order.begin(), order.end(), [&](auto i, auto j) { return profile_x[i] < profile_x[j]; });
-    std::vector<double> xs, zs;
-    for (const auto i : order)
-      xs.push_back(profile_x[i]), zs.push_back(profile_z[i]);
-    const std::size_t   n = 4000;
-    std::vector<double> zg(n);
-    double              mean = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        const double xi = (i + 0.5) * width / n;
-        const auto   it = std::upper_bound(xs.begin(), xs.end(), xi);
-        if (it == xs.begin())
-          zg[i] = zs.front();
-        else if (it == xs.end())
-          zg[i] = zs.back();
-        else
-          {
-            const std::size_t k = std::size_t(it - xs.begin());
-            const double      s = (xi - xs[k - 1]) / (xs[k] - xs[k - 1]);
-            zg[i]               = (1 - s) * zs[k - 1] + s * zs[k];
-          }
-        mean += zg[i] / n;
-      }
+    // The modes the mesh resolves: four of its finest cells per half wavelength.
     const auto modes = static_cast<unsigned int>(2 * width / (4 * finest_cell_width()));
-    for (unsigned int m = 1; m <= modes; ++m)
-      {
-        double c = 0;
-        for (std::size_t i = 0; i < n; ++i)
-          c += (zg[i] - mean) * std::cos(M_PI * m * (i + 0.5) / n);
-        a.push_back(2.0 * c / n);
-      }
-    return a;
+    return analysis::profile_cosine_modes(profile_x, profile_z, width, modes);
   }
 
   std::function<double(double, double)> RayleighTaylorSetup::interface_shape() const
@@ -675,28 +637,13 @@ namespace granular
         parser = std::make_shared<dealii::FunctionParser<2>>(1);
         parser->initialize("x,y", interface_function, {{"pi", M_PI}});
       }
-    // Noise: the box's own modes with Gaussian coefficients, scaled to the
-    // requested RMS (cosines keep the walls' symmetry; periodic sides get
-    // random phases).
-    std::vector<double> a, phase;
+    // Noise: the box's own modes (cosines keep the walls' symmetry;
+    // periodic sides get random phases).
+    analysis::InterfaceModes noise;
     if (random_amplitude > 0)
-      {
-        std::mt19937_64                  rng(random_seed);
-        std::normal_distribution<double> normal;
-        std::uniform_real_distribution<double> uniform(0, 2 * M_PI);
-        double                           sum2 = 0;
-        for (unsigned int m = 1; m <= random_modes; ++m)
-          {
-            const double g = normal(rng);
-            a.push_back(random_flat ? (g < 0 ? -1.0 : 1.0) : g);
-            phase.push_back(periodic_sides() ? uniform(rng) : 0.0);
-            sum2 += a.back() * a.back();
-          }
-        // The RMS over x of Σ a_m cos(...) is sqrt(Σ a_m²/2).
-        const double scale = random_amplitude / std::sqrt(sum2 / 2);
-        for (double &v : a)
-          v *= scale;
-      }
+      noise = analysis::random_interface_modes(random_modes, random_amplitude, random_flat, periodic_sides(),
+                                               random_seed);
+    const std::vector<double> a = noise.amplitude, phase = noise.phase;
     const double h0 = interface_height(), L = width;
     const bool   periodic = periodic_sides();
     const std::vector<double> b = profile_modes();

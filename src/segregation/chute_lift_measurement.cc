@@ -1,4 +1,4 @@
-#include <granular/analysis/sample_mean.h>
+#include <granular/analysis/series_statistics.h>
 #include <granular/calibration/dem_snapshot.h>
 #include <granular/dem/system.h>
 #include <granular/segregation/buoyancy.h>

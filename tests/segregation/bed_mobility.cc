@@ -1,6 +1,6 @@
 // The vibrated bed's time-series reductions (segregation/bed_mobility.h) on
 // series whose answers are known.
-#include <granular/analysis/sample_mean.h>
+#include <granular/analysis/series_statistics.h>
 #include <granular/segregation/bed_mobility.h>
 
 #include <catch2/catch.hpp>

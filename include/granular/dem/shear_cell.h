@@ -14,11 +14,14 @@
 #include <granular/dem/material.h>
 #include <granular/dem/system.h>
 
+#include <functional>
 #include <random>
 #include <vector>
 
 namespace granular::dem
 {
+  class LoadServo;
+
   /// The cell's geometry, lengths in mean diameters d of species 0.
   struct ShearCellGeometry
   {
@@ -55,6 +58,16 @@ namespace granular::dem
                              const SpeciesSize &size, const SpringCoefficients &springs,
                              const ContactModelKeywords &model, const DemSystemOptions &settings, double speed,
                              std::mt19937_64 &rng);
+
+  /**
+   * Advances the cell `steps` DEM steps with its top wall under `servo`
+   * along z (the servo sees the wall's contact force after each step) and
+   * moving along x at x_velocity(t) [m/s], t the system's time after the
+   * step. Returns the wall's contact force along z averaged over the steps
+   * [N]: the load the servo is holding, which the scene compares with P A.
+   */
+  double advance_with_servo(ShearCell &cell, LoadServo &servo, std::size_t steps,
+                            const std::function<double(double t)> &x_velocity);
 
   /**
    * Normal stiffness [N/m] of a typical contact between two spheres of
