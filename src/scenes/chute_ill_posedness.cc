@@ -20,6 +20,7 @@
 #include "continuum_solver_parameters.h"
 
 #include <granular/analysis/linear_fit.h>
+#include <granular/analysis/series_statistics.h>
 #include <granular/continuum/chute_problem.h>
 #include <granular/continuum/time_stepper.h>
 #include <granular/core/errors.h>
@@ -323,10 +324,7 @@ namespace granular
         {
           const Run &r = runs[i];
           const bool has_next = i + 1 < runs.size() && runs[i + 1].law == r.law;
-          double     diff     = 0;
-          if (has_next)
-            for (std::size_t j = 0; j < r.samples.size(); ++j)
-              diff = std::max(diff, std::abs(r.samples[j] - runs[i + 1].samples[j]));
+          const double diff = has_next ? analysis::profile_difference(r.samples, runs[i + 1].samples, 1, 1).max : 0;
           table.add_row({double(i / cells.size()), double(r.cells), double(r.dofs), r.time_step, r.final_time,
                          r.final_amplitude, r.growth_rate, has_next ? diff : std::nan(""), r.blew_up ? 1.0 : 0.0,
                          double(r.steps), double(r.nonlinear), double(r.linear), r.wall_time});

@@ -14,6 +14,7 @@
 #include "scene_checkpoint.h"
 
 #include <granular/analysis/convergence.h>
+#include <granular/analysis/series_statistics.h>
 #include <granular/continuum/checkpoint_location.h>
 #include <granular/continuum/chute_problem.h>
 #include <granular/continuum/chute_startup_reference.h>
@@ -329,21 +330,14 @@ namespace granular
         problem.line_profile(dealii::Point<2>(0, 0), dealii::Point<2>(0, h), ref.z.size());
       const std::vector<double>  u  = profile.column("u_x_m_per_s");
       const std::vector<double> &ue = ref.u[run.next_output];
-      double                     l2 = 0, mx = 0;
-      for (std::size_t i = 0; i < u.size(); ++i)
-        {
-          const double e = u[i] - ue[i];
-          const double w = (i == 0 || i + 1 == u.size()) ? 0.5 : 1.0;
-          l2 += w * e * e * (ref.z[1] - ref.z[0]);
-          mx = std::max(mx, std::abs(e));
-        }
+      const analysis::ProfileDifference e = analysis::profile_difference(u, ue, ref.z[1] - ref.z[0], h);
       RunResult &r = run.r;
       r.profiles.resize(run.next_output + 1);
       r.profiles[run.next_output] = u;
       r.surface_fe.push_back(u.back());
       r.surface_error.push_back(std::abs(u.back() - ue.back()) / scale);
-      r.l2_error.push_back(std::sqrt(l2 / h) / scale);
-      r.max_error.push_back(mx / scale);
+      r.l2_error.push_back(e.rms / scale);
+      r.max_error.push_back(e.max / scale);
       ++run.next_output;
     }
 

@@ -1,5 +1,6 @@
 // The series reductions the scenes report: mean and largest relative deviation.
 #include <granular/analysis/series_statistics.h>
+#include <granular/core/errors.h>
 
 #include <catch2/catch.hpp>
 
@@ -21,4 +22,16 @@ TEST_CASE("mean and largest relative deviation of a series")
   std::vector<double> broken = x;
   broken[1]                  = std::numeric_limits<double>::quiet_NaN();
   CHECK(std::isnan(max_relative_deviation(broken, 1.0, 1.0)));
+}
+
+TEST_CASE("profile difference: trapezoidal RMS and largest magnitude")
+{
+  // e = z on [0, 1] at 11 points: the trapezoidal ∫ z² dz is 0.335 (exact 1/3).
+  std::vector<double> a, b;
+  for (int i = 0; i <= 10; ++i)
+    a.push_back(0.1 * i + 2.0), b.push_back(2.0);
+  const ProfileDifference d = profile_difference(a, b, 0.1, 1.0);
+  CHECK(d.rms == Approx(std::sqrt(0.335)).epsilon(1e-12));
+  CHECK(d.max == Approx(1.0).epsilon(1e-12));
+  CHECK_THROWS_AS(profile_difference(a, {1.0}, 0.1, 1.0), granular::InputError);
 }
