@@ -6,6 +6,8 @@ them).
 
   python3 scripts/rayleigh-taylor-studies.py growth   # validation 1: single modes, 3 wavelengths,
                                                       #   Stokes and inertia, refinement + uniform
+  python3 scripts/rayleigh-taylor-studies.py drag     # the same with interphase drag: Stokes + drag,
+                                                      #   inertia + drag, the Darcy limit
   python3 scripts/rayleigh-taylor-studies.py yield    # validation 3: a Bingham yield-stress sweep, Y_c
   python3 scripts/rayleigh-taylor-studies.py width    # validation 4: l_x = 200, 400, 600 mm
   python3 scripts/rayleigh-taylor-studies.py all
@@ -16,6 +18,7 @@ says "ok" is not run again (delete its folder to redo it), so an
 interrupted study resumes (scripts/study_runs.py). The binary is
 build/bin/granular; GRANULAR_BIN overrides it. Needs numpy and matplotlib.
 """
+import math
 import os
 import sys
 
@@ -73,30 +76,39 @@ def growth_settings(m, level, width, dt, inertia, adaptive=True):
     return s
 
 
-def growth_study():
+def single_mode_rows(study, regimes, settings, with_uniform=False, extra=None):
+    """Runs every (regime, wavelength, level) of a single-mode study; one row each
+    (plus extra(regime, m) at its end when given)."""
     rows = []
-    for regime in ("stokes", "inertia"):
+    for regime in regimes:
         for lam, m in WAVELENGTH_MODES.items():
             for level, width, dt in LADDER:
                 # uniform beside adaptive: the Stokes 66.7 mm mode at levels 2, 3
-                uniform = level < 4 and lam == "66.7" and regime == "stokes"
+                uniform = with_uniform and level < 4 and lam == "66.7" and regime == "stokes"
                 meshes = ["adaptive"] + (["uniform"] if uniform else [])
                 for mesh in meshes:
                     name = f"{regime}-lambda{lam}-level{level}-{mesh}"
-                    s = run("growth", name, SINGLE,
-                            growth_settings(m, level, width, dt, regime == "inertia", mesh == "adaptive"))
+                    prm = settings(regime, m, level, width, dt, mesh == "adaptive")
+                    s = run(study, name, SINGLE, prm)
                     if s is None:
                         continue
-                    rows.append([regime, float(s["seeded_mode_lambda_mm"]), level, mesh, 1e3 * width, 1e3 * dt,
+                    rows.append([regime, float(s["seeded_mode_lambda_mm"]), level, mesh, 1e3 * width,
+                                 1e3 * prm["Time stepping/Maximum time step"],
                                  s["dofs_max"], s["steps"], s["wall_time_s"], s["seeded_mode_n_per_s"],
                                  s["seeded_mode_n_error_per_s"], s["seeded_mode_n_theory_per_s"],
-                                 s["seeded_mode_relative_error"], s["volume_error_heavy"]])
-    header = ["regime", "lambda_mm", "max_level", "mesh", "interface_width_mm", "dt_max_ms", "dofs_max", "steps",
-              "wall_time_s", "n_per_s", "n_fit_error_per_s", "n_theory_per_s", "relative_error",
-              "volume_error_heavy"]
-    write_table("rayleigh-taylor-growth-study.csv", header, rows)
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
-    for ax, regime in zip(axes, ("stokes", "inertia")):
+                                 s["seeded_mode_relative_error"], s["volume_error_heavy"]]
+                                + ([extra(regime, m)] if extra else []))
+    return rows
+
+
+SINGLE_MODE_HEADER = ["regime", "lambda_mm", "max_level", "mesh", "interface_width_mm", "dt_max_ms", "dofs_max",
+                      "steps", "wall_time_s", "n_per_s", "n_fit_error_per_s", "n_theory_per_s", "relative_error",
+                      "volume_error_heavy"]
+
+
+def plot_single_mode(rows, regimes, titles, name, title):
+    fig, axes = plt.subplots(1, len(regimes), figsize=(5.5 * len(regimes), 4.2), sharey=True)
+    for ax, regime in zip(axes, regimes):
         for lam in WAVELENGTH_MODES:
             for mesh, style in (("adaptive", "o-"), ("uniform", "s--")):
                 pts = [(r[8], 100 * abs(r[12])) for r in rows
@@ -104,13 +116,71 @@ def growth_study():
                 if pts:
                     ax.loglog(*zip(*pts), style, label=f"lambda {lam} mm, {mesh}")
         ax.axhline(1.0, color="grey", lw=0.8, ls=":")
-        ax.set_title("Stokes limit" if regime == "stokes" else "with inertia")
+        ax.set_title(titles[regime])
         ax.set_xlabel("wall time [s]")
         ax.grid(True, which="both", alpha=0.3)
     axes[0].set_ylabel("|n - n_theory| / n_theory [%]")
-    axes[1].legend(fontsize=8)
-    fig.suptitle("Single-mode growth rate against the box theory: levels 2-4 (cell, width, dt halve together)")
-    save(fig, "rayleigh-taylor-growth-study.png")
+    axes[-1].legend(fontsize=8)
+    fig.suptitle(title)
+    save(fig, name)
+
+
+def growth_study():
+    def settings(regime, m, level, width, dt, adaptive):
+        return growth_settings(m, level, width, dt, regime == "inertia", adaptive)
+
+    rows = single_mode_rows("growth", ("stokes", "inertia"), settings, with_uniform=True)
+    write_table("rayleigh-taylor-growth-study.csv", SINGLE_MODE_HEADER, rows)
+    plot_single_mode(rows, ("stokes", "inertia"), {"stokes": "Stokes limit", "inertia": "with inertia"},
+                     "rayleigh-taylor-growth-study.png",
+                     "Single-mode growth rate against the box theory: levels 2-4 (cell, width, dt halve together)")
+
+
+# ---------------------------------------------------------------------------
+# Validation 1 with the interphase drag: the same three modes and ladder
+# with a prescribed isotropic drag in both media, against the stability
+# module's layered theory with that drag. beta = 5000 kg/(m^3 s) more than
+# halves the creeping rate (Stokes + drag) and slows the inertial one;
+# beta = 1e6 is the Darcy limit, where the drag alone resists (beta is 400
+# times eta k^2 at 66.7 mm) and n = dw k / (beta_H coth k h_H + beta_L coth
+# k h_L), ~0.018 1/s at 66.7 mm. The Darcy runs keep the ladder's n dt (the
+# split step's error) and run to 2/n.
+DRAG_MODERATE, DRAG_DARCY = 5000.0, 1.0e6
+DRIVING_WEIGHT = 3500 * 0.6 * 0.18478314  # (rho_H - rho_L) phi g_eff of single-mode.prm [N/m^3]
+
+
+def darcy_limit_rate(m, beta=DRAG_DARCY, height=0.1):
+    k = m * math.pi / 0.2
+    coth = 1 / math.tanh(k * height)
+    return DRIVING_WEIGHT * k / (2 * beta * coth)
+
+
+def drag_settings(regime, m, level, width, dt, adaptive):
+    s = growth_settings(m, level, width, dt, regime == "inertia-drag", adaptive)
+    beta = DRAG_DARCY if regime == "darcy" else DRAG_MODERATE
+    s.update({"Fluidization/Drag on grain motion": "prescribed", "Fluidization/Heavy drag coefficient": beta,
+              "Fluidization/Light drag coefficient": beta})
+    if regime == "stokes-drag":
+        s.update({"Time stepping/End time": 1.5})
+    if regime == "darcy":
+        n = darcy_limit_rate(m)
+        s.update({"Time stepping/End time": 2 / n, "Time stepping/Maximum time step": dt * 3.55 / n,
+                  "Rayleigh-Taylor/Output interval": 0.05 / n})
+    return s
+
+
+DRAG_REGIMES = ("stokes-drag", "inertia-drag", "darcy")
+
+
+def drag_study():
+    rows = single_mode_rows("drag", DRAG_REGIMES, drag_settings,
+                            extra=lambda regime, m: darcy_limit_rate(m) if regime == "darcy" else float("nan"))
+    write_table("rayleigh-taylor-drag-study.csv", SINGLE_MODE_HEADER + ["n_darcy_limit_per_s"], rows)
+    plot_single_mode(rows, DRAG_REGIMES, {"stokes-drag": "Stokes + drag 5000 kg/(m^3 s)",
+                                          "inertia-drag": "inertia + drag 5000 kg/(m^3 s)",
+                                          "darcy": "Darcy limit, drag 1e6 kg/(m^3 s)"},
+                     "rayleigh-taylor-drag-study.png",
+                     "Single-mode growth with interphase drag against the layered theory with drag: levels 2-4")
 
 
 # ---------------------------------------------------------------------------
@@ -253,7 +323,7 @@ def width_study():
     save(fig, "rayleigh-taylor-width-study.png")
 
 
-STUDIES = {"growth": growth_study, "yield": yield_study, "width": width_study}
+STUDIES = {"growth": growth_study, "drag": drag_study, "yield": yield_study, "width": width_study}
 
 if __name__ == "__main__":
     names = [a for a in sys.argv[1:] if a != "--report"] or ["all"]
@@ -261,5 +331,5 @@ if __name__ == "__main__":
         names = list(STUDIES)
     for n in names:
         if n not in STUDIES:
-            sys.exit(f"unknown study '{n}': growth, yield, width or all")
+            sys.exit(f"unknown study '{n}': growth, drag, yield, width or all")
         STUDIES[n]()

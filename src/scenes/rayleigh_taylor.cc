@@ -196,6 +196,20 @@ namespace granular
                                           const continuum::TwoPhaseStepReport &st, const double t_stop, Record &r,
                                           Progression &p, Progress &progress) const
     {
+      // The phase field is 0 in the light medium and 1 in the heavy one, up to
+      // the few per cent a diffuse interface over- and undershoots. Half a
+      // unit beyond is no longer an interface (the analysis would read such
+      // values as empty space): the advection has broken down.
+      if (!(st.phase_min > -0.5 && st.phase_max < 1.5))
+        {
+          std::ostringstream m;
+          m << "rayleigh_taylor: the phase field left [-0.5, 1.5] (min " << st.phase_min << ", max "
+            << st.phase_max << ") at step " << st.flow.step << ", t = " << st.flow.time
+            << " s, dt = " << st.flow.time_step << " s, max |u| = " << st.u_max
+            << " m/s; the advection is under-resolved: try a smaller Time stepping/Maximum time step or "
+               "CFL number, a wider Initial interface/Width, or a finer Adaptive refinement/Maximum level";
+          throw NumericalFailure(m.str());
+        }
       ++r.steps;
       r.linear += st.flow.linear_iterations;
       r.nonlinear += st.flow.nonlinear_iterations;

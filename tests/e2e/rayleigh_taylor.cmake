@@ -177,6 +177,26 @@ granular_e2e(rayleigh_taylor_time_step_collapse
      --set "Stokes solver/Maximum nonlinear iterations=1" --set "Time stepping/Minimum time step=1e-3"
      --output ${work}/rayleigh_taylor_time_step_collapse)
 
+# A phase field that leaves its bounds is a numerical failure, not bad
+# input: a nearly inviscid bed (0.001 Pa s) held by a strong drag (the Darcy
+# regime) on 5 mm cells grows a tangential velocity jump at the interface that
+# the Q2 velocity cannot resolve, and the phase field's over- and undershoot
+# grow by ~0.03 a step until, at t = 11 s, they reach 0.53. Before the
+# check the analysis then met "empty" samples and the run ended with exit 2
+# (bad input), deleting every file; now exit 3 names the bounds and keeps the
+# series and fields written so far.
+granular_e2e(rayleigh_taylor_phase_field_out_of_bounds
+  --exit 3 --stderr "the phase field left [-0.5, 1.5]"
+  --status ${work}/rayleigh_taylor_phase_field_out_of_bounds numerical_failure
+  --file ${work}/rayleigh_taylor_phase_field_out_of_bounds statistics.csv
+  --file ${work}/rayleigh_taylor_phase_field_out_of_bounds rayleigh-taylor.pvd
+  -- ${granular} ${rt}/single-mode.prm --set "Fluidization/Drag on grain motion=prescribed"
+     --set "Fluidization/Heavy drag coefficient=1e5" --set "Fluidization/Light drag coefficient=1e5"
+     --set "Heavy medium/Rheology/Newtonian/Viscosity=0.001" --set "Light medium/Rheology/Newtonian/Viscosity=0.001"
+     --set "Time stepping/End time=11" --set "Time stepping/Maximum time step=0.39"
+     --set "Rayleigh-Taylor/Output interval=0.5" --set "Adaptive refinement/Maximum level=1"
+     --output ${work}/rayleigh_taylor_phase_field_out_of_bounds)
+
 # SIGTERM mid-run (a batch system's time limit): exit 143, summary.json
 # "interrupted", and the statistics, spectra and fields recorded so far
 # written, not lost.
