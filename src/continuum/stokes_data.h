@@ -19,9 +19,11 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_block_sparse_matrix.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <deal.II/lac/trilinos_precondition.h>
 
 #include <functional>
 #include <map>
+#include <memory>
 
 namespace granular::continuum
 {
@@ -103,6 +105,10 @@ namespace granular::continuum
     // linear solver (stokes_linear_solver.cc): system_matrix · update =
     // system_rhs to ‖r‖ ≤ tolerance. Returns FGMRES iterations.
     unsigned int solve_linear(double tolerance);
+    /// Drops the kept velocity AMG (settings.reuse_velocity_amg): the next
+    /// linear solve builds a fresh one. Called at the start of every
+    /// nonlinear solve and wherever the matrix's sparsity changes.
+    void forget_velocity_amg();
 
     MPI_Comm                                  comm;
     BoxGeometry                               geometry;
@@ -129,6 +135,14 @@ namespace granular::continuum
     /// or drag (stokes_linear_solver.cc).
     dealii::TrilinosWrappers::BlockSparseMatrix schur_laplacian;
     bool schur_laplacian_assembled = false;
+    /// The velocity block's AMG (and the Cahouet–Chabard Laplacian's) kept
+    /// between the Newton iterations of one solve (settings.reuse_velocity_amg),
+    /// the FGMRES iterations of its first use, and how many velocity
+    /// hierarchies were built.
+    std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> velocity_amg;
+    std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> schur_laplacian_amg;
+    unsigned int velocity_amg_fresh_iterations = 0;
+    unsigned int velocity_amg_builds           = 0;
     BlockVector solution;     ///< ghosted, satisfies nonzero_constraints
     BlockVector system_rhs;   ///< owned
     BlockVector update;       ///< owned

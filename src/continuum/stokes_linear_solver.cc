@@ -28,6 +28,7 @@
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_precondition.h>
 
+#include <algorithm>
 #include <memory>
 #include <sstream>
 
@@ -87,39 +88,63 @@ namespace granular::continuum
   } // namespace
 
   template <int dim>
+  void StokesProblem<dim>::Data::forget_velocity_amg()
+  {
+    velocity_amg.reset();
+    schur_laplacian_amg.reset();
+    velocity_amg_fresh_iterations = 0;
+  }
+
+  template <int dim>
   unsigned int StokesProblem<dim>::Data::solve_linear(double tolerance)
   {
-    const FEValuesExtractors::Vector velocities(0);
-    TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-    // The velocity block is a vector Laplacian with Q2 elements: tell ML
-    // about the rigid translations and the higher-order shape functions.
-    std::vector<std::vector<bool>> constant_modes;
-    DoFTools::extract_constant_modes(dof_handler, fe.component_mask(velocities), constant_modes);
-    amg_data.constant_modes        = constant_modes;
-    amg_data.elliptic              = true;
-    amg_data.higher_order_elements = true;
-    amg_data.smoother_sweeps       = 2;
-    amg_data.aggregation_threshold = 0.02;
-    TrilinosWrappers::PreconditionAMG amg;
-    amg.initialize(settings.picard_velocity_preconditioner ? preconditioner_matrix.block(0, 0) :
-                                                             system_matrix.block(0, 0),
-                   amg_data);
+    // The velocity block's AMG: built here, or the one an earlier Newton
+    // iteration of this solve built (settings.reuse_velocity_amg). A stale
+    // hierarchy is still a valid preconditioner for FGMRES, only a weaker one.
+    const bool fresh = !velocity_amg;
+    if (fresh)
+      {
+        const FEValuesExtractors::Vector velocities(0);
+        TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
+        // The velocity block is a vector Laplacian with Q2 elements: tell ML
+        // about the rigid translations and the higher-order shape functions.
+        std::vector<std::vector<bool>> constant_modes;
+        DoFTools::extract_constant_modes(dof_handler, fe.component_mask(velocities), constant_modes);
+        amg_data.constant_modes        = constant_modes;
+        amg_data.elliptic              = true;
+        amg_data.higher_order_elements = true;
+        amg_data.smoother_sweeps       = 2;
+        amg_data.aggregation_threshold = 0.02;
+        velocity_amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+        velocity_amg->initialize(settings.picard_velocity_preconditioner ? preconditioner_matrix.block(0, 0) :
+                                                                           system_matrix.block(0, 0),
+                                 amg_data);
+        ++velocity_amg_builds;
+      }
+    const TrilinosWrappers::PreconditionAMG &amg = *velocity_amg;
     TrilinosWrappers::PreconditionJacobi jacobi;
     jacobi.initialize(preconditioner_matrix.block(1, 1));
 
-    std::unique_ptr<TrilinosWrappers::PreconditionAMG> laplacian_amg;
-    if (schur_laplacian_assembled)
+    if (!schur_laplacian_assembled)
+      schur_laplacian_amg.reset();
+    else if (fresh || !schur_laplacian_amg)
       {
         TrilinosWrappers::PreconditionAMG::AdditionalData lap_data;
         lap_data.elliptic              = true;
         lap_data.higher_order_elements = false;
         lap_data.smoother_sweeps       = 2;
-        laplacian_amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-        laplacian_amg->initialize(schur_laplacian.block(1, 1), lap_data);
+        schur_laplacian_amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+        schur_laplacian_amg->initialize(schur_laplacian.block(1, 1), lap_data);
       }
     const BlockTriangularPreconditioner preconditioner(system_matrix, preconditioner_matrix.block(1, 1), amg,
-                                                       jacobi, laplacian_amg.get());
-    SolverControl control(settings.max_linear_iterations, tolerance);
+                                                       jacobi, schur_laplacian_amg.get());
+    // A kept hierarchy gets twice (+ 10) the iterations it took fresh; if
+    // it needs more, a fresh one solves the system again from zero (the
+    // iterations spent are counted), instead of grinding on to the limit.
+    const unsigned int limit =
+      fresh ? settings.max_linear_iterations :
+              std::min(settings.max_linear_iterations, 2 * velocity_amg_fresh_iterations + 10);
+    SolverControl control(limit, tolerance);
     SolverFGMRES<BlockVector> solver(control, SolverFGMRES<BlockVector>::AdditionalData(100));
     update = 0;
     try
@@ -128,15 +153,27 @@ namespace granular::continuum
       }
     catch (const SolverControl::NoConvergence &e)
       {
+        forget_velocity_amg();
+        if (!fresh && limit < settings.max_linear_iterations)
+          return e.last_step + solve_linear(tolerance);
         std::ostringstream msg;
         msg << "Stokes linear solver (FGMRES): no convergence after " << e.last_step
             << " iterations, residual " << e.last_residual << " > tolerance " << tolerance;
         throw NumericalFailure(msg.str());
       }
     zero_constraints.distribute(update);
-    return control.last_step();
+    const unsigned int iterations = control.last_step();
+    if (fresh)
+      velocity_amg_fresh_iterations = iterations;
+    // Keep the hierarchy for the next iteration only if asked, and only
+    // while it stays nearly as good as it was fresh.
+    if (!settings.reuse_velocity_amg || iterations > velocity_amg_fresh_iterations + 10)
+      forget_velocity_amg();
+    return iterations;
   }
 
+  template void StokesProblem<2>::Data::forget_velocity_amg();
+  template void StokesProblem<3>::Data::forget_velocity_amg();
   template unsigned int StokesProblem<2>::Data::solve_linear(double);
   template unsigned int StokesProblem<3>::Data::solve_linear(double);
 } // namespace granular::continuum

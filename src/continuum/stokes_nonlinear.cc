@@ -146,8 +146,11 @@ namespace granular::continuum
       return std::max(s.linear_tolerance * residual, 0.1 * s.nonlinear_tolerance * r_ref);
     };
 
+    D.forget_velocity_amg();
+    const unsigned int builds_before = D.velocity_amg_builds;
     report.stages.push_back(reference_stage(D, x, linear_tolerance));
     report.linear_iterations += report.stages.back().linear_iterations;
+    D.forget_velocity_amg(); // built on η_ref, unlike anything that follows
     for (std::size_t k = 0; k < deltas.size(); ++k)
       {
         const bool           last  = k + 1 == deltas.size();
@@ -171,6 +174,7 @@ namespace granular::continuum
           }
       }
     report.final_residual = report.stages.back().final_residual;
+    report.velocity_amg_builds = D.velocity_amg_builds - builds_before;
     report.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     last_report = report;
@@ -196,17 +200,23 @@ namespace granular::continuum
     // extrapolation), so the continuation in δ is not repeated: only the
     // final value, as in the last stage of solve().
     regularization_shear_rate = s.final_regularization_shear_rate;
+    // Each attempt builds its own preconditioners: a retried or resumed step
+    // then repeats exactly what the first attempt would have done.
+    forget_velocity_amg();
+    const unsigned int builds_before = velocity_amg_builds;
     if (reference_first)
       {
         report.stages.push_back(reference_stage(*this, x, linear_tolerance));
         report.linear_iterations += report.stages.back().linear_iterations;
+        forget_velocity_amg(); // built on η_ref, unlike anything that follows
       }
     const NonlinearStage stage = continuation_stage(*this, x, trial, s.final_regularization_shear_rate,
                                                     s.nonlinear_tolerance, r_ref, linear_tolerance);
     report.stages.push_back(stage);
     report.nonlinear_iterations += stage.nonlinear_iterations;
     report.linear_iterations += stage.linear_iterations;
-    report.final_residual = stage.final_residual;
+    report.final_residual      = stage.final_residual;
+    report.velocity_amg_builds = velocity_amg_builds - builds_before;
     report.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return report;
   }

@@ -37,6 +37,12 @@ namespace granular::continuum
                       "system's own velocity block (with Newton, the law's derivative terms); "
                       "picard, the frozen-viscosity operator 2 eta e(u):e(v) + rho a u.v, symmetric "
                       "positive definite for any law (assembled beside the system: more memory).");
+    prm.declare_entry("Reuse velocity AMG", "false", dealii::Patterns::Bool(),
+                      "[-] true: the velocity block's AMG hierarchy is built at the first linear solve "
+                      "of a nonlinear solve (of each time step's attempt) and reused by its later Newton "
+                      "iterations, rebuilt only when FGMRES takes more than twice (+ 10) the iterations "
+                      "of the fresh hierarchy. Saves the AMG setup of most Newton iterations; the "
+                      "solution changes only within the solver tolerances.");
     prm.declare_entry("Reference viscosity", "1", Double(1e-12, 1e15),
                       "[Pa s] Viscosity of the one linear Stokes solve that gives the initial guess.");
     prm.declare_entry("Initial regularization shear rate", "0", Double(0, 1e12),
@@ -64,6 +70,7 @@ namespace granular::continuum
     linear_tolerance                  = prm.get_double("Linear tolerance");
     max_linear_iterations             = prm.get_integer("Maximum linear iterations");
     picard_velocity_preconditioner    = prm.get("Velocity preconditioner") == "picard";
+    reuse_velocity_amg                = prm.get_bool("Reuse velocity AMG");
     reference_viscosity               = prm.get_double("Reference viscosity");
     initial_regularization_shear_rate = prm.get_double("Initial regularization shear rate");
     final_regularization_shear_rate   = prm.get_double("Final regularization shear rate");

@@ -45,6 +45,27 @@ TEST_CASE("Steady mu(I) chute flow converges to the Bagnold profile", "[continuu
   CHECK(study.max.back() < 1e-3);
 }
 
+// Keeping the velocity AMG between Newton iterations changes only the
+// preconditioner: the same Bagnold errors to well within the Newton
+// tolerance's effect (1e-10 of the residual), in fewer hierarchy builds.
+TEST_CASE("Reusing the velocity AMG gives the same chute solution with fewer builds", "[continuum][chute]")
+{
+  testing::ensure_mpi();
+  const testing::ScaledRun fresh  = run_chute(MPI_COMM_WORLD, 16);
+  const testing::ScaledRun reused = run_chute(MPI_COMM_WORLD, 16, 0.45, 1e-3, 1e-2, true);
+  CHECK(reused.error.max == Approx(fresh.error.max).epsilon(1e-6));
+  CHECK(reused.error.l2 == Approx(fresh.error.l2).epsilon(1e-6));
+  // Without reuse one hierarchy per linear solve: at least one per Newton
+  // iteration and the reference solve.
+  CHECK(fresh.report.velocity_amg_builds >= fresh.report.nonlinear_iterations + 1);
+  // With reuse one per continuation stage (and the reference solve) plus
+  // the rebuilds a stale hierarchy asks for.
+  CHECK(reused.report.velocity_amg_builds < fresh.report.velocity_amg_builds / 2);
+  // (FGMRES rises, 28 -> 158 here: each fresh solve takes ~2 iterations and
+  // the kept hierarchy spans continuation stages a decade of delta apart.
+  // Whether reuse pays is a benchmark's question, not this test's.)
+}
+
 // Hidden ([.mpi]): on one rank it would compare a run with itself. ctest
 // runs it only as continuum:mpi_two_ranks_chute (mpirun -np 2, "[mpi]").
 TEST_CASE("Two ranks give the one-rank chute solution", "[continuum][chute][.mpi]")

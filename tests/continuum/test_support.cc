@@ -116,7 +116,7 @@ namespace granular::continuum::testing
   }
 
   std::unique_ptr<StokesProblem<2>> make_chute(MPI_Comm comm, unsigned int n_cells, double angle, double epsilon,
-                                               double final_delta)
+                                               double final_delta, bool reuse_amg)
   {
     const rheology::MuOfIParameters law;
     const continuum::ChuteGeometry geo = chute_geometry(angle);
@@ -139,14 +139,16 @@ namespace granular::continuum::testing
     s.initial_regularization_shear_rate = 100; // of the order of the base shear rate, 84 1/s
     s.final_regularization_shear_rate   = final_delta;
     s.max_nonlinear_iterations          = 40;
+    s.reuse_velocity_amg                = reuse_amg;
     return make_chute_problem(comm, setup, std::make_shared<rheology::MuOfI>(law, reg), s);
   }
 
-  ScaledRun run_chute(MPI_Comm comm, unsigned int n_cells, double angle, double epsilon, double final_delta)
+  ScaledRun run_chute(MPI_Comm comm, unsigned int n_cells, double angle, double epsilon, double final_delta,
+                      bool reuse_amg)
   {
     const rheology::MuOfIParameters law;
     const continuum::BagnoldProfile  exact(law, chute_geometry(angle));
-    const auto                      problem = make_chute(comm, n_cells, angle, epsilon, final_delta);
+    const auto problem = make_chute(comm, n_cells, angle, epsilon, final_delta, reuse_amg);
     const double                    width   = 2 * chute_depth / n_cells;
     ScaledRun                       run;
     run.report = problem->run();

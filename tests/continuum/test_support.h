@@ -69,13 +69,15 @@ namespace granular::continuum::testing
   constexpr double        chute_depth = 0.01;
   continuum::ChuteGeometry chute_geometry(double angle);
   /// Bercovier–Engelman ε (default 1e-3 1/s), continuation δ 100 1/s →
-  /// final_delta (default 0.01 1/s), Newton to 1e-10; 2 × n_cells square cells.
+  /// final_delta (default 0.01 1/s), Newton to 1e-10; 2 × n_cells square
+  /// cells; the velocity AMG kept between Newton iterations if reuse_amg.
   std::unique_ptr<StokesProblem<2>> make_chute(MPI_Comm comm, unsigned int n_cells, double angle,
-                                               double epsilon = 1e-3, double final_delta = 1e-2);
+                                               double epsilon = 1e-3, double final_delta = 1e-2,
+                                               bool reuse_amg = false);
   /// make_chute(), run, errors against the Bagnold profile relative to u(h),
   /// and an 11-point profile across the layer at x = length/3.
   ScaledRun run_chute(MPI_Comm comm, unsigned int n_cells, double angle = 0.45, // tanθ = 0.483: I = 0.183
-                      double epsilon = 1e-3, double final_delta = 1e-2);
+                      double epsilon = 1e-3, double final_delta = 1e-2, bool reuse_amg = false);
 } // namespace granular::continuum::testing
 
 #endif

@@ -54,6 +54,12 @@ namespace granular::continuum
     /// Jacobian's block nearly loses definiteness where the stress barely
     /// depends on the rate, as in μ(I) at small I).
     bool         picard_velocity_preconditioner = false;
+    /// Keep the velocity block's AMG hierarchy from one Newton iteration to
+    /// the next within a solve (a time step's attempt), rebuilding it only
+    /// when FGMRES needs more than twice (+ 10) the iterations it took with
+    /// the fresh hierarchy. Every solve and every time-step attempt starts
+    /// with a fresh one, so a resumed run repeats the uninterrupted run.
+    bool         reuse_velocity_amg = false;
     /// η_ref [Pa s] of the one linear Stokes solve that gives the initial
     /// guess (step-57's "initial Stokes solution").
     double       reference_viscosity          = 1.0;

@@ -59,6 +59,9 @@ namespace granular::continuum
     double       final_residual       = 0.0;
     double       wall_time            = 0.0; ///< [s]
     unsigned long n_dofs              = 0;
+    /// Velocity AMG hierarchies built: one per linear solve, fewer with
+    /// StokesParameters::reuse_velocity_amg.
+    unsigned int velocity_amg_builds = 0;
   };
 
   /// L2 norm and sampled maximum of the velocity error.
