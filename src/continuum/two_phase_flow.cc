@@ -152,6 +152,7 @@ namespace granular::continuum
     const auto         start = std::chrono::steady_clock::now();
     TwoPhaseStepReport report;
     StepReport        &flow = report.flow;
+    d->gas_wall_time = 0;
 
     if (d->stepper)
       {
@@ -292,6 +293,12 @@ namespace granular::continuum
     d->phase->previous() = c_old;
     d->phase->finish_transfer();
     d->rebuild_mesh_in_canonical_order();
+    // The gas pressure lives on the same mesh: solved again on the new one,
+    // so that what reads it before the next step (the fields written after
+    // this step, a checkpoint on a signal) does not read a DoF layout of the
+    // old mesh. The next step solves it afresh from its own phase, so the
+    // flow does not change.
+    d->solve_gas();
   }
 
   template <int dim>

@@ -58,7 +58,7 @@ namespace granular::continuum
         return 0;
       const auto         start = std::chrono::steady_clock::now();
       const unsigned int n     = gas->solve(problem.d->composition_at);
-      gas_wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      gas_wall_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return n;
     }
 
@@ -89,7 +89,7 @@ namespace granular::continuum
     std::unique_ptr<TimeStepper<dim>>  stepper; ///< with inertia only
     std::unique_ptr<PhaseField<dim>>   phase;
     std::unique_ptr<DarcyGas<dim>>     gas; ///< `Gas flow = darcy` only
-    double                             gas_wall_time = 0; ///< [s] of the last solve_gas()
+    double                             gas_wall_time = 0; ///< [s] of the solve_gas() calls of the current step
     std::vector<bool>                  periodic;
 
     double       time          = 0.0;

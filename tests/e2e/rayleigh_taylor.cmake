@@ -466,6 +466,25 @@ granular_e2e(rayleigh_taylor_darcy_full_contrast
      --output ${work}/rayleigh_taylor_darcy_full_contrast)
 set_tests_properties(e2e:rayleigh_taylor_darcy_full_contrast PROPERTIES COST 500)
 
+# Fields written right after an adaptation, with the Darcy gas: the gas
+# pressure lives on the flow's mesh and was set up on the new mesh only at
+# the next step's solve, so output (or a checkpoint on a signal) between the
+# two read a DoF layout of the old mesh. Adapting every step with a field
+# output every step: exit 139 (segfault) before the fix. The gas is now solved
+# again at the end of each adaptation; the flow is unchanged (the next step
+# solves the gas afresh from its phase): the run gives the same statistics,
+# interface and spectrum as one without field output.
+set(rt_gas_fields ${work}/rayleigh_taylor_darcy_fields_after_adaptation)
+set(rt_gas_plain ${work}/rayleigh_taylor_darcy_fields_after_adaptation_plain)
+set(rt_gas_case "'${granular}' '${rt}/single-mode.prm' --set 'Fluidization/Model=drag' --set 'Fluidization/Gas flow=darcy' --set 'Time stepping/End time=0.01' --set 'Rayleigh-Taylor/Output interval=0.001' --set 'Time stepping/Initial time step=0.0002' --set 'Time stepping/Maximum time step=0.0005' --set 'Adaptive refinement/Interval=1'")
+granular_e2e(rayleigh_taylor_darcy_fields_after_adaptation
+  --exit 0
+  --file ${rt_gas_fields} rayleigh-taylor_0020.pvtu
+  --same-csv ${rt_gas_plain} ${rt_gas_fields} statistics.csv wall_time_s
+  --same-csv ${rt_gas_plain} ${rt_gas_fields} interface.csv none
+  -- sh -c "rm -rf '${rt_gas_plain}' && ${rt_gas_case} --output '${rt_gas_plain}' > /dev/null && ${rt_gas_case} --set 'Rayleigh-Taylor/Field output interval=0.0005' --output '${rt_gas_fields}'")
+set_tests_properties(e2e:rayleigh_taylor_darcy_fields_after_adaptation PROPERTIES COST 300)
+
 # A Darcy gas solve that fails mid-run is a numerical failure: the single
 # mode's Picard iteration takes 11 iterations at the start and one more
 # every ~10 steps as the mode grows (16 at t = 0.02 s); with at most 13 it
