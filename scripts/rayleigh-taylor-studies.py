@@ -141,10 +141,11 @@ def growth_study():
 # with a prescribed isotropic drag in both media, against the stability
 # module's layered theory with that drag. beta = 5000 kg/(m^3 s) more than
 # halves the creeping rate (Stokes + drag) and slows the inertial one;
-# beta = 1e6 is the Darcy limit, where the drag alone resists (beta is 400
-# times eta k^2 at 66.7 mm) and n = dw k / (beta_H coth k h_H + beta_L coth
-# k h_L), ~0.018 1/s at 66.7 mm. The Darcy runs keep the ladder's n dt (the
-# split step's error) and run to 2/n.
+# beta = 1e6 is the Darcy regime (beta is 390 times eta k^2 at 66.7 mm),
+# whose limit is n = dw k / (beta_H coth k h_H + beta_L coth k h_L), ~0.018
+# 1/s at 66.7 mm; the theory lies 5 % below it there (the viscous boundary
+# layer at the interface, of relative size k / sqrt(k^2 + beta/eta)). The
+# Darcy runs keep the ladder's n dt (the split step's error) and run to 2/n.
 DRAG_MODERATE, DRAG_DARCY = 5000.0, 1.0e6
 DRIVING_WEIGHT = 3500 * 0.6 * 0.18478314  # (rho_H - rho_L) phi g_eff of single-mode.prm [N/m^3]
 
@@ -178,7 +179,7 @@ def drag_study():
     write_table("rayleigh-taylor-drag-study.csv", SINGLE_MODE_HEADER + ["n_darcy_limit_per_s"], rows)
     plot_single_mode(rows, DRAG_REGIMES, {"stokes-drag": "Stokes + drag 5000 kg/(m^3 s)",
                                           "inertia-drag": "inertia + drag 5000 kg/(m^3 s)",
-                                          "darcy": "Darcy limit, drag 1e6 kg/(m^3 s)"},
+                                          "darcy": "Darcy regime, drag 1e6 kg/(m^3 s)"},
                      "rayleigh-taylor-drag-study.png",
                      "Single-mode growth with interphase drag against the layered theory with drag: levels 2-4")
 
