@@ -40,8 +40,9 @@ namespace granular::continuum
     prm.declare_entry("Reuse velocity AMG", "false", dealii::Patterns::Bool(),
                       "[-] true: the velocity block's AMG hierarchy is built at the first linear solve "
                       "of a nonlinear solve (of each time step's attempt) and reused by its later Newton "
-                      "iterations, rebuilt only when FGMRES takes more than twice (+ 10) the iterations "
-                      "of the fresh hierarchy. Saves the AMG setup of most Newton iterations; the "
+                      "iterations; rebuilt after a solve that took 10 FGMRES iterations more than the "
+                      "fresh hierarchy did, and a solve not converged within twice (+ 10) that count "
+                      "is redone with a fresh one. Saves the AMG setup of most Newton iterations; the "
                       "solution changes only within the solver tolerances.");
     prm.declare_entry("Reference viscosity", "1", Double(1e-12, 1e15),
                       "[Pa s] Viscosity of the one linear Stokes solve that gives the initial guess.");

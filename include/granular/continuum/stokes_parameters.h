@@ -55,10 +55,12 @@ namespace granular::continuum
     /// depends on the rate, as in μ(I) at small I).
     bool         picard_velocity_preconditioner = false;
     /// Keep the velocity block's AMG hierarchy from one Newton iteration to
-    /// the next within a solve (a time step's attempt), rebuilding it only
-    /// when FGMRES needs more than twice (+ 10) the iterations it took with
-    /// the fresh hierarchy. Every solve and every time-step attempt starts
-    /// with a fresh one, so a resumed run repeats the uninterrupted run.
+    /// the next within a solve (a time step's attempt). It is dropped after
+    /// a solve that took more than 10 FGMRES iterations beyond its fresh
+    /// count, and a kept one that has not converged within twice (+ 10) that
+    /// count is dropped and the system solved again with a fresh one. Every
+    /// solve and every time-step attempt starts with a fresh one, so a
+    /// resumed run repeats the uninterrupted run.
     bool         reuse_velocity_amg = false;
     /// η_ref [Pa s] of the one linear Stokes solve that gives the initial
     /// guess (step-57's "initial Stokes solution").
