@@ -78,7 +78,7 @@ def growth_settings(m, level, width, dt, inertia, adaptive=True):
 
 def single_mode_rows(study, regimes, settings, with_uniform=False, extra=None):
     """Runs every (regime, wavelength, level) of a single-mode study; one row each
-    (plus extra(regime, m) at its end when given)."""
+    (plus extra(regime, m, key figures) at its end when given)."""
     rows = []
     for regime in regimes:
         for lam, m in WAVELENGTH_MODES.items():
@@ -97,7 +97,7 @@ def single_mode_rows(study, regimes, settings, with_uniform=False, extra=None):
                                  s["dofs_max"], s["steps"], s["wall_time_s"], s["seeded_mode_n_per_s"],
                                  s["seeded_mode_n_error_per_s"], s["seeded_mode_n_theory_per_s"],
                                  s["seeded_mode_relative_error"], s["volume_error_heavy"]]
-                                + ([extra(regime, m)] if extra else []))
+                                + ([extra(regime, m, s)] if extra else []))
     return rows
 
 
@@ -150,10 +150,20 @@ DRAG_MODERATE, DRAG_DARCY = 5000.0, 1.0e6
 DRIVING_WEIGHT = 3500 * 0.6 * 0.18478314  # (rho_H - rho_L) phi g_eff of single-mode.prm [N/m^3]
 
 
-def darcy_limit_rate(m, beta=DRAG_DARCY, height=0.1):
+def darcy_limit_rate(m, beta=DRAG_DARCY, height=0.1, driving_weight=DRIVING_WEIGHT):
+    """The Darcy limit for cosine mode m of the 200 mm box with layers of
+    `height`: before a run, from the file's values (its length and step);
+    in the table, from the weights the run reports."""
     k = m * math.pi / 0.2
     coth = 1 / math.tanh(k * height)
-    return DRIVING_WEIGHT * k / (2 * beta * coth)
+    return driving_weight * k / (2 * beta * coth)
+
+
+def reported_darcy_limit(regime, m, s):
+    if regime != "darcy":
+        return float("nan")
+    weight = s["net_weight_heavy_N_per_m3"] - s["net_weight_light_N_per_m3"]
+    return darcy_limit_rate(m, s["drag_heavy_vertical_kg_per_m3_s"], driving_weight=weight)
 
 
 def drag_settings(regime, m, level, width, dt, adaptive):
@@ -175,7 +185,7 @@ DRAG_REGIMES = ("stokes-drag", "inertia-drag", "darcy")
 
 def drag_study():
     rows = single_mode_rows("drag", DRAG_REGIMES, drag_settings,
-                            extra=lambda regime, m: darcy_limit_rate(m) if regime == "darcy" else float("nan"))
+                            extra=reported_darcy_limit)
     write_table("rayleigh-taylor-drag-study.csv", SINGLE_MODE_HEADER + ["n_darcy_limit_per_s"], rows)
     plot_single_mode(rows, DRAG_REGIMES, {"stokes-drag": "Stokes + drag 5000 kg/(m^3 s)",
                                           "inertia-drag": "inertia + drag 5000 kg/(m^3 s)",
