@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """The intruder sweep of the chute lift (thesis ch. 5): for every size ratio
-d_I/d_p, density ratio rho_I/rho_p and seed of a study file, one
-dem_intruder_chute run; one table and the plots of the thesis' Fig. 5.7
-(normalised lift against d_I/d_p with the thermal-lift model and the
-comparison models), Fig. 5.9 (dP/P_0 and dT/T_0 against d_I/d_p) and
-Fig. 5.13 (the neutral-buoyancy map).
+d_I/d_p, density ratio rho_I/rho_p, spring stiffness and seed of a study
+file, one dem_intruder_chute run; one table and the plots of the thesis'
+Fig. 5.7 (normalised lift against d_I/d_p with the thermal-lift model and
+the comparison models), Fig. 5.9 (dP/P_0 and dT/T_0 against d_I/d_p) and
+Fig. 5.13 (the neutral-buoyancy map). A study that lists `Spring
+stiffnesses` draws instead the lift against the stiffness (as the thesis'
+Fig. 4.3 does for its vibrated box): <name>-stiffness.png/.csv.
 
   /usr/bin/python3 scripts/intruder-sweep.py params/dem-intruder-sweep.prm
   /usr/bin/python3 scripts/intruder-sweep.py params/dem-intruder-sweep.prm --report
@@ -22,7 +24,7 @@ import sys
 
 import numpy as np
 
-from study_runs import ROOT, fail, number_list, plt, read_prm, run_scene, save_figure, write_table
+from study_runs import ROOT, fail, mean_err, number_list, plt, read_prm, run_scene, save_figure, write_table
 
 REPORT_ONLY = "--report" in sys.argv
 
@@ -60,17 +62,24 @@ def read_study(path):
         "sizes": number_list(e.get("Study/Size ratios", ""), "Study/Size ratios", 0),
         "densities": number_list(e.get("Study/Density ratios", ""), "Study/Density ratios", 0),
         "seeds": [int(s) for s in seeds],
+        # None: the parameter file's stiffness, and the run folders' old names.
+        "stiffnesses": (number_list(e["Study/Spring stiffnesses"], "Study/Spring stiffnesses", 0)
+                        if "Study/Spring stiffnesses" in e else [None]),
     }
 
 
-def run(study, size, density, seed):
-    out = os.path.join(study["out"], f"D{size:g}-rho{density:g}-seed{seed}")
+def run(study, size, density, seed, stiffness=None):
+    k = "" if stiffness is None else f"-k{stiffness:g}"
+    out = os.path.join(study["out"], f"D{size:g}-rho{density:g}{k}-seed{seed}")
     settings = dict(study["set"])
     settings.update({"DEM intruder chute/Intruder diameter ratio": f"{size:g}",
                      "DEM intruder chute/Intruder density ratio": f"{density:g}",
                      "DEM intruder chute/Seed": seed})
+    if stiffness is not None:
+        settings["DEM intruder chute/Spring stiffness"] = f"{stiffness:g}"
     return run_scene(out, study["prm"], settings, REPORT_ONLY,
-                     f"d_I/d_p {size:g}, rho_I/rho_p {density:g}, seed {seed}")
+                     f"d_I/d_p {size:g}, rho_I/rho_p {density:g}{', k ' + format(stiffness, 'g') + ' N/m' if k else ''}"
+                     f", seed {seed}")
 
 
 # ---------------------------------------------------------------------------
@@ -108,6 +117,7 @@ COLUMNS = [
     ("phi", "solid_fraction_at_anchor"), ("inertial_number", "inertial_number_at_anchor"),
     ("friction", "friction_at_anchor"), ("shear_rate_per_s", "shear_rate_at_anchor_per_s"),
     ("U_m_per_s", "mean_velocity_m_per_s"), ("steady_at_tau", "steady_detected_tau"),
+    ("spring_stiffness_N_per_m", "spring_stiffness_N_per_m"), ("extension_mean_d", "extension_mean_d"),
     ("n_spheres", "n_spheres"), ("wall_time_s", "wall_time_s"),
 ]
 
@@ -116,15 +126,17 @@ def sweep(study):
     runs = []  # (size, density, seed, key figures)
     for density in study["densities"]:
         for size in study["sizes"]:
-            for seed in study["seeds"]:
-                s = run(study, size, density, seed)
-                if s is not None:
-                    runs.append((size, density, seed, s))
+            for stiffness in study["stiffnesses"]:
+                for seed in study["seeds"]:
+                    s = run(study, size, density, seed, stiffness)
+                    if s is not None:
+                        runs.append((size, density, seed, s))
     header = ["size_ratio", "density_ratio", "seed"] + [c for c, _ in COLUMNS]
     rows = [[D, r, seed] + [s.get(k, "") for _, k in COLUMNS] for D, r, seed, s in runs]
     if runs:  # a --report without runs keeps the table and plots that are there
         write_table(study["report"], study["name"] + ".csv", header, rows, quiet=True)
-    print(f"{len(runs)} of {len(study['sizes']) * len(study['densities']) * len(study['seeds'])} runs exist")
+    total = len(study["sizes"]) * len(study["densities"]) * len(study["stiffnesses"]) * len(study["seeds"])
+    print(f"{len(runs)} of {total} runs exist")
     print("  d_I/d_p rho_I/rho_p seed  F_lift/(m_I g_y)      model   Jing  dP/P_0          dT/T_0")
     for D, r, seed, s in runs:
         print(f"  {D:7g} {r:11g} {seed:4d}  {s['lift_normalised']:7.3f} +- {s['lift_normalised_standard_error']:5.3f}"
@@ -141,11 +153,43 @@ def sweep(study):
         print(f"Eq. 5.29 over {len(pairs)} runs at rho_I = rho_p: F_nb = a F_net-lift with a = {a:.3g} "
               f"(least squares of F_net-lift on F_nb through the origin; the thesis: 0.55 +- 0.035)")
         print("  (F_net-lift, F_nb)/(m_I g_y): " + ", ".join(f"({nl:+.3f}, {nb:+.3f})" for nl, nb in pairs))
-    if runs:
+    if runs and len(study["stiffnesses"]) > 1:  # the other figures would mix the stiffnesses
+        plot_stiffness(study, runs)
+    elif runs:
         material = read_prm(study["prm"])
         plot_lift(study, runs, material)
         plot_perturbation(study, runs)
         plot_neutral(study, runs)
+
+
+def plot_stiffness(study, runs):
+    """The lift against the spring's stiffness at each size and density,
+    each point the mean over its seeds (mean_err), beside the runs' own
+    points; <name>-stiffness.csv holds the means."""
+    fig, ax = plt.subplots(figsize=(7, 5))
+    rows = []
+    for j, (D, rho) in enumerate(sorted({(D, r) for D, r, _, _ in runs})):
+        ks = sorted({s["spring_stiffness_N_per_m"] for d, r, _, s in runs if (d, r) == (D, rho)})
+        groups = {k: [s for d, r, _, s in runs if (d, r) == (D, rho) and s["spring_stiffness_N_per_m"] == k]
+                  for k in ks}
+        means = [mean_err(groups[k], "lift_normalised", "lift_normalised_standard_error") for k in ks]
+        tag = f"d_I/d_p {D:g}, rho_I/rho_p {rho:g}"
+        ax.errorbar(ks, [m for m, _ in means], yerr=[e for _, e in means], fmt="o-", color=f"C{j}", capsize=4,
+                    label=f"DEM, mean over seeds, {tag}")
+        for k in ks:
+            ax.plot([k] * len(groups[k]), [s["lift_normalised"] for s in groups[k]], ".", color=f"C{j}", alpha=0.5)
+        rows += [[D, rho, k, len(groups[k]), m, e,
+                  statistics.mean(s["extension_mean_d"] for s in groups[k])] for k, (m, e) in zip(ks, means)]
+    ax.set_xscale("log")
+    ax.set_xlabel("spring stiffness k [N/m]")
+    ax.set_ylabel("F_lift / (m_I g_y)")
+    ax.set_title("Lift against the spring's stiffness (dots: single runs)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    write_table(study["report"], study["name"] + "-stiffness.csv",
+                ["size_ratio", "density_ratio", "stiffness_N_per_m", "seeds", "lift_normalised", "error",
+                 "extension_mean_d"], rows)
+    save_figure(fig, study["report"], f"{study['name']}-stiffness.png")
 
 
 def by_size(runs, density):
@@ -155,17 +199,6 @@ def by_size(runs, density):
         ss = [s for d, r, _, s in runs if d == D and r == density]
         out[D] = ss
     return out
-
-
-def mean_err(ss, key, se_key=None):
-    """The mean over runs (seeds) and its error: the larger of the SE over
-    the seeds and the runs' own SEs combined (two seeds alone give a
-    scatter that can be far below the runs' errors)."""
-    values = [s[key] for s in ss]
-    own = math.sqrt(sum(s[se_key] ** 2 for s in ss)) / len(ss) if se_key else 0.0
-    if len(values) > 1:
-        return statistics.mean(values), max(own, statistics.stdev(values) / math.sqrt(len(values)))
-    return values[0], own
 
 
 def finish(study, fig, ax, ylabel, title, suffix):

@@ -24,7 +24,7 @@ import sys
 
 import numpy as np
 
-from study_runs import ROOT, fail, number_list, plt, read_prm, run_scene, save_figure, write_table
+from study_runs import ROOT, fail, mean_err, number_list, plt, read_prm, run_scene, save_figure, write_table
 
 REPORT_ONLY = "--report" in sys.argv
 SECTION = "DEM intruder vibrated"
@@ -88,30 +88,72 @@ def label_axes(ax, xlabel, ylabel, title, ncol=2):
     ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=ncol)
 
 
+def over_seeds(runs):
+    """The runs grouped by (size, Gamma, wall friction, density) in order:
+    each point's summaries, one per seed."""
+    groups = {}
+    for D, G, mu, _, s, rho in sorted(runs, key=lambda r: (r[5], r[2], r[1], r[0], r[3])):
+        groups.setdefault((D, G, mu, rho), []).append(s)
+    return groups
+
+
+# The seed means table: per point the mean over its seeds, with errors from
+# mean_err (the larger of the seeds' scatter and their batch errors).
+MEAN_COLUMNS = [("lift_normalised", "lift_normalised_standard_error"), ("lift_normalised_generalised_voronoi", None),
+                ("lift_normalised_generalised_fit", None), ("lift_normalised_classic_archimedes", None),
+                ("lift_normalised_convective_model", None),
+                ("buoyancy_hydrostatic_over_weight", "buoyancy_hydrostatic_over_weight_standard_error"),
+                ("intruder_solid_fraction_voronoi", None), ("intruder_solid_fraction_fit", None),
+                ("bulk_solid_fraction", None), ("bed_msd_horizontal_centre_dp2", None), ("bed_rise_centre_dp", None),
+                ("bed_rise_wall_dp", None), ("extension_mean_d", None)]
+
+
+def seed_means_table(study, runs):
+    """<name>-seed-means.csv: every point's mean and error over its seeds."""
+    header = ["size_ratio", "gamma", "wall_friction", "density_ratio", "seeds"]
+    for key, _ in MEAN_COLUMNS:
+        header += [key, key + "_error"]
+    rows = []
+    for (D, G, mu, rho), ss in over_seeds(runs).items():
+        row = [D, G, mu, rho, len(ss)]
+        for key, se in MEAN_COLUMNS:
+            have = [s for s in ss if key in s and (se is None or se in s)]
+            row += list(mean_err(have, key, se)) if len(have) == len(ss) else ["", ""]
+        rows.append(row)
+    write_table(study["report"], study["name"] + "-seed-means.csv", header, rows, quiet=True)
+
+
 def plot(study, runs):
-    runs = [r for r in runs if r[5] == 1]  # Fig. 4.8-4.9 are at rho_I = rho_p
-    if not runs:
+    """Fig. 4.9 and 4.8 at rho_I = rho_p: each point the mean over its
+    seeds, its error bar mean_err's."""
+    groups = {k: ss for k, ss in over_seeds(runs).items() if k[3] == 1}
+    if not groups:
         return
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 5.2))
-    D = np.linspace(1.0, max(max(r[0] for r in runs), 4.0), 200)
-    for (gamma, friction) in sorted({(r[1], r[2]) for r in runs}):
-        pts = sorted((r[0], r[4]) for r in runs if r[1] == gamma and r[2] == friction)
+    D = np.linspace(1.0, max(max(k[0] for k in groups), 4.0), 200)
+    for (gamma, friction) in sorted({(k[1], k[2]) for k in groups}):
+        pts = [(k[0], ss) for k, ss in groups.items() if k[1:3] == (gamma, friction)]
         x = [p[0] for p in pts]
+        seeds = sorted({len(ss) for _, ss in pts})
         tag = f"Gamma {gamma:g}, wall friction {friction:g}"
-        ax.errorbar(x, [s["lift_normalised"] for _, s in pts], yerr=[s["lift_normalised_standard_error"] for _, s in pts],
-                    fmt="o", capsize=3, label=f"DEM spring, {tag}")
-        ax.plot(x, [s["lift_normalised_generalised_voronoi"] for _, s in pts], "s", mfc="none",
+        lift = [mean_err(ss, "lift_normalised", "lift_normalised_standard_error") for _, ss in pts]
+        ax.errorbar(x, [m for m, _ in lift], yerr=[e for _, e in lift], fmt="o", capsize=3,
+                    label=f"DEM spring, {tag} ({'/'.join(map(str, seeds))} seeds a point)")
+        ax.plot(x, [mean_err(ss, "lift_normalised_generalised_voronoi")[0] for _, ss in pts], "s", mfc="none",
                 label=f"Eq. 4.4 with the measured phi, phi_I ({tag})")
-        hydro = [(D_, s) for D_, s in pts if "buoyancy_hydrostatic_over_weight" in s]
+        hydro = [(D_, ss) for D_, ss in pts if all("buoyancy_hydrostatic_over_weight" in s for s in ss)]
         if hydro:  # Fig. 4.11: the CG pressure gradient times the Voronoi volume
-            ax.errorbar([h[0] for h in hydro], [s["buoyancy_hydrostatic_over_weight"] for _, s in hydro],
-                        yerr=[s["buoyancy_hydrostatic_over_weight_standard_error"] for _, s in hydro], fmt="D",
+            h = [mean_err(ss, "buoyancy_hydrostatic_over_weight", "buoyancy_hydrostatic_over_weight_standard_error")
+                 for _, ss in hydro]
+            ax.errorbar([p[0] for p in hydro], [m for m, _ in h], yerr=[e for _, e in h], fmt="D",
                         mfc="none", capsize=3, label=f"Eq. 4.12, -dP/dz V_Voronoi ({tag})")
         if friction > 0:  # the walls drive convection: Eq. 4.14's buoyancy plus slow drag (beta = 0.59)
-            ax.plot(x, [s.get("lift_normalised_convective_model", np.nan) for _, s in pts], "^", mfc="none",
+            ax.plot(x, [mean_err(ss, "lift_normalised_convective_model")[0] for _, ss in pts], "^", mfc="none",
                     label=f"Eq. 4.14, beta = 0.59 ({tag})")
-        bx.plot(x, [s["intruder_solid_fraction_voronoi"] for _, s in pts], "o", label=f"DEM Voronoi phi_I, {tag}")
-    phi = float(np.mean([r[4]["bulk_solid_fraction"] for r in runs]))
+        phi_I = [mean_err(ss, "intruder_solid_fraction_voronoi") for _, ss in pts]
+        bx.errorbar(x, [m for m, _ in phi_I], yerr=[e for _, e in phi_I], fmt="o", capsize=3,
+                    label=f"DEM Voronoi phi_I, {tag}")
+    phi = float(np.mean([s["bulk_solid_fraction"] for ss in groups.values() for s in ss]))
     ax.plot(D, generalised(D, phi, THESIS_C), "-", label=f"Eq. 4.4, c = -1.2, our phi = {phi:.3f}")
     ax.plot(D, generalised(D, THESIS_PHI, THESIS_C), "--", label="thesis: Eq. 4.4 with phi = 0.62, c = -1.2 (Fig. 4.9)")
     ax.plot(D, np.full_like(D, phi), ":", label="classic phi rho_p g V_I")
@@ -126,30 +168,33 @@ def plot(study, runs):
 def lift_size_figure(study, runs):
     """Fig. 4.13: with the walls' friction on (convection), the spring's
     F_lift/(m_I g) against d_I/d_p beside the buoyancy alone (Eq. 4.4 with
-    the measured phi_I; Eq. 4.12) and buoyancy plus slow drag (Eq. 4.14)."""
-    runs = sorted((r for r in runs if r[2] > 0 and r[5] == 1), key=lambda r: (r[2], r[1], r[0]))
-    if len({r[0] for r in runs}) < 2:  # a curve against the size needs two sizes
+    the measured phi_I; Eq. 4.12) and buoyancy plus slow drag (Eq. 4.14);
+    each point the mean over its seeds."""
+    groups = {k: ss for k, ss in over_seeds(runs).items() if k[2] > 0 and k[3] == 1}
+    if len({k[0] for k in groups}) < 2:  # a curve against the size needs two sizes
         return
     fig, ax = plt.subplots(figsize=(6.5, 5.2))
     rows = []
-    for (gamma, friction) in sorted({(r[1], r[2]) for r in runs}):
-        pts = [(r[0], r[4]) for r in runs if (r[1], r[2]) == (gamma, friction)]
+    for (gamma, friction) in sorted({(k[1], k[2]) for k in groups}):
+        pts = [(k[0], ss) for k, ss in groups.items() if k[1:3] == (gamma, friction)]
         x, tag = [p[0] for p in pts], f"Gamma {gamma:g}, wall friction {friction:g}"
-        ax.errorbar(x, [s["lift_normalised"] for _, s in pts], yerr=[s["lift_normalised_standard_error"] for _, s in pts],
-                    fmt="o", capsize=3, label=f"DEM spring, {tag}")
-        ax.plot(x, [s["lift_normalised_generalised_voronoi"] for _, s in pts], "s", mfc="none",
-                label="Eq. 4.4, measured phi_I (buoyancy only)")
-        ax.plot(x, [s.get("lift_normalised_convective_model", np.nan) for _, s in pts], "^", mfc="none",
-                label="Eq. 4.14, beta = 0.59 (buoyancy + drag)")
-        rows += [[D, gamma, friction, s["lift_normalised"], s["lift_normalised_standard_error"],
-                  s["lift_normalised_generalised_voronoi"], s.get("lift_normalised_convective_model", ""),
-                  s.get("buoyancy_hydrostatic_over_weight", "")] for D, s in pts]
-    D = np.linspace(1.0, max(4.0, max(r[0] for r in runs)), 200)
+        lift = [mean_err(ss, "lift_normalised", "lift_normalised_standard_error") for _, ss in pts]
+        buoy = [mean_err(ss, "lift_normalised_generalised_voronoi")[0] for _, ss in pts]
+        model = [mean_err(ss, "lift_normalised_convective_model")[0]
+                 if all("lift_normalised_convective_model" in s for s in ss) else np.nan for _, ss in pts]
+        hydro = [mean_err(ss, "buoyancy_hydrostatic_over_weight")[0]
+                 if all("buoyancy_hydrostatic_over_weight" in s for s in ss) else "" for _, ss in pts]
+        ax.errorbar(x, [m for m, _ in lift], yerr=[e for _, e in lift], fmt="o", capsize=3, label=f"DEM spring, {tag}")
+        ax.plot(x, buoy, "s", mfc="none", label="Eq. 4.4, measured phi_I (buoyancy only)")
+        ax.plot(x, model, "^", mfc="none", label="Eq. 4.14, beta = 0.59 (buoyancy + drag)")
+        rows += [[D, gamma, friction, len(ss), l, e, b, m, h]
+                 for (D, ss), (l, e), b, m, h in zip(pts, lift, buoy, model, hydro)]
+    D = np.linspace(1.0, max(4.0, max(k[0] for k in groups)), 200)
     ax.plot(D, generalised(D, THESIS_PHI, -1.35), "-", label="thesis' Fig. 4.13 line: Eq. 4.4, phi = 0.62, c = -1.35")
     ax.axhline(1.0, color="grey", ls="--", lw=0.8)
     label_axes(ax, "d_I / d_p", "F_lift / (m_I g)", "Lift with convection (Fig. 4.13)")
     write_table(study["report"], study["name"] + "-lift-size.csv",
-                ["size_ratio", "gamma", "wall_friction", "lift_normalised", "lift_normalised_standard_error",
+                ["size_ratio", "gamma", "wall_friction", "seeds", "lift_normalised", "lift_normalised_standard_error",
                  "eq_4_4_voronoi", "eq_4_14", "eq_4_12_hydrostatic"], rows)
     save_figure(fig, study["report"], f"{study['name']}-lift-size.png")
 
@@ -157,28 +202,31 @@ def lift_size_figure(study, runs):
 def lift_density_figure(study, runs):
     """Fig. 4.15: F_lift/(rho_p g V_I) against rho_I/rho_p at each size,
     Gamma and wall friction: Eq. 4.14 makes the lift itself independent of
-    rho_I (only its weight-normalised value falls as 1/rho_I)."""
-    groups = sorted({(r[0], r[1], r[2]) for r in runs})
-    groups = [g for g in groups if len({r[5] for r in runs if (r[0], r[1], r[2]) == g}) > 1]
-    if not groups:
+    rho_I (only its weight-normalised value falls as 1/rho_I); each point
+    the mean over its seeds."""
+    groups = over_seeds(runs)
+    curves = sorted({k[:3] for k in groups if len({q[3] for q in groups if q[:3] == k[:3]}) > 1})
+    if not curves:
         return
     fig, ax = plt.subplots(figsize=(6.5, 5.2))
     rows = []
-    for (size, gamma, friction) in groups:
-        pts = sorted((r[5], r[4]) for r in runs if (r[0], r[1], r[2]) == (size, gamma, friction))
+    for (size, gamma, friction) in curves:
+        pts = sorted((k[3], ss) for k, ss in groups.items() if k[:3] == (size, gamma, friction))
         x, tag = [p[0] for p in pts], f"d_I/d_p {size:g}, Gamma {gamma:g}, wall friction {friction:g}"
         # Over rho_p g V_I: the weight-normalised figures times rho_I/rho_p.
-        lift = [s["lift_over_rho_p_g_V"] for _, s in pts]
-        err = [s["lift_normalised_standard_error"] * rho for rho, s in pts]
-        model = [s.get("lift_normalised_convective_model", np.nan) * rho for rho, s in pts]
-        buoy = [s["lift_normalised_generalised_voronoi"] * rho for rho, s in pts]
-        ax.errorbar(x, lift, yerr=err, fmt="o", capsize=3, label=f"DEM spring, {tag}")
+        lift = [mean_err(ss, "lift_normalised", "lift_normalised_standard_error") for _, ss in pts]
+        lift = [(m * rho, e * rho) for (m, e), rho in zip(lift, x)]
+        model = [mean_err(ss, "lift_normalised_convective_model")[0] * rho
+                 if all("lift_normalised_convective_model" in s for s in ss) else np.nan for rho, ss in pts]
+        buoy = [mean_err(ss, "lift_normalised_generalised_voronoi")[0] * rho for rho, ss in pts]
+        ax.errorbar(x, [m for m, _ in lift], yerr=[e for _, e in lift], fmt="o", capsize=3, label=f"DEM spring, {tag}")
         ax.plot(x, model, "^--", mfc="none", label=f"Eq. 4.14, beta = 0.59 ({tag})")
         ax.plot(x, buoy, "s:", mfc="none", label=f"Eq. 4.4, measured phi_I ({tag})")
-        rows += [[size, gamma, friction, rho, l, e, m, b] for (rho, _), l, e, m, b in zip(pts, lift, err, model, buoy)]
+        rows += [[size, gamma, friction, rho, len(ss), l, e, m, b]
+                 for (rho, ss), (l, e), m, b in zip(pts, lift, model, buoy)]
     label_axes(ax, "rho_I / rho_p", "F_lift / (rho_p g V_I)", "Lift against the intruder's density (Fig. 4.15)", ncol=1)
     write_table(study["report"], study["name"] + "-lift-density.csv",
-                ["size_ratio", "gamma", "wall_friction", "density_ratio", "lift_over_rho_p_g_V",
+                ["size_ratio", "gamma", "wall_friction", "density_ratio", "seeds", "lift_over_rho_p_g_V",
                  "standard_error", "eq_4_14", "eq_4_4_voronoi"], rows)
     save_figure(fig, study["report"], f"{study['name']}-lift-density.png")
 
@@ -204,6 +252,7 @@ def main():
     rows = [[D, rho, G, mu, seed] + [s.get(k, "") for k in COLUMNS] for D, G, mu, seed, s, rho in runs]
     write_table(study["report"], study["name"] + ".csv",
                 ["size_ratio", "density_ratio", "gamma", "wall_friction", "seed"] + COLUMNS, rows)
+    seed_means_table(study, runs)
     plot(study, runs)
     lift_size_figure(study, runs)
     lift_density_figure(study, runs)

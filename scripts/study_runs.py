@@ -9,7 +9,9 @@ GRANULAR_BIN overrides it.
 """
 import csv
 import json
+import math
 import os
+import statistics
 import subprocess
 import sys
 import time
@@ -135,3 +137,14 @@ def save_figure(fig, directory, name):
     plt.close(fig)
     print(f"plot:  {path}")
     return path
+
+
+def mean_err(ss, key, se_key=None):
+    """The mean over runs (seeds) and its error: the larger of the SE over
+    the seeds and the runs' own SEs combined (two seeds alone give a
+    scatter that can be far below the runs' errors)."""
+    values = [s[key] for s in ss]
+    own = math.sqrt(sum(s[se_key] ** 2 for s in ss)) / len(ss) if se_key else 0.0
+    if len(values) > 1:
+        return statistics.mean(values), max(own, statistics.stdev(values) / math.sqrt(len(values)))
+    return values[0], own
