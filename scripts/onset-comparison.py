@@ -257,6 +257,17 @@ THEORY_RUNS = [
 ]
 
 
+def column_gas_twin(study, c):
+    """The configuration of the study that differs from c only by its gas
+    flow (the column gas), or None."""
+    same = ("width", "friction", "u_over_umf", "heavy_height", "light_height", "end_time")
+    for d in study["configurations"]:
+        if d is not c and d["gas_flow"] == "columns" and all(d[k] == c[k] for k in same) and \
+                (d["u_from"] or {}).get("name") == (c["u_from"] or {}).get("name"):
+            return d
+    return None
+
+
 def continuum_theory_calibrated(study, c, prm, suffix, label):
     """rayleigh_taylor with one of the stability module's (eta, g_eff)
     calibrations in the same box; its summary also carries the linear theory
@@ -369,7 +380,8 @@ def compare(study):
         # The DEM-calibrated continuum runs the DEM row's gas flow; the
         # theory-calibrated ones have their own gas (the column gas, fitted
         # g_eff), so a configuration that differs from another only by the
-        # gas flow (darcy) shares that one's theory rows.
+        # gas flow (darcy) shares that one's theory rows, and one without
+        # such a twin (the thesis-size bed) gets its own.
         cal = calibrations[c["friction"]]
         if dem_figures and all(p for p, _ in cal.values()):
             s, out = continuum_dem_calibrated(study, c, dem_figures[0], {m: p for m, (p, _) in cal.items()})
@@ -383,7 +395,7 @@ def compare(study):
                 curves.append((c["name"], "continuum (DEM-calibrated)", out, s))
 
         for key, suffix, source, note, theory_note in THEORY_RUNS:
-            if c["gas_flow"] != "columns" or study[key] is None:
+            if study[key] is None or (c["gas_flow"] != "columns" and column_gas_twin(study, c)):
                 continue
             s, out = continuum_theory_calibrated(study, c, study[key], suffix, source)
             if s is not None:
