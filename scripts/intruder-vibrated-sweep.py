@@ -10,7 +10,9 @@ fit); with wall friction on at two sizes or more, Fig. 4.13
 (<name>-lift-size.png/.csv: the lift with convection against d_I/d_p beside
 Eq. 4.4 and Eq. 4.14, beta = 0.59), and with more than one density ratio
 Fig. 4.15 (<name>-lift-density.png/.csv: F_lift/(rho_p g V_I) against
-rho_I/rho_p at each size, which Eq. 4.14 says does not depend on rho_I).
+rho_I/rho_p at each size, which Eq. 4.14 says does not depend on rho_I);
+with more than one Gamma, <name>-lift-gamma.png/.csv (the lift, Eq. 4.4,
+Eq. 4.12 and the bed centre's mean-square displacement against Gamma).
 
   /usr/bin/python3 scripts/intruder-vibrated-sweep.py params/dem-intruder-vibrated-sweep.prm
   /usr/bin/python3 scripts/intruder-vibrated-sweep.py params/dem-intruder-vibrated-sweep.prm --report
@@ -231,6 +233,47 @@ def lift_density_figure(study, runs):
     save_figure(fig, study["report"], f"{study['name']}-lift-density.png")
 
 
+def lift_gamma_figure(study, runs):
+    """The lift against the peak acceleration Gamma (the thesis varies it
+    in Fig. 4.5-4.7 and 4.14): at each size, wall friction and density with
+    two Gammas or more, the spring's F_lift/(m_I g) beside Eq. 4.4 and
+    Eq. 4.12, and the centre's horizontal MSD over the window (is the bed
+    fluid?); each point the mean over its seeds."""
+    groups = over_seeds(runs)
+    curves = sorted({(k[0], k[2], k[3]) for k in groups})
+    curves = [c for c in curves if len({k[1] for k in groups if (k[0], k[2], k[3]) == c}) > 1]
+    if not curves:
+        return
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 5.2))
+    rows = []
+    for j, (size, friction, rho) in enumerate(curves):
+        pts = sorted((k[1], ss) for k, ss in groups.items() if (k[0], k[2], k[3]) == (size, friction, rho))
+        x, tag = [p[0] for p in pts], f"d_I/d_p {size:g}, wall friction {friction:g}, rho_I/rho_p {rho:g}"
+        lift = [mean_err(ss, "lift_normalised", "lift_normalised_standard_error") for _, ss in pts]
+        buoy = [mean_err(ss, "lift_normalised_generalised_voronoi")[0] for _, ss in pts]
+        hydro = [mean_err(ss, "buoyancy_hydrostatic_over_weight", "buoyancy_hydrostatic_over_weight_standard_error")
+                 if all("buoyancy_hydrostatic_over_weight" in s for s in ss) else (np.nan, np.nan) for _, ss in pts]
+        msd = [mean_err(ss, "bed_msd_horizontal_centre_dp2")[0] for _, ss in pts]
+        ax.errorbar(x, [m for m, _ in lift], yerr=[e for _, e in lift], fmt="o-", color=f"C{j}", capsize=3,
+                    label=f"DEM spring, {tag}")
+        ax.plot(x, buoy, "s:", color=f"C{j}", mfc="none", label="Eq. 4.4, measured phi_I")
+        ax.errorbar(x, [m for m, _ in hydro], yerr=[e for _, e in hydro], fmt="D--", color=f"C{j}", mfc="none",
+                    capsize=3, label="Eq. 4.12, -dP/dz V_Voronoi")
+        bx.plot(x, msd, "o-", color=f"C{j}", label=tag)
+        rows += [[size, friction, rho, G, len(ss), l, e, b, h, he, m]
+                 for (G, ss), (l, e), b, (h, he), m in zip(pts, lift, buoy, hydro, msd)]
+    ax.axhline(1.0, color="grey", lw=0.8)
+    bx.axhline(1.0, color="grey", ls="--", lw=0.8, label="1 d_p^2: a diameter, past the cage")
+    label_axes(ax, "Gamma = A w^2 / g", "F / (m_I g)", "Lift and buoyancy against Gamma", ncol=1)
+    label_axes(bx, "Gamma = A w^2 / g", "horizontal MSD of the centre over the window [d_p^2]",
+               "Is the bed's centre fluid?", ncol=1)
+    write_table(study["report"], study["name"] + "-lift-gamma.csv",
+                ["size_ratio", "wall_friction", "density_ratio", "gamma", "seeds", "lift_normalised",
+                 "lift_normalised_error", "eq_4_4_voronoi", "eq_4_12_hydrostatic", "eq_4_12_error",
+                 "msd_centre_dp2"], rows)
+    save_figure(fig, study["report"], f"{study['name']}-lift-gamma.png")
+
+
 def main():
     if len(sys.argv) < 2 or sys.argv[1].startswith("--"):
         fail("usage: intruder-vibrated-sweep.py STUDY.prm [--report]")
@@ -256,6 +299,7 @@ def main():
     plot(study, runs)
     lift_size_figure(study, runs)
     lift_density_figure(study, runs)
+    lift_gamma_figure(study, runs)
 
 
 if __name__ == "__main__":
