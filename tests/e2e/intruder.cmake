@@ -22,9 +22,10 @@ granular_e2e(intruder_chute_tiny
 # case at 20 and 200 N/m beside the 80 N/m run above, every pair within
 # 2 combined standard errors (stiffness_agreement.py prints the distances).
 # Measured F_s = -0.0089 +- 0.0033, -0.0136 +- 0.0030, -0.0110 +- 0.0039 N
-# (20, 80, 200 N/m): 1.07, 0.43, 0.53 combined SE apart. At 5 N/m the
-# intruder wanders by +-0.3 d with the spring's 4.5 sqrt(d/g) period and
-# 100 sqrt(d/g) is too short (2.95 SE off; docs/theory/segregation.md).
+# (20, 80, 200 N/m): 1.07, 0.43, 0.53 combined SE apart. Not 5 N/m: over
+# four seeds of 400 sqrt(d/g) its lift is 13 % below 200 N/m's, 2.8
+# combined errors (params/dem-intruder-chute-stiffness-sweep.prm,
+# docs/validation/segregation.md section 5.1).
 foreach(k 20 200)
   granular_e2e(intruder_chute_stiffness_${k}
     --exit 0 --file ${intr}_stiffness_${k} summary.json
