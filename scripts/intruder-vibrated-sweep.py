@@ -99,6 +99,20 @@ def over_seeds(runs):
     return groups
 
 
+def seed_mean(ss, key, se_key=None):
+    """mean_err over a point's seeds, or (nan, nan) when a run has not the
+    key (a summary written before it existed, or a figure that only some
+    set-ups report, as Eq. 4.14 with wall friction)."""
+    if all(key in s and (se_key is None or se_key in s) for s in ss):
+        return mean_err(ss, key, se_key)
+    return np.nan, np.nan
+
+
+def cell(value):
+    """A table cell: empty where a figure does not exist."""
+    return "" if isinstance(value, float) and np.isnan(value) else value
+
+
 # The seed means table: per point the mean over its seeds, with errors from
 # mean_err (the larger of the seeds' scatter and their batch errors).
 MEAN_COLUMNS = [("lift_normalised", "lift_normalised_standard_error"), ("lift_normalised_generalised_voronoi", None),
@@ -119,8 +133,7 @@ def seed_means_table(study, runs):
     for (D, G, mu, rho), ss in over_seeds(runs).items():
         row = [D, G, mu, rho, len(ss)]
         for key, se in MEAN_COLUMNS:
-            have = [s for s in ss if key in s and (se is None or se in s)]
-            row += list(mean_err(have, key, se)) if len(have) == len(ss) else ["", ""]
+            row += [cell(v) for v in seed_mean(ss, key, se)]
         rows.append(row)
     write_table(study["report"], study["name"] + "-seed-means.csv", header, rows, quiet=True)
 
@@ -143,14 +156,13 @@ def plot(study, runs):
                     label=f"DEM spring, {tag} ({'/'.join(map(str, seeds))} seeds a point)")
         ax.plot(x, [mean_err(ss, "lift_normalised_generalised_voronoi")[0] for _, ss in pts], "s", mfc="none",
                 label=f"Eq. 4.4 with the measured phi, phi_I ({tag})")
-        hydro = [(D_, ss) for D_, ss in pts if all("buoyancy_hydrostatic_over_weight" in s for s in ss)]
-        if hydro:  # Fig. 4.11: the CG pressure gradient times the Voronoi volume
-            h = [mean_err(ss, "buoyancy_hydrostatic_over_weight", "buoyancy_hydrostatic_over_weight_standard_error")
-                 for _, ss in hydro]
-            ax.errorbar([p[0] for p in hydro], [m for m, _ in h], yerr=[e for _, e in h], fmt="D",
+        h = [seed_mean(ss, "buoyancy_hydrostatic_over_weight", "buoyancy_hydrostatic_over_weight_standard_error")
+             for _, ss in pts]
+        if not all(np.isnan(m) for m, _ in h):  # Fig. 4.11: the CG pressure gradient times the Voronoi volume
+            ax.errorbar(x, [m for m, _ in h], yerr=[e for _, e in h], fmt="D",
                         mfc="none", capsize=3, label=f"Eq. 4.12, -dP/dz V_Voronoi ({tag})")
         if friction > 0:  # the walls drive convection: Eq. 4.14's buoyancy plus slow drag (beta = 0.59)
-            ax.plot(x, [mean_err(ss, "lift_normalised_convective_model")[0] for _, ss in pts], "^", mfc="none",
+            ax.plot(x, [seed_mean(ss, "lift_normalised_convective_model")[0] for _, ss in pts], "^", mfc="none",
                     label=f"Eq. 4.14, beta = 0.59 ({tag})")
         phi_I = [mean_err(ss, "intruder_solid_fraction_voronoi") for _, ss in pts]
         bx.errorbar(x, [m for m, _ in phi_I], yerr=[e for _, e in phi_I], fmt="o", capsize=3,
@@ -182,14 +194,12 @@ def lift_size_figure(study, runs):
         x, tag = [p[0] for p in pts], f"Gamma {gamma:g}, wall friction {friction:g}"
         lift = [mean_err(ss, "lift_normalised", "lift_normalised_standard_error") for _, ss in pts]
         buoy = [mean_err(ss, "lift_normalised_generalised_voronoi")[0] for _, ss in pts]
-        model = [mean_err(ss, "lift_normalised_convective_model")[0]
-                 if all("lift_normalised_convective_model" in s for s in ss) else np.nan for _, ss in pts]
-        hydro = [mean_err(ss, "buoyancy_hydrostatic_over_weight")[0]
-                 if all("buoyancy_hydrostatic_over_weight" in s for s in ss) else "" for _, ss in pts]
+        model = [seed_mean(ss, "lift_normalised_convective_model")[0] for _, ss in pts]
+        hydro = [seed_mean(ss, "buoyancy_hydrostatic_over_weight")[0] for _, ss in pts]
         ax.errorbar(x, [m for m, _ in lift], yerr=[e for _, e in lift], fmt="o", capsize=3, label=f"DEM spring, {tag}")
         ax.plot(x, buoy, "s", mfc="none", label="Eq. 4.4, measured phi_I (buoyancy only)")
         ax.plot(x, model, "^", mfc="none", label="Eq. 4.14, beta = 0.59 (buoyancy + drag)")
-        rows += [[D, gamma, friction, len(ss), l, e, b, m, h]
+        rows += [[D, gamma, friction, len(ss), l, e, b, cell(m), cell(h)]
                  for (D, ss), (l, e), b, m, h in zip(pts, lift, buoy, model, hydro)]
     D = np.linspace(1.0, max(4.0, max(k[0] for k in groups)), 200)
     ax.plot(D, generalised(D, THESIS_PHI, -1.35), "-", label="thesis' Fig. 4.13 line: Eq. 4.4, phi = 0.62, c = -1.35")
@@ -218,13 +228,12 @@ def lift_density_figure(study, runs):
         # Over rho_p g V_I: the weight-normalised figures times rho_I/rho_p.
         lift = [mean_err(ss, "lift_normalised", "lift_normalised_standard_error") for _, ss in pts]
         lift = [(m * rho, e * rho) for (m, e), rho in zip(lift, x)]
-        model = [mean_err(ss, "lift_normalised_convective_model")[0] * rho
-                 if all("lift_normalised_convective_model" in s for s in ss) else np.nan for rho, ss in pts]
+        model = [seed_mean(ss, "lift_normalised_convective_model")[0] * rho for rho, ss in pts]
         buoy = [mean_err(ss, "lift_normalised_generalised_voronoi")[0] * rho for rho, ss in pts]
         ax.errorbar(x, [m for m, _ in lift], yerr=[e for _, e in lift], fmt="o", capsize=3, label=f"DEM spring, {tag}")
         ax.plot(x, model, "^--", mfc="none", label=f"Eq. 4.14, beta = 0.59 ({tag})")
         ax.plot(x, buoy, "s:", mfc="none", label=f"Eq. 4.4, measured phi_I ({tag})")
-        rows += [[size, gamma, friction, rho, len(ss), l, e, m, b]
+        rows += [[size, gamma, friction, rho, len(ss), l, e, cell(m), b]
                  for (rho, ss), (l, e), m, b in zip(pts, lift, model, buoy)]
     label_axes(ax, "rho_I / rho_p", "F_lift / (rho_p g V_I)", "Lift against the intruder's density (Fig. 4.15)", ncol=1)
     write_table(study["report"], study["name"] + "-lift-density.csv",
@@ -251,8 +260,8 @@ def lift_gamma_figure(study, runs):
         x, tag = [p[0] for p in pts], f"d_I/d_p {size:g}, wall friction {friction:g}, rho_I/rho_p {rho:g}"
         lift = [mean_err(ss, "lift_normalised", "lift_normalised_standard_error") for _, ss in pts]
         buoy = [mean_err(ss, "lift_normalised_generalised_voronoi")[0] for _, ss in pts]
-        hydro = [mean_err(ss, "buoyancy_hydrostatic_over_weight", "buoyancy_hydrostatic_over_weight_standard_error")
-                 if all("buoyancy_hydrostatic_over_weight" in s for s in ss) else (np.nan, np.nan) for _, ss in pts]
+        hydro = [seed_mean(ss, "buoyancy_hydrostatic_over_weight", "buoyancy_hydrostatic_over_weight_standard_error")
+                 for _, ss in pts]
         msd = [mean_err(ss, "bed_msd_horizontal_centre_dp2")[0] for _, ss in pts]
         ax.errorbar(x, [m for m, _ in lift], yerr=[e for _, e in lift], fmt="o-", color=f"C{j}", capsize=3,
                     label=f"DEM spring, {tag}")
@@ -260,7 +269,7 @@ def lift_gamma_figure(study, runs):
         ax.errorbar(x, [m for m, _ in hydro], yerr=[e for _, e in hydro], fmt="D--", color=f"C{j}", mfc="none",
                     capsize=3, label="Eq. 4.12, -dP/dz V_Voronoi")
         bx.plot(x, msd, "o-", color=f"C{j}", label=tag)
-        rows += [[size, friction, rho, G, len(ss), l, e, b, h, he, m]
+        rows += [[size, friction, rho, G, len(ss), l, e, b, cell(h), cell(he), m]
                  for (G, ss), (l, e), b, (h, he), m in zip(pts, lift, buoy, hydro, msd)]
     ax.axhline(1.0, color="grey", lw=0.8)
     bx.axhline(1.0, color="grey", ls="--", lw=0.8, label="1 d_p^2: a diameter, past the cage")
